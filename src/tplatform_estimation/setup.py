@@ -1,0 +1,57 @@
+"""ament_python package tplatform_estimation.
+
+The repository-level ``config/`` folder is the one source of parameter files;
+it is installed into this package's share folder so that an installed launch
+file finds it with ``$(find-pkg-share tplatform_estimation)/config/...``.
+"""
+from glob import glob
+from pathlib import Path
+
+from setuptools import find_packages, setup
+
+PACKAGE = 'tplatform_estimation'
+HERE = Path(__file__).resolve().parent
+CONFIG = HERE.parent.parent / 'config'
+
+
+def config_data_files():
+    """(install folder, [files]) pairs for every YAML below the repo's config/."""
+    pairs = {}
+    for path in sorted(CONFIG.rglob('*.yaml')):
+        rel = path.relative_to(CONFIG).parent
+        dest = str(Path('share') / PACKAGE / 'config' / rel)
+        pairs.setdefault(dest, []).append(str(path))
+    return sorted(pairs.items())
+
+
+setup(
+    name=PACKAGE,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
+        ('share/' + PACKAGE, ['package.xml']),
+        ('share/' + PACKAGE + '/launch', glob('launch/*.launch.yaml')),
+        *config_data_files(),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='T-Platform maintainers',
+    maintainer_email='maintainers@tplatform.example.org',
+    description='System-level self-sensing for the T-Platform DE soft robot.',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            # nodes
+            'capacitance_estimator = tplatform_estimation.nodes.capacitance_estimator:main',
+            'pose_estimator = tplatform_estimation.nodes.pose_estimator:main',
+            'recorder = tplatform_estimation.nodes.recorder:main',
+            'bag_player = tplatform_estimation.nodes.bag_player:main',
+            # offline tools
+            'equilibria = tplatform_estimation.cli.equilibria:main',
+            'calibrate = tplatform_estimation.cli.calibrate:main',
+            'evaluate = tplatform_estimation.cli.evaluate:main',
+            'benchmark = tplatform_estimation.cli.benchmark:main',
+        ],
+    },
+)

@@ -1,0 +1,212 @@
+"""One declaration per parameter: name, unit, default, range and meaning.
+
+Nodes declare their ROS parameters from a :class:`ParamTable` (see
+``tplatform_estimation.ros.parameters``); command-line tools and tests read the
+same YAML files through :meth:`ParamTable.load_yaml`, so a value means the same
+thing everywhere and is checked by the same code. The YAML files are ROS 2
+parameter files (``node_name: {ros__parameters: {...}}``) so that
+``--ros-args --params-file FILE`` takes them unchanged.
+
+This module imports no rclpy.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Union
+
+import yaml
+
+Scalar = Union[bool, int, float, str]
+Value = Union[Scalar, tuple]
+
+
+class ParameterError(ValueError):
+    """A parameter value or parameter file that cannot be used; the message names the key."""
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """Declaration of one parameter.
+
+    ``default`` fixes the type: bool, int, float, str, or a tuple of floats
+    (an array). ``low``/``high`` are inclusive bounds for numbers and for every
+    element of an array; ``choices`` restricts a string; ``length`` fixes the
+    length of an array (``None``: any length of at least one).
+    """
+
+    name: str
+    default: Value
+    unit: str
+    doc: str
+    low: float | None = None
+    high: float | None = None
+    choices: tuple[str, ...] = ()
+    length: int | None = None
+    read_only: bool = False
+
+    def __post_init__(self) -> None:
+        # A declaration must satisfy itself; this catches typos in tables.
+        self.validate(self.default)
+
+    @property
+    def kind(self) -> type:
+        """Python type of the value: bool, int, float, str or tuple (of floats)."""
+        return type(self.default) if not isinstance(self.default, tuple) else tuple
+
+    def range_text(self) -> str:
+        """Human-readable allowed range, for error messages and YAML comments."""
+        if self.choices:
+            return 'one of ' + ', '.join(repr(c) for c in self.choices)
+        if self.kind in (bool, str):
+            return 'any ' + self.kind.__name__
+        lo = '-inf' if self.low is None else f'{self.low:g}'
+        hi = '+inf' if self.high is None else f'{self.high:g}'
+        text = f'[{lo}, {hi}]'
+        if self.kind is tuple:
+            size = f'{self.length} numbers' if self.length else 'numbers'
+            text = f'{size}, each in {text}'
+        return text
+
+    def _fail(self, value: Any, why: str) -> ParameterError:
+        return ParameterError(
+            f"parameter '{self.name}': {why} (got {value!r}; allowed: {self.range_text()}"
+            + (f' {self.unit}' if self.unit and self.unit != '-' else '') + ')')
+
+    def _number(self, value: Any, integer: bool) -> float | int:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise self._fail(value, 'not a number')
+        if integer and not float(value).is_integer():
+            raise self._fail(value, 'not an integer')
+        if not math.isfinite(value):
+            raise self._fail(value, 'not finite')
+        if self.low is not None and value < self.low:
+            raise self._fail(value, 'below the minimum')
+        if self.high is not None and value > self.high:
+            raise self._fail(value, 'above the maximum')
+        return int(value) if integer else float(value)
+
+    def validate(self, value: Any) -> Value:
+        """Return ``value`` converted to this parameter's type, or raise ParameterError."""
+        kind = self.kind
+        if kind is bool:
+            if not isinstance(value, bool):
+                raise self._fail(value, 'not a boolean')
+            return value
+        if kind is str:
+            if not isinstance(value, str):
+                raise self._fail(value, 'not a string')
+            if self.choices and value not in self.choices:
+                raise self._fail(value, 'not an allowed choice')
+            return value
+        if kind is tuple:
+            if isinstance(value, (str, bytes)) or not isinstance(value, Sequence):
+                raise self._fail(value, 'not a list of numbers')
+            items = tuple(self._number(v, integer=False) for v in value)
+            if self.length is not None and len(items) != self.length:
+                raise self._fail(value, f'needs exactly {self.length} numbers')
+            if not items:
+                raise self._fail(value, 'is empty')
+            return items
+        return self._number(value, integer=kind is int)
+
+
+@dataclass(frozen=True)
+class ParamTable:
+    """The parameters of one node (or tool), with the node name used in YAML files."""
+
+    node: str
+    specs: tuple[ParamSpec, ...]
+
+    def __post_init__(self) -> None:
+        names = [s.name for s in self.specs]
+        if len(set(names)) != len(names):
+            raise ValueError(f'duplicate parameter names in table {self.node!r}')
+
+    def __getitem__(self, name: str) -> ParamSpec:
+        for spec in self.specs:
+            if spec.name == name:
+                return spec
+        raise ParameterError(f"unknown parameter '{name}' for {self.node} "
+                             f"(known: {', '.join(self.names())})")
+
+    def __contains__(self, name: object) -> bool:
+        return any(s.name == name for s in self.specs)
+
+    def names(self) -> list[str]:
+        return [s.name for s in self.specs]
+
+    def defaults(self) -> dict[str, Value]:
+        return {s.name: s.default for s in self.specs}
+
+    def validate(self, values: Mapping[str, Any], *, partial: bool = False) -> dict[str, Value]:
+        """Validate ``values``; unknown keys are errors. Missing keys take defaults
+        unless ``partial``, in which case only the given keys are returned."""
+        out: dict[str, Value] = {} if partial else self.defaults()
+        for key, value in values.items():
+            out[key] = self[key].validate(value)
+        return out
+
+    def load_yaml(self, path: str | Path | None, *, node: str | None = None,
+                  overrides: Mapping[str, Any] | None = None) -> dict[str, Value]:
+        """Defaults, then the values of ``path`` for this node, then ``overrides``.
+
+        ``path`` is a ROS 2 parameter file: ``{node: {ros__parameters: {...}}}``;
+        a ``/**`` section applies to every node. ``None`` means defaults only.
+        """
+        values: dict[str, Any] = {}
+        if path is not None:
+            values.update(read_ros_params_file(path, node or self.node))
+        if overrides:
+            values.update(overrides)
+        try:
+            return self.validate(values)
+        except ParameterError as exc:
+            where = f' in {path}' if path is not None else ''
+            raise ParameterError(f'{exc}{where}') from None
+
+    def to_yaml(self, values: Mapping[str, Any] | None = None) -> str:
+        """A commented ROS 2 parameter file: meaning, unit, default and range of each key."""
+        vals = self.validate(values or {})
+        lines = [f'{self.node}:', '  ros__parameters:']
+        for spec in self.specs:
+            unit = '' if spec.unit in ('', '-') else f' [{spec.unit}]'
+            lines.append(f'    # {spec.doc}{unit}')
+            lines.append(f'    # default: {_yaml_scalar(spec.default)}; allowed: {spec.range_text()}')
+            lines.append(f'    {spec.name}: {_yaml_scalar(vals[spec.name])}')
+        return '\n'.join(lines) + '\n'
+
+
+def _yaml_scalar(value: Value) -> str:
+    if isinstance(value, tuple):
+        return '[' + ', '.join(_yaml_scalar(v) for v in value) + ']'
+    if isinstance(value, float):
+        return repr(value)
+    return yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()
+
+
+def read_ros_params_file(path: str | Path, node: str) -> dict[str, Any]:
+    """The ``ros__parameters`` of ``node`` (and of ``/**``) in a ROS 2 parameter file."""
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise ParameterError(f'cannot read parameter file {path}: {exc.strerror}') from None
+    except yaml.YAMLError as exc:
+        raise ParameterError(f'parameter file {path} is not valid YAML: {exc}') from None
+    if doc is None:
+        return {}
+    if not isinstance(doc, dict):
+        raise ParameterError(f'parameter file {path}: top level must map node names to sections')
+    values: dict[str, Any] = {}
+    for key in ('/**', node, '/' + node):
+        section = doc.get(key)
+        if section is None:
+            continue
+        if not isinstance(section, dict) or not isinstance(section.get('ros__parameters'), dict):
+            raise ParameterError(f"parameter file {path}: section '{key}' needs a "
+                                 "'ros__parameters' mapping")
+        values.update(section['ros__parameters'])
+    return values

@@ -1,0 +1,93 @@
+"""Declare a :class:`~tplatform_estimation.params.ParamTable` on an rclpy node.
+
+Every parameter gets a descriptor with its doc, unit and range; every change is
+validated by the table before it is accepted, so a rejected update leaves the
+node running with its old values. Numeric parameters are declared with dynamic
+typing because YAML writes ``1`` for a float that happens to be whole; the
+table converts the value to its declared type.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable, Value
+
+
+def _descriptor(spec: ParamSpec) -> ParameterDescriptor:
+    unit = '' if spec.unit in ('', '-') else f' [{spec.unit}]'
+    desc = ParameterDescriptor(
+        name=spec.name,
+        description=spec.doc + unit,
+        additional_constraints='allowed: ' + spec.range_text(),
+        read_only=spec.read_only,
+        dynamic_typing=spec.kind in (int, float, tuple),
+    )
+    if spec.kind is float and spec.low is not None and spec.high is not None:
+        desc.floating_point_range = [FloatingPointRange(
+            from_value=float(spec.low), to_value=float(spec.high), step=0.0)]
+    if spec.kind is int and spec.low is not None and spec.high is not None:
+        desc.integer_range = [IntegerRange(
+            from_value=int(spec.low), to_value=int(spec.high), step=1)]
+    return desc
+
+
+def _ros_value(value: Value):
+    return list(value) if isinstance(value, tuple) else value
+
+
+class DeclaredParameters:
+    """The validated values of a node's parameters, kept current on every accepted change.
+
+    ``on_change(changed)`` is called after an accepted update with the validated
+    new values of the changed keys; the node re-configures its core there.
+    """
+
+    def __init__(self, node: Node, table: ParamTable,
+                 on_change: Callable[[dict[str, Value]], None] | None = None) -> None:
+        self._node = node
+        self._table = table
+        self._on_change = on_change
+        self.values: dict[str, Value] = {}
+        for spec in table.specs:
+            param = node.declare_parameter(spec.name, _ros_value(spec.default), _descriptor(spec))
+            try:
+                self.values[spec.name] = spec.validate(_plain(param.value))
+            except ParameterError as exc:
+                # A bad start-up value is a configuration error: refuse to start.
+                raise ParameterError(f'{node.get_name()}: {exc}') from None
+        node.add_on_set_parameters_callback(self._validate)
+        node.add_post_set_parameters_callback(self._apply)
+
+    def __getitem__(self, name: str) -> Value:
+        return self.values[name]
+
+    def _validate(self, params: list[Parameter]) -> SetParametersResult:
+        try:
+            for p in params:
+                if p.name.startswith('qos_overrides.') or p.name == 'use_sim_time':
+                    continue
+                self._table[p.name].validate(_plain(p.value))
+        except ParameterError as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _apply(self, params: list[Parameter]) -> None:
+        changed = {p.name: self._table[p.name].validate(_plain(p.value))
+                   for p in params if p.name in self._table}
+        self.values.update(changed)
+        if changed and self._on_change is not None:
+            self._on_change(changed)
+
+
+def _plain(value):
+    """rclpy gives arrays as array.array or list; the table wants plain sequences."""
+    if value is None:
+        return None
+    if hasattr(value, 'tolist'):
+        return value.tolist()
+    return value
