@@ -4,6 +4,7 @@ The repository-level ``config/`` folder is the one source of parameter files;
 it is installed into this package's share folder so that an installed launch
 file finds it with ``$(find-pkg-share tplatform_estimation)/config/...``.
 """
+import os
 from glob import glob
 from pathlib import Path
 
@@ -20,7 +21,8 @@ def config_data_files():
     for path in sorted(CONFIG.rglob('*.yaml')):
         rel = path.relative_to(CONFIG).parent
         dest = str(Path('share') / PACKAGE / 'config' / rel)
-        pairs.setdefault(dest, []).append(str(path))
+        # colcon wants data_files relative to the package folder.
+        pairs.setdefault(dest, []).append(os.path.relpath(path, HERE))
     return sorted(pairs.items())
 
 
