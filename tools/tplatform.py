@@ -328,8 +328,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     bootstrap()
     env = workspace_env()
     exe = installed_executable(args.package, args.executable)
-    # ros2 run execs the file itself; for Python entry points that is its shebang interpreter.
-    return exec_in_workspace([str(exe), *args.args], env)
+    # Replace this process by the executable (as the shell would), so that signals and
+    # the exit code are the node's own, and a supervisor sees one process.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execve(str(exe), [str(exe), *args.args], env)
 
 
 def cmd_exec(args: argparse.Namespace) -> int:

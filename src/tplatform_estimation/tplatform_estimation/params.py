@@ -12,6 +12,7 @@ This module imports no rclpy.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,10 +32,11 @@ class ParameterError(ValueError):
 class ParamSpec:
     """Declaration of one parameter.
 
-    ``default`` fixes the type: bool, int, float, str, or a tuple of floats
-    (an array). ``low``/``high`` are inclusive bounds for numbers and for every
-    element of an array; ``choices`` restricts a string; ``length`` fixes the
-    length of an array (``None``: any length of at least one).
+    ``default`` fixes the type: bool, int, float, str, or a tuple (an array) of
+    ``item`` (float or str). ``low``/``high`` are inclusive bounds for numbers and
+    for every element of a float array; ``choices`` restricts a string (or every
+    element of a string array); ``length`` fixes the length of an array (``None``:
+    any length, at least one for float arrays).
     """
 
     name: str
@@ -46,6 +48,7 @@ class ParamSpec:
     choices: tuple[str, ...] = ()
     length: int | None = None
     read_only: bool = False
+    item: type = float
 
     def __post_init__(self) -> None:
         # A declaration must satisfy itself; this catches typos in tables.
@@ -58,7 +61,7 @@ class ParamSpec:
 
     def range_text(self) -> str:
         """Human-readable allowed range, for error messages and YAML comments."""
-        if self.choices:
+        if self.choices and self.kind is str:
             return 'one of ' + ', '.join(repr(c) for c in self.choices)
         if self.kind in (bool, str):
             return 'any ' + self.kind.__name__
@@ -66,6 +69,9 @@ class ParamSpec:
         hi = '+inf' if self.high is None else f'{self.high:g}'
         text = f'[{lo}, {hi}]'
         if self.kind is tuple:
+            if self.item is str:
+                return 'a list of strings' + (
+                    ', each one of ' + ', '.join(repr(c) for c in self.choices) if self.choices else '')
             size = f'{self.length} numbers' if self.length else 'numbers'
             text = f'{size}, each in {text}'
         return text
@@ -103,7 +109,15 @@ class ParamSpec:
             return value
         if kind is tuple:
             if isinstance(value, (str, bytes)) or not isinstance(value, Sequence):
-                raise self._fail(value, 'not a list of numbers')
+                raise self._fail(value, 'not a list')
+            if self.item is str:
+                if not all(isinstance(v, str) for v in value):
+                    raise self._fail(value, 'not a list of strings')
+                if self.choices and any(v not in self.choices for v in value):
+                    raise self._fail(value, 'has an element that is not an allowed choice')
+                if self.length is not None and len(value) != self.length:
+                    raise self._fail(value, f'needs exactly {self.length} strings')
+                return tuple(value)
             items = tuple(self._number(v, integer=False) for v in value)
             if self.length is not None and len(items) != self.length:
                 raise self._fail(value, f'needs exactly {self.length} numbers')
@@ -179,11 +193,33 @@ class ParamTable:
         return '\n'.join(lines) + '\n'
 
 
+class Yaml12Loader(yaml.SafeLoader):
+    """SafeLoader that reads ``1e-8`` as a float, as YAML 1.2 and ROS's parameter parser do
+    (PyYAML's YAML 1.1 rules would make it a string)."""
+
+
+Yaml12Loader.add_implicit_resolver(
+    'tag:yaml.org,2002:float',
+    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                   |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                   |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                   |[-+]?\.(?:inf|Inf|INF)
+                   |\.(?:nan|NaN|NAN))$""", re.X),
+    list('-+0123456789.'))
+
+
+def load_yaml_text(text: str):
+    """Parse YAML text with :class:`Yaml12Loader`."""
+    return yaml.load(text, Loader=Yaml12Loader)  # noqa: S506 (a SafeLoader subclass)
+
+
 def _yaml_scalar(value: Value) -> str:
     if isinstance(value, tuple):
         return '[' + ', '.join(_yaml_scalar(v) for v in value) + ']'
     if isinstance(value, float):
-        return repr(value)
+        text = repr(value)
+        mantissa, e, exponent = text.partition('e')
+        return (mantissa if '.' in mantissa else mantissa + '.0') + (e + exponent if e else '')
     return yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()
 
 
@@ -191,7 +227,7 @@ def read_ros_params_file(path: str | Path, node: str) -> dict[str, Any]:
     """The ``ros__parameters`` of ``node`` (and of ``/**``) in a ROS 2 parameter file."""
     path = Path(path)
     try:
-        doc = yaml.safe_load(path.read_text())
+        doc = load_yaml_text(path.read_text())
     except OSError as exc:
         raise ParameterError(f'cannot read parameter file {path}: {exc.strerror}') from None
     except yaml.YAMLError as exc:

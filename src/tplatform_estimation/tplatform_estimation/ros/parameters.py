@@ -25,7 +25,7 @@ def _descriptor(spec: ParamSpec) -> ParameterDescriptor:
         description=spec.doc + unit,
         additional_constraints='allowed: ' + spec.range_text(),
         read_only=spec.read_only,
-        dynamic_typing=spec.kind in (int, float, tuple),
+        dynamic_typing=spec.kind in (int, float) or (spec.kind is tuple and spec.item is float),
     )
     if spec.kind is float and spec.low is not None and spec.high is not None:
         desc.floating_point_range = [FloatingPointRange(
@@ -36,8 +36,13 @@ def _descriptor(spec: ParamSpec) -> ParameterDescriptor:
     return desc
 
 
-def _ros_value(value: Value):
-    return list(value) if isinstance(value, tuple) else value
+def _ros_value(spec: ParamSpec, value: Value):
+    if not isinstance(value, tuple):
+        return value
+    if not value:
+        # rclpy cannot infer the type of an empty list: declare the type explicitly.
+        return Parameter.Type.STRING_ARRAY if spec.item is str else Parameter.Type.DOUBLE_ARRAY
+    return list(value)
 
 
 class DeclaredParameters:
@@ -54,9 +59,10 @@ class DeclaredParameters:
         self._on_change = on_change
         self.values: dict[str, Value] = {}
         for spec in table.specs:
-            param = node.declare_parameter(spec.name, _ros_value(spec.default), _descriptor(spec))
+            param = node.declare_parameter(spec.name, _ros_value(spec, spec.default), _descriptor(spec))
             try:
-                self.values[spec.name] = spec.validate(_plain(param.value))
+                value = _plain(param.value)
+                self.values[spec.name] = spec.validate(spec.default if value is None else value)
             except ParameterError as exc:
                 # A bad start-up value is a configuration error: refuse to start.
                 raise ParameterError(f'{node.get_name()}: {exc}') from None

@@ -1,0 +1,1 @@
+"""Offline evaluation: errors of pose estimates against the camera (no rclpy)."""

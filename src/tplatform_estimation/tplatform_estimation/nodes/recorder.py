@@ -1,0 +1,109 @@
+"""recorder: write the system's topics to a rosbag2 (MCAP, zstd), for machines without ``ros2 bag``.
+
+Messages are stored as the CDR bytes that arrived (raw subscriptions), stamped
+with the receive time on the node clock, as ``ros2 bag record`` does. Each topic
+is subscribed with the publishers' reliability (reliable only when every
+publisher offers it), so the sensor-data streams match and reliable streams
+lose nothing.
+
+Example:
+    ros2 run tplatform_estimation recorder --ros-args -p output:=bags/demo \\
+        -p topics:="['/tplatform/electrical', '/tplatform/pose']"
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+from pathlib import Path
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+from tplatform_estimation import bagio
+from tplatform_estimation.params import ParamSpec, ParamTable
+from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.parameters import DeclaredParameters
+
+DEFAULT_TOPICS = (
+    bagio.ELECTRICAL_TOPIC, bagio.APPLIED_VOLTAGE_TOPIC, bagio.GROUND_TRUTH_TOPIC,
+    bagio.VOLTAGE_COMMAND_TOPIC, bagio.ACTUATOR_STATE_TOPIC, bagio.STATE_TOPIC,
+    bagio.POSE_TOPIC, bagio.TWIST_TOPIC,
+)
+
+RECORDER_PARAMS = ParamTable('recorder', (
+    ParamSpec('output', '', '-', 'Bag folder to create (must not exist); empty: bags/recording_<time>',
+              read_only=True),
+    ParamSpec('topics', DEFAULT_TOPICS, '-', 'Topics to record', item=str, read_only=True),
+    ParamSpec('discovery_period', 0.5, 's', 'How often to look for publishers of topics not yet subscribed',
+              low=0.05, high=10.0, read_only=True),
+))
+
+
+def import_message_type(name: str) -> type:
+    """'pkg/msg/Type' -> the rclpy message class."""
+    pkg, kind, typ = name.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), typ)
+
+
+class Recorder(Node):
+    def __init__(self) -> None:
+        super().__init__('recorder')
+        self.params = DeclaredParameters(self, RECORDER_PARAMS)
+        out = self.params['output'] or f'bags/recording_{self.get_clock().now().nanoseconds // 10**9}'
+        self.path = Path(out)
+        self.bag = bagio.BagWriter(self.path)
+        self.bag.__enter__()
+        self.counts: dict[str, int] = {}
+        self._subs = {}
+        self._discover()
+        self.create_timer(self.params['discovery_period'], self._discover)
+        self.get_logger().info(f'recording {len(self.params["topics"])} topics to {self.path}')
+
+    def _discover(self) -> None:
+        types = dict(self.get_topic_names_and_types())
+        for topic in self.params['topics']:
+            if topic in self._subs or topic not in types:
+                continue
+            msgtype = types[topic][0]
+            infos = self.get_publishers_info_by_topic(topic)
+            if not infos:
+                continue
+            reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
+            qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE if reliable
+                             else ReliabilityPolicy.BEST_EFFORT)
+            self.bag.add_topic(topic, msgtype, sensor_data=not reliable)
+            self.counts[topic] = 0
+            self._subs[topic] = self.create_subscription(
+                import_message_type(msgtype), topic, lambda data, t=topic: self._store(t, data), qos,
+                raw=True)
+
+    def _store(self, topic: str, data: bytes) -> None:
+        self.bag.write_raw(topic, data, self.get_clock().now().nanoseconds)
+        self.counts[topic] += 1
+
+    def close(self) -> None:
+        self.bag.__exit__(None, None, None)
+        summary = ', '.join(f'{t}: {n}' for t, n in sorted(self.counts.items())) or 'nothing'
+        print(f'recorder: wrote {self.path} ({summary})', flush=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    if print_help_if_asked(__doc__, argv):
+        return 0
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    node = Recorder()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.close()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
