@@ -1,0 +1,167 @@
+"""Parameters of the pose estimator (node ``pose_estimator``) and their typed view.
+
+The :data:`POSE_ESTIMATOR_PARAMS` table is the one declaration: the node
+declares it as ROS parameters, ``config/estimation/pose_estimator.yaml`` is
+written from it (``to_yaml``), and offline tools read that file with
+:meth:`PoseEstimatorConfig.from_yaml`. States follow the paper: x = [q; q_dot],
+q = [q_x, q_y, alpha] (1); EKF2 uses xi = [q_x, alpha, q_x_dot, alpha_dot] (17).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from tplatform_estimation.params import ParamSpec, ParamTable, Value
+
+MODELS = ('EKF2', 'EKF3')
+INTEGRATORS = ('fwe', 'rk4', 'rk45')
+
+POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
+    ParamSpec('model', 'EKF2', '-', 'Estimator model: EKF3 = full model (12), 6 states; '
+              'EKF2 = reduced model (17), 4 states', choices=MODELS),
+    ParamSpec('integrator', 'rk4', '-', 'Integration of the prediction (21a)-(21b): forward '
+              'Euler, classic RK4, or adaptive Dormand-Prince RK45', choices=INTEGRATORS),
+    ParamSpec('update_rate', 1000.0, 'Hz', 'Filter update frequency; l_DE and u are '
+              'interpolated linearly between measurements (above the measurement rate) or '
+              'decimated (below it)', low=1.0, high=1.0e6),
+    ParamSpec('substeps', 1, '-', 'Fixed integrator substeps per update interval (fwe, rk4)',
+              low=1, high=1000),
+    ParamSpec('rk45_rtol', 1.0e-6, '-', 'RK45 relative tolerance on x and P', low=1e-14,
+              high=1.0),
+    ParamSpec('rk45_atol_x', 1.0e-9, 'SI', 'RK45 absolute tolerance on the state entries',
+              low=1e-18, high=1.0),
+    ParamSpec('rk45_atol_P', 1.0e-14, 'SI^2', 'RK45 absolute tolerance on the covariance '
+              'entries', low=1e-30, high=1.0),
+    ParamSpec('rk45_max_substeps', 64, '-', 'RK45 bound on attempted substeps per update '
+              'interval; at the bound the rest is taken in one step and flagged', low=1,
+              high=100000),
+    ParamSpec('S_f_ekf2', (1.0e-10, 1.0e-8, 1.0e-3, 1.0), 'SI^2/s', 'Diagonal of the '
+              'process noise S_f (20)-(21b) for EKF2, order [q_x, alpha, q_x_dot, alpha_dot]',
+              low=0.0, high=1.0e6, length=4),
+    ParamSpec('S_f_ekf3', (1.0e-10, 1.0e-10, 1.0e-8, 1.0e-3, 1.0e-3, 1.0), 'SI^2/s',
+              'Diagonal of the process noise S_f for EKF3, order [q; q_dot]', low=0.0,
+              high=1.0e6, length=6),
+    ParamSpec('S_h', (1.0e-9, 1.0e-9), 'm^2', 'Diagonal of the measurement noise S_h (20), '
+              '(23) of [l_DE1, l_DE2]', low=1e-20, high=1.0, length=2),
+    ParamSpec('initial_state', 'kinematic', '-', "Start (and reset) state: 'x0' = the x0 "
+              "parameter; 'kinematic' = purely kinematic inversion of the first valid "
+              'measurement, (3) with (14), velocity zero; falls back to x0 if it fails',
+              choices=('x0', 'kinematic')),
+    ParamSpec('x0', (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 'm, m, rad, m/s, m/s, rad/s',
+              'Initial state [q_x, q_y, alpha, q_x_dot, q_y_dot, alpha_dot]; EKF2 uses '
+              'q_x, alpha and their rates', low=-10.0, high=10.0, length=6),
+    ParamSpec('P0', (1.0e-6, 1.0e-8, 1.0e-3, 1.0e-4, 1.0e-6, 1.0e-1), 'SI^2', 'Diagonal of '
+              'the initial covariance of [q; q_dot] (EKF2: the q_x, alpha entries)',
+              low=1e-24, high=1.0e3, length=6),
+    ParamSpec('platform_file', 'paper_appendix.yaml', '-', 'Platform parameter file; a '
+              'relative name is looked up in config/platform (source tree or installed '
+              'share folder)'),
+    ParamSpec('ekf2_d_y', 0.0, 'N s/m', 'Viscous damping d_y used by EKF2 (the appendix '
+              'gives d_y = 0 for EKF2); negative keeps the value of the platform file',
+              low=-1.0, high=1.0e4),
+    ParamSpec('staleness_timeout', 0.05, 's', 'Input older than this is stale: the estimate '
+              'is marked invalid, and a gap longer than this re-initialises the filter',
+              low=1e-4, high=60.0),
+    ParamSpec('nis_window', 200, 'steps', 'Length of the moving window of NIS/dof',
+              low=1, high=1000000),
+    ParamSpec('nis_alarm_level', 50.0, '-', 'Divergence alarm when the windowed mean of '
+              'NIS/dof (expected 1) stays above this level; 0 disables the alarm', low=0.0,
+              high=1e9),
+    ParamSpec('nis_alarm_duration', 0.2, 's', 'How long the windowed NIS must stay above '
+              'the alarm level before the filter is re-initialised', low=0.0, high=60.0),
+    ParamSpec('nis_band_probability', 0.95, '-', 'Two-sided probability of the chi-square '
+              'band (2 dof, window averaged) reported as NIS consistency', low=0.5,
+              high=0.999999),
+    ParamSpec('recovery', 'kinematic', '-', "Re-initialisation after divergence: 'kinematic' "
+              "(inversion of the current measurement, falls back to the last good state) "
+              "or 'last_good' (the last state that passed the checks)",
+              choices=('kinematic', 'last_good')),
+    ParamSpec('last_good_interval', 0.1, 's', 'Age of the saved last good state: a '
+              'healthy state is kept as candidate for this long before it becomes the '
+              'last good state', low=1e-3, high=60.0),
+    ParamSpec('frame_id', 'tplatform_base', '-', 'frame_id of the published messages'),
+    ParamSpec('diagnostics_period', 1.0, 's', 'Period of /diagnostics messages', low=0.05,
+              high=60.0),
+))
+
+
+@dataclass(frozen=True)
+class PoseEstimatorConfig:
+    """Validated values of :data:`POSE_ESTIMATOR_PARAMS` (same names, SI units)."""
+
+    model: str
+    integrator: str
+    update_rate: float
+    substeps: int
+    rk45_rtol: float
+    rk45_atol_x: float
+    rk45_atol_P: float
+    rk45_max_substeps: int
+    S_f_ekf2: tuple[float, ...]
+    S_f_ekf3: tuple[float, ...]
+    S_h: tuple[float, ...]
+    initial_state: str
+    x0: tuple[float, ...]
+    P0: tuple[float, ...]
+    platform_file: str
+    ekf2_d_y: float
+    staleness_timeout: float
+    nis_window: int
+    nis_alarm_level: float
+    nis_alarm_duration: float
+    nis_band_probability: float
+    recovery: str
+    last_good_interval: float
+    frame_id: str
+    diagnostics_period: float
+
+    @classmethod
+    def from_values(cls, values: Mapping[str, Any] | None = None) -> 'PoseEstimatorConfig':
+        """Defaults overridden by ``values`` (validated; unknown keys are errors)."""
+        return cls(**POSE_ESTIMATOR_PARAMS.validate(values or {}))
+
+    @classmethod
+    def from_yaml(cls, path: str | Path | None,
+                  overrides: Mapping[str, Any] | None = None) -> 'PoseEstimatorConfig':
+        """Read a ROS 2 parameter file (section ``pose_estimator``), then ``overrides``."""
+        return cls(**POSE_ESTIMATOR_PARAMS.load_yaml(path, overrides=overrides))
+
+    def replace(self, **changes: Value) -> 'PoseEstimatorConfig':
+        """A validated copy with some values changed."""
+        values = asdict(self)
+        values.update(changes)
+        return self.from_values(values)
+
+    def as_dict(self) -> dict[str, Value]:
+        return asdict(self)
+
+    @property
+    def S_f(self) -> tuple[float, ...]:
+        """S_f diagonal of the selected model."""
+        return self.S_f_ekf2 if self.model == 'EKF2' else self.S_f_ekf3
+
+
+def resolve_platform_file(name: str) -> Path:
+    """Path of a platform parameter file: absolute or relative to cwd if it exists, else in
+    the source tree's ``config/platform`` or the installed ``share/.../config/platform``."""
+    path = Path(name)
+    if path.is_absolute() or path.exists():
+        return path
+    candidates = []
+    here = Path(__file__).resolve()
+    for parent in here.parents:
+        candidates.append(parent / 'config' / 'platform' / name)
+    try:
+        from ament_index_python.packages import get_package_share_directory  # noqa: PLC0415
+        share = Path(get_package_share_directory('tplatform_estimation'))
+        candidates.append(share / 'config' / 'platform' / name)
+    except Exception:  # noqa: BLE001 - not installed or no ament index: source tree only
+        pass
+    for cand in candidates:
+        if cand.is_file():
+            return cand
+    raise FileNotFoundError(f"platform_file '{name}': not found (looked in the current "
+                            'folder and in config/platform of the source tree and the '
+                            'installed share folder)')

@@ -1,0 +1,78 @@
+"""Small dense linear algebra for the compiled filter step (no allocation).
+
+The EKF works with n <= 6 states and m <= 2 outputs, so hand-written loops are
+faster than LAPACK calls and allocate nothing. Every routine writes into arrays
+the caller owns. Gains are obtained by Cholesky solves, never by inversion.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def cholesky_lower(a: np.ndarray, k: int, out: np.ndarray) -> bool:
+    """Lower Cholesky factor of the leading k x k block of symmetric ``a`` into ``out``.
+
+    Returns False (and leaves ``out`` partly written) when the block is not
+    positive definite or not finite; nothing is raised in compiled code.
+    """
+    for j in range(k):
+        s = a[j, j]
+        for i in range(j):
+            s -= out[j, i] * out[j, i]
+        if not (s > 0.0) or not math.isfinite(s):
+            return False
+        d = math.sqrt(s)
+        out[j, j] = d
+        for i in range(j + 1, k):
+            t = a[i, j]
+            for q in range(j):
+                t -= out[i, q] * out[j, q]
+            out[i, j] = t / d
+        for i in range(j):
+            out[i, j] = 0.0
+    return True
+
+
+@njit(cache=True)
+def cholesky_solve_inplace(lower: np.ndarray, k: int, b: np.ndarray) -> None:
+    """Solve (L L^T) y = b for the leading k entries of ``b``, overwriting ``b``."""
+    for i in range(k):  # forward: L v = b
+        s = b[i]
+        for q in range(i):
+            s -= lower[i, q] * b[q]
+        b[i] = s / lower[i, i]
+    for i in range(k - 1, -1, -1):  # backward: L^T y = v
+        s = b[i]
+        for q in range(i + 1, k):
+            s -= lower[q, i] * b[q]
+        b[i] = s / lower[i, i]
+
+
+@njit(cache=True)
+def is_positive_definite(a: np.ndarray, scratch: np.ndarray) -> bool:
+    """True when square symmetric ``a`` admits a Cholesky factorisation (``scratch`` same shape)."""
+    return cholesky_lower(a, a.shape[0], scratch)
+
+
+@njit(cache=True)
+def symmetrise_inplace(a: np.ndarray) -> None:
+    """a <- (a + a^T) / 2, removing the round-off asymmetry of products."""
+    n = a.shape[0]
+    for i in range(n):
+        for j in range(i + 1, n):
+            s = 0.5 * (a[i, j] + a[j, i])
+            a[i, j] = s
+            a[j, i] = s
+
+
+@njit(cache=True)
+def all_finite(a: np.ndarray) -> bool:
+    """True when no entry of the (contiguous) array is NaN or infinite."""
+    for v in a.ravel():
+        if not math.isfinite(v):
+            return False
+    return True

@@ -1,0 +1,7 @@
+"""Make the stand-in models importable and keep plots headless."""
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault('MPLBACKEND', 'Agg')
+sys.path.insert(0, str(Path(__file__).resolve().parent))
