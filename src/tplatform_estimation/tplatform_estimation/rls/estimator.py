@@ -1,0 +1,472 @@
+"""Actuator-level self-sensing: RLS estimation of C_DE and R_DE for both DEAs, eqs. (18)-(19).
+
+Per actuator j and sample pair (k-1, k), the prewarped-Tustin discretisation of the
+series RC circuit gives the linear regression (18)
+
+    v[k] - v[k-1] = theta_1 (i[k] - i[k-1]) + theta_2 (i[k] + i[k-1])
+
+with R = theta_1 and C = tan(pi f_e T_s) / (2 pi f_e theta_2), eq. (19). Prewarping at the
+excitation frequency f_e makes (18) exact for the f_e component, which carries almost all
+of the regressor energy (the drive's own increments are ~1e-3 of the excitation's).
+
+Estimator: exponentially weighted recursive least squares (forgetting factor lambda)
+
+    K = P phi / (lambda + phi^T P phi),  theta += K (y - phi^T theta),
+    P = (P - K phi^T P) / lambda,
+
+Windup protection: **bounded covariance** (after every update the eigenvalues of the
+2x2 P are clipped to [covariance_floor, covariance_bound]), combined with an
+**excitation gate** (no update and no forgetting while the excitation is below threshold).
+Why this and not directional forgetting:
+
+* The failure this system sees is the excitation vanishing altogether (amplifier
+  disabled, excitation switched off, open circuit), not excitation in one direction
+  only: whenever the 1 kHz excitation is present, the two regressors i[k] -+ i[k-1] are
+  in quadrature and excite both parameters. With nothing to learn, the right action
+  is to stop learning: the gate holds theta and P exactly, so the estimate neither
+  drifts on noise nor winds up, and when the excitation returns the estimator resumes
+  with the covariance it had, i.e. with its nominal tracking bandwidth (recovery
+  within a few memory lengths, ~ms).
+* Between "off" and "nominal" (weak excitation above the gate threshold, slow decay of
+  the monitor window, or the gate disabled by threshold 0) the covariance bound gives a
+  hard, signal-independent limit on P and hence on the gain and on the noise
+  sensitivity; the floor keeps the estimator from going to sleep (lambda = 1). For a 2x2
+  symmetric P the clipping is closed-form and costs a square root per sample.
+* Directional forgetting (Kulhavy) would also stop P growing without excitation, but it
+  keeps updating theta with the noise-only regressor and, since it forgets only along
+  the regressor direction, lets the tracking bandwidth depend on the excitation's
+  spectrum; it offers no explicit bound to check a configuration against.
+
+Excitation monitor: over the last excitation period (round(1/(f_e T_s)) sample pairs) the
+RMS of the voltage increments and of the current increments, divided by 2 sin(pi f_e T_s),
+which is the RMS of an f_e sinusoid; the drive's slow increments contribute next to
+nothing (a band-limited measure). Both must exceed their thresholds for an update.
+
+Drive voltage v_DE (needed by the length map (25)): the moving average of v over the last
+excitation period, which removes the excitation exactly when 1/(f_e T_s) is an integer; it
+is centred (window-1)/2 samples (0.45 ms at 10 kHz) before the block's last sample.
+
+Input checking and recovery are in :meth:`CapacitanceEstimator.process_block`.
+No rclpy here.
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tplatform_estimation.rls import kernels as K
+from tplatform_estimation.rls.length_map import LengthMap, length_map_eval
+from tplatform_estimation.rls.parameters import EstimatorConfig
+from tplatform_estimation.rls.status import (INFORMATIONAL_STATUS, REJECTING_FAULTS, ChannelStatus,
+                                             InputFault)
+
+_EMPTY_TRACE_F = np.zeros((2, 0))
+_EMPTY_TRACE_B = np.zeros((2, 0), dtype=np.bool_)
+
+
+@dataclass(frozen=True)
+class BlockResult:
+    """Outcome of one block. Arrays have shape (2,), index 0 = actuator 1.
+
+    ``accepted`` False means the block was rejected (see ``faults``): the values are the
+    previous ones, ``valid`` is all False, and a node should publish nothing for it.
+    """
+
+    accepted: bool
+    last_sequence: int              # sequence index of the last sample that went in
+    stamp_ns: int                   # stamp of that sample [ns] (first stamp + (n-1) T_s)
+    capacitance: np.ndarray         # C_DEj, eq. (19) [F] (NaN when theta_2 <= 0)
+    resistance: np.ndarray          # R_DEj, eq. (19) [Ohm]
+    length: np.ndarray              # l_DEj, eq. (25) [m] (NaN without a length map)
+    drive_voltage: np.ndarray       # v_DEj, excitation removed [V]
+    excitation_amplitude: np.ndarray  # excitation RMS seen in the voltage [V]
+    excitation_current: np.ndarray  # excitation RMS seen in the current [A]
+    valid: np.ndarray               # bool: the estimate can be trusted
+    faults: InputFault
+    channel_status: tuple[ChannelStatus, ChannelStatus]
+    messages: tuple[str, ...]       # human-readable fault descriptions for /diagnostics
+    updates: np.ndarray             # RLS updates made in this block (int)
+    invalid_samples: np.ndarray     # NaN/inf/absurd samples skipped in this block (int)
+    lost_samples: int               # samples missing before this block (sequence gap)
+    covariance_max_eig: np.ndarray  # largest eigenvalue of P [A^-2]
+
+
+@dataclass
+class SampleTrace:
+    """Per-sample estimates of one block, for offline analysis: preallocate once with
+    :meth:`allocate` and pass to :meth:`CapacitanceEstimator.process_block`."""
+
+    capacitance: np.ndarray   # (2, capacity) [F]
+    resistance: np.ndarray    # (2, capacity) [Ohm]
+    valid: np.ndarray         # (2, capacity) bool
+
+    @classmethod
+    def allocate(cls, capacity: int) -> 'SampleTrace':
+        return cls(np.full((2, capacity), np.nan), np.full((2, capacity), np.nan),
+                   np.zeros((2, capacity), dtype=np.bool_))
+
+    @property
+    def capacity(self) -> int:
+        return self.capacitance.shape[1]
+
+
+@dataclass
+class FaultCounters:
+    """Cumulative counts since the last reset, for /diagnostics."""
+
+    blocks: int = 0
+    blocks_rejected: int = 0
+    invalid_samples: list[int] = field(default_factory=lambda: [0, 0])
+    lost_samples: int = 0
+    by_fault: dict[str, int] = field(default_factory=dict)
+
+    def count(self, faults: InputFault) -> None:
+        for name in faults.describe():
+            self.by_fault[name] = self.by_fault.get(name, 0) + 1
+
+
+class CapacitanceEstimator:
+    """RLS capacitance/resistance estimator for both actuators, fed block by block.
+
+    >>> est = CapacitanceEstimator(EstimatorConfig.from_params({}))
+    >>> res = est.process_block(v1, i1, v2, i2, first_sequence=0, stamp_ns=0,
+    ...                         sample_period=1e-4)        # doctest: +SKIP
+    """
+
+    def __init__(self, config: EstimatorConfig | Mapping[str, Any] | None = None,
+                 length_map: LengthMap | None = None) -> None:
+        self._config = (config if isinstance(config, EstimatorConfig)
+                        else EstimatorConfig.from_params(config))
+        self._length_map = length_map
+        w = K.WINDOW_MAX
+        self._cfg = np.zeros(K.CFG_SIZE)
+        self._theta = np.zeros((2, 2))
+        self._cov = np.zeros((2, 2, 2))
+        self._fstate = np.zeros((2, K.FS_SIZE))
+        self._ring_dv2 = np.zeros((2, w))
+        self._ring_di2 = np.zeros((2, w))
+        self._ring_v = np.zeros((2, w))
+        self._istate = np.zeros((2, K.IS_SIZE), dtype=np.int64)
+        self._counts = np.zeros((2, K.CT_SIZE), dtype=np.int64)
+        self._out = np.full((2, K.OUT_SIZE), np.nan)
+        self._map_coeffs = np.zeros((2, 8))
+        self.counters = FaultCounters()
+        self._apply_config()
+        self._apply_length_map()
+        self.reset()
+
+    # ----------------------------------------------------------------------- configuration
+    @property
+    def config(self) -> EstimatorConfig:
+        return self._config
+
+    @property
+    def length_map(self) -> LengthMap | None:
+        return self._length_map
+
+    def reconfigure(self, values: Mapping[str, Any]) -> bool:
+        """Apply changed parameter values (validated; unknown keys raise ParameterError).
+
+        Returns True when the change needed a reset (excitation frequency, sample period,
+        initial values); other settings take effect at the next block with the estimate
+        kept."""
+        merged = {**self._config.__dict__, **values}
+        new = EstimatorConfig.from_params(merged)
+        needs_reset = any(getattr(new, k) != getattr(self._config, k) for k in (
+            'excitation_frequency', 'sample_period', 'initial_capacitance',
+            'initial_resistance', 'initial_covariance'))
+        self._config = new
+        self._apply_config()
+        if needs_reset:
+            self.reset()
+        return needs_reset
+
+    def set_length_map(self, length_map: LengthMap | None) -> None:
+        """Use ``length_map`` for eq. (25) from the next block on (None: lengths NaN)."""
+        self._length_map = length_map
+        self._apply_length_map()
+
+    def _apply_config(self) -> None:
+        c = self._config
+        cfg = self._cfg
+        cfg[K.CFG_LAMBDA] = c.forgetting_factor
+        cfg[K.CFG_P_MIN] = c.covariance_floor
+        cfg[K.CFG_P_MAX] = c.covariance_bound
+        cfg[K.CFG_INC_GAIN] = c.increment_gain
+        cfg[K.CFG_V_THRESH] = c.excitation_threshold
+        cfg[K.CFG_I_THRESH] = c.current_threshold
+        cfg[K.CFG_PREWARP] = c.prewarp_gain
+        cfg[K.CFG_C_MIN], cfg[K.CFG_C_MAX] = c.capacitance_range
+        cfg[K.CFG_R_MIN], cfg[K.CFG_R_MAX] = c.resistance_range
+        cfg[K.CFG_WINDOW] = c.window_samples
+        cfg[K.CFG_SETTLE] = c.settle_samples
+        cfg[K.CFG_CLIP] = c.residual_clip
+        cfg[K.CFG_OUTLIER] = c.outlier_threshold
+        cfg[K.CFG_SCALE_RATE] = c.noise_tracking_rate
+
+    def _apply_length_map(self) -> None:
+        if self._length_map is not None:
+            self._map_coeffs[:] = self._length_map.coefficients.reshape(2, 8)
+
+    # ------------------------------------------------------------------------------ state
+    def reset(self) -> None:
+        """Back to the initial estimate and covariance; forget the stream and counters."""
+        c = self._config
+        self._theta[:, 0] = c.initial_resistance
+        self._theta[:, 1] = c.prewarp_gain / c.initial_capacitance
+        self._cov[:] = 0.0
+        self._cov[:, 0, 0] = c.initial_covariance
+        self._cov[:, 1, 1] = c.initial_covariance
+        self._istate[:] = 0
+        self._fstate[:] = 0.0
+        self._fstate[:, K.FS_ERR_MEDIAN] = np.nan
+        self._restart_regression()
+        self._out[:] = np.nan
+        self._out[:, K.OUT_C] = c.initial_capacitance
+        self._out[:, K.OUT_R] = c.initial_resistance
+        self._out[:, K.OUT_VALID] = 0.0
+        self._expected_seq: int | None = None
+        self._last_first_seq = 0
+        self._last_stamp_ns = 0
+        self._last_period = c.sample_period
+        self._last_sequence = -1
+        self._last_out_stamp_ns = 0
+        self._old_run = 0
+        self.counters = FaultCounters()
+
+    def _restart_regression(self) -> None:
+        """Forget the sample pair and the monitor windows; keep theta and P (a restart after
+        a gap or stream reset: the actuator is the same, the data are not continuous)."""
+        ist = self._istate
+        for col in (K.IS_HAS_PREV, K.IS_PAIR_POS, K.IS_PAIR_COUNT, K.IS_V_POS, K.IS_V_COUNT,
+                    K.IS_SETTLE, K.IS_EXCITED):
+            ist[:, col] = 0
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Copy of theta (2, 2): [j, 0] = R [Ohm], [j, 1] = theta_2 [Ohm]."""
+        return self._theta.copy()
+
+    @property
+    def covariance(self) -> np.ndarray:
+        """Copy of P (2, 2, 2) [A^-2]."""
+        return self._cov.copy()
+
+    # ------------------------------------------------------------------------- processing
+    def process_block(self, v1, i1, v2, i2, first_sequence: int, stamp_ns: int,
+                      sample_period: float, trace: SampleTrace | None = None) -> BlockResult:
+        """Process one block of n samples of both actuators.
+
+        v1, v2: monitored voltages [V]; i1, i2: monitored currents [A] (sequences of float,
+        one entry per sample); first_sequence: sequence index of the first sample;
+        stamp_ns: its measurement time [ns]; sample_period: T_s [s] as the block states.
+        One compiled call handles all samples. With ``trace`` (capacity >= n), per-sample
+        C, R and validity are written to its columns 0..n-1.
+        """
+        return self._process(v1, i1, v2, i2, first_sequence, stamp_ns, sample_period, trace,
+                             check_length=True)
+
+    def _process(self, v1, i1, v2, i2, first_sequence: int, stamp_ns: int,
+                 sample_period: float, trace: SampleTrace | None,
+                 check_length: bool) -> BlockResult:
+        cfg = self._config
+        faults = InputFault.NONE
+        messages: list[str] = []
+        lost = 0
+        start = 0
+        arrays = [np.asarray(x, dtype=np.float64) for x in (v1, i1, v2, i2)]
+        lengths = [a.shape[0] if a.ndim == 1 else -1 for a in arrays]
+        n = lengths[0]
+        first_sequence = int(first_sequence)
+        stamp_ns = int(stamp_ns)
+
+        if any(m != n for m in lengths) or n < 0:
+            faults |= InputFault.UNEQUAL_LENGTHS
+            messages.append('voltage_1/current_1/voltage_2/current_2 lengths differ '
+                            f'({lengths}): block rejected')
+        elif n == 0:
+            faults |= InputFault.EMPTY_BLOCK
+            messages.append('block has no samples: ignored')
+        try:
+            sample_period = float(sample_period)
+            period_ok = np.isfinite(sample_period) and sample_period > 0.0
+        except (TypeError, ValueError):
+            period_ok = False
+        if not period_ok:
+            faults |= InputFault.BAD_SAMPLE_PERIOD
+            messages.append(f'sample_period {sample_period!r} is not a positive number: '
+                            'block rejected')
+        elif abs(sample_period - cfg.sample_period) > cfg.sample_period_tolerance * cfg.sample_period:
+            faults |= InputFault.SAMPLE_PERIOD_MISMATCH
+            messages.append(f'sample_period {sample_period:g} s differs from the configured '
+                            f'{cfg.sample_period:g} s by more than '
+                            f'{cfg.sample_period_tolerance:g} (relative): block rejected')
+
+        restart = False
+        if not faults & REJECTING_FAULTS:
+            if self._expected_seq is None:
+                pass  # first block of a stream
+            elif first_sequence == self._expected_seq:
+                self._old_run = 0
+            elif first_sequence > self._expected_seq:
+                lost = first_sequence - self._expected_seq
+                faults |= InputFault.SEQUENCE_GAP
+                messages.append(f'sequence gap: expected {self._expected_seq}, got '
+                                f'{first_sequence} ({lost} samples lost): regression restarted')
+                restart = True
+                self._old_run = 0
+            else:
+                tail_new = first_sequence + n > self._expected_seq
+                if first_sequence == 0 and self._last_first_seq > 0:
+                    faults |= InputFault.SEQUENCE_RESET
+                    messages.append(f'sequence restarted at 0 (was at {self._expected_seq}): '
+                                    'stream followed again, regression restarted')
+                    restart = True
+                elif tail_new and first_sequence > self._last_first_seq:
+                    start = self._expected_seq - first_sequence
+                    faults |= InputFault.REORDERED_BLOCK
+                    messages.append(f'block overlaps the stream (first_sequence {first_sequence}, '
+                                    f'expected {self._expected_seq}): first {start} samples '
+                                    'skipped')
+                    self._old_run = 0
+                else:
+                    self._old_run += 1
+                    if self._old_run >= cfg.resync_after_blocks:
+                        faults |= InputFault.SEQUENCE_RESET
+                        messages.append(f'{self._old_run} blocks in a row older than the '
+                                        f'stream (now {first_sequence}, expected '
+                                        f'{self._expected_seq}): taken as a stream restart, '
+                                        'regression restarted')
+                        restart = True
+                    elif first_sequence == self._last_first_seq:
+                        faults |= InputFault.DUPLICATE_BLOCK
+                        messages.append(f'duplicate block (first_sequence {first_sequence}): '
+                                        'rejected')
+                    else:
+                        faults |= InputFault.REORDERED_BLOCK
+                        messages.append(f'out-of-order block (first_sequence {first_sequence}, '
+                                        f'expected {self._expected_seq}): rejected')
+            if restart:
+                self._old_run = 0
+
+        accepted = not faults & (REJECTING_FAULTS | InputFault.DUPLICATE_BLOCK) and not (
+            faults & InputFault.REORDERED_BLOCK and start == 0)
+        self.counters.blocks += 1
+        if not accepted:
+            self.counters.blocks_rejected += 1
+            self.counters.count(faults)
+            return self._result(False, faults, messages, lost)
+
+        # Clock consistency against the previous accepted block (not across restarts).
+        if self._expected_seq is not None and not restart:
+            expected_stamp = self._last_stamp_ns + round(
+                (first_sequence - self._last_first_seq) * sample_period * 1e9)
+            jump = (stamp_ns - expected_stamp) * 1e-9
+            if abs(jump) > cfg.clock_jump_tolerance:
+                faults |= InputFault.CLOCK_JUMP
+                messages.append(f'clock jump of {jump * 1e3:+.3f} ms against sequence * T_s: '
+                                'time base re-anchored (estimates unaffected)')
+        if check_length and cfg.block_length and n != cfg.block_length:
+            faults |= InputFault.BLOCK_LENGTH_MISMATCH
+            messages.append(f'block has {n} samples, expected {cfg.block_length}: processed')
+        if restart:
+            self._restart_regression()
+
+        if trace is None:
+            tc, tr, tv = _EMPTY_TRACE_F, _EMPTY_TRACE_F, _EMPTY_TRACE_B
+        else:
+            if trace.capacity < n:
+                raise ValueError(f'trace capacity {trace.capacity} < block length {n}')
+            tc, tr, tv = trace.capacitance, trace.resistance, trace.valid
+        a = [np.ascontiguousarray(x) for x in arrays]
+        K.rls_block(a[0], a[1], a[2], a[3], start, self._cfg, self._theta, self._cov,
+                    self._fstate, self._ring_dv2, self._ring_di2, self._ring_v, self._istate,
+                    self._counts, self._out, tc, tr, tv)
+        invalid = self._counts[:, K.CT_INVALID]
+        if invalid.any():
+            faults |= InputFault.INVALID_SAMPLE
+            messages.append(f'non-finite or absurd samples skipped: actuator 1: {invalid[0]}, '
+                            f'actuator 2: {invalid[1]}; sample pair restarted after each')
+            self.counters.invalid_samples[0] += int(invalid[0])
+            self.counters.invalid_samples[1] += int(invalid[1])
+
+        self._expected_seq = first_sequence + n
+        self._last_first_seq = first_sequence
+        self._last_stamp_ns = stamp_ns
+        self._last_sequence = first_sequence + n - 1
+        self._last_out_stamp_ns = stamp_ns + round((n - 1) * sample_period * 1e9)
+        self.counters.lost_samples += lost
+        self.counters.count(faults)
+        return self._result(True, faults, messages, lost)
+
+    def process_recording(self, voltage: np.ndarray, current: np.ndarray,
+                          sample_period: float, *, first_sequence: int = 0,
+                          stamp_ns: int = 0) -> tuple[BlockResult, SampleTrace]:
+        """Offline: one compiled pass over a whole recording, voltage/current (2, n) [V]/[A].
+
+        Returns the final result and the per-sample trace (allocated here, once)."""
+        voltage = np.asarray(voltage, dtype=np.float64)
+        current = np.asarray(current, dtype=np.float64)
+        if voltage.ndim != 2 or voltage.shape[0] != 2 or current.shape != voltage.shape:
+            raise ValueError('voltage and current must both have shape (2, n); got '
+                             f'{voltage.shape} and {current.shape}')
+        trace = SampleTrace.allocate(voltage.shape[1])
+        res = self._process(voltage[0], current[0], voltage[1], current[1], first_sequence,
+                            stamp_ns, sample_period, trace, check_length=False)
+        return res, trace
+
+    def _result(self, accepted: bool, faults: InputFault, messages: list[str],
+                lost: int) -> BlockResult:
+        out = self._out
+        cfg = self._config
+        statuses = []
+        valid = np.zeros(2, dtype=np.bool_)
+        length = np.full(2, np.nan)
+        for j in range(2):
+            st = ChannelStatus.NONE
+            if not accepted or self._counts[j, K.CT_PAIRS] == 0:
+                st |= ChannelStatus.NO_DATA
+            exc_v, exc_i = out[j, K.OUT_EXC_V], out[j, K.OUT_EXC_I]
+            if not (exc_v >= cfg.excitation_threshold and exc_i >= cfg.current_threshold) \
+                    or self._istate[j, K.IS_PAIR_COUNT] < cfg.window_samples:
+                st |= ChannelStatus.NO_EXCITATION
+            if self._istate[j, K.IS_SETTLE] < cfg.settle_samples:
+                st |= ChannelStatus.SETTLING
+            c, r = out[j, K.OUT_C], out[j, K.OUT_R]
+            if not (cfg.capacitance_range[0] <= c <= cfg.capacitance_range[1]
+                    and cfg.resistance_range[0] <= r <= cfg.resistance_range[1]):
+                st |= ChannelStatus.OUT_OF_RANGE
+            if accepted and self._counts[j, K.CT_BOUND]:
+                st |= ChannelStatus.COVARIANCE_BOUNDED
+            if accepted and self._counts[j, K.CT_NUMERIC]:
+                st |= ChannelStatus.NUMERIC
+            valid[j] = accepted and out[j, K.OUT_VALID] > 0.5 \
+                and not (st & ~INFORMATIONAL_STATUS)
+            if self._length_map is not None:
+                length[j] = length_map_eval(self._map_coeffs[j], self._length_map.capacitance_scale,
+                                            self._length_map.voltage_scale, c,
+                                            out[j, K.OUT_DRIVE])
+            statuses.append(st)
+        counts = self._counts if accepted else np.zeros_like(self._counts)
+        return BlockResult(
+            accepted=accepted,
+            last_sequence=self._last_sequence,
+            stamp_ns=self._last_out_stamp_ns,
+            capacitance=out[:, K.OUT_C].copy(),
+            resistance=out[:, K.OUT_R].copy(),
+            length=length,
+            drive_voltage=out[:, K.OUT_DRIVE].copy(),
+            excitation_amplitude=out[:, K.OUT_EXC_V].copy(),
+            excitation_current=out[:, K.OUT_EXC_I].copy(),
+            valid=valid,
+            faults=faults,
+            channel_status=(statuses[0], statuses[1]),
+            messages=tuple(messages),
+            updates=counts[:, K.CT_UPDATES].copy(),
+            invalid_samples=counts[:, K.CT_INVALID].copy(),
+            lost_samples=lost,
+            covariance_max_eig=out[:, K.OUT_P_MAX_EIG].copy(),
+        )

@@ -1,0 +1,329 @@
+"""Compiled per-sample loop of the RLS capacitance estimator, eqs. (18)-(19).
+
+One call of :func:`rls_block` processes a whole block of both channels; nothing is
+allocated inside it. All state lives in arrays owned by the caller
+(:class:`~.estimator.CapacitanceEstimator`); the index constants below name their
+columns (numba freezes module-level integers as compile-time constants).
+
+Regression (18), per actuator j and sample pair (k-1, k), SI units:
+
+    y[k]   = v[k] - v[k-1]                         [V]
+    phi[k] = [i[k] - i[k-1],  i[k] + i[k-1]]       [A]
+    y[k]   = phi[k]^T theta,  theta = [R, tan(pi f_e T_s) / (2 pi f_e C)]   [Ohm]
+
+solved by exponentially weighted RLS with bounded covariance (see ``estimator``).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# Largest ring buffer (samples in one excitation period) the state arrays hold.
+WINDOW_MAX = 256
+
+# Samples beyond these magnitudes are treated like NaN: no DE amplifier produces them, and
+# squaring them would overflow the excitation monitor.
+ABS_VOLTAGE_LIMIT = 1.0e7   # [V]
+ABS_CURRENT_LIMIT = 1.0e3   # [A]
+
+# cfg: float64[CFG_SIZE]
+CFG_LAMBDA = 0        # forgetting factor [-]
+CFG_P_MIN = 1         # covariance floor [A^-2]
+CFG_P_MAX = 2         # covariance bound [A^-2]
+CFG_INC_GAIN = 3      # 2 sin(pi f_e T_s) [-]
+CFG_V_THRESH = 4      # excitation threshold, RMS [V]
+CFG_I_THRESH = 5      # current threshold, RMS [A]
+CFG_PREWARP = 6       # tan(pi f_e T_s) / (2 pi f_e) [s]
+CFG_C_MIN = 7         # [F]
+CFG_C_MAX = 8         # [F]
+CFG_R_MIN = 9         # [Ohm]
+CFG_R_MAX = 10        # [Ohm]
+CFG_WINDOW = 11       # samples per excitation period (integer-valued)
+CFG_SETTLE = 12       # settle samples (integer-valued)
+CFG_CLIP = 13         # Huber clip of the a-priori error, in sigma (0: off) [-]
+CFG_OUTLIER = 14      # a-priori error beyond this many sigma restarts settling (0: off) [-]
+CFG_SCALE_RATE = 15   # step of the log-median tracker of |e| per sample [-]
+CFG_SIZE = 16
+
+# fstate: float64[2, FS_SIZE], persistent per channel
+FS_V_PREV = 0         # last valid voltage sample [V]
+FS_I_PREV = 1         # last valid current sample [A]
+FS_ERR_MEDIAN = 2     # running median of |a-priori error| [V] (NaN until the first update)
+FS_SIZE = 3
+
+# |e| of a Gaussian error has median 0.6745 sigma.
+MEDIAN_ABS_TO_SIGMA = 1.0 / 0.6744897501960817
+
+# istate: int64[2, IS_SIZE], persistent per channel
+IS_HAS_PREV = 0       # 1 when prev holds the last valid sample (a pair can be formed)
+IS_PAIR_POS = 1       # next write position in the increment rings
+IS_PAIR_COUNT = 2     # filled entries of the increment rings (<= window)
+IS_V_POS = 3          # next write position in the voltage ring
+IS_V_COUNT = 4        # filled entries of the voltage ring (<= window)
+IS_SETTLE = 5         # consecutive RLS updates since the last hold, restart or fault
+IS_EXCITED = 6        # 1 when the last pair passed the excitation gate
+IS_UPDATES = 7        # RLS updates since reset
+IS_SIZE = 8
+
+# counts: int64[2, CT_SIZE], zeroed at the start of every call
+CT_INVALID = 0        # non-finite or absurd samples skipped
+CT_PAIRS = 1          # sample pairs formed
+CT_UPDATES = 2        # RLS updates made
+CT_HELD = 3           # pairs not used for lack of excitation (estimate held)
+CT_BOUND = 4          # updates after which the covariance bound or floor was applied
+CT_NUMERIC = 5        # updates refused as numerically unusable (non-finite gain)
+CT_CLIPPED = 6        # updates whose error was clipped (Huber)
+CT_OUTLIERS = 7       # errors beyond the outlier threshold
+CT_SIZE = 8
+
+# out: float64[2, OUT_SIZE], written at the end of every call
+OUT_C = 0             # capacitance, eq. (19) [F] (NaN when theta_2 <= 0)
+OUT_R = 1             # resistance, eq. (19) [Ohm]
+OUT_DRIVE = 2         # moving average of v over one excitation period [V]
+OUT_EXC_V = 3         # excitation RMS from the voltage increments [V]
+OUT_EXC_I = 4         # excitation current RMS from the current increments [A]
+OUT_VALID = 5         # 1.0 when valid, else 0.0
+OUT_P_MAX_EIG = 6     # largest eigenvalue of P [A^-2]
+OUT_ERR_SIGMA = 7     # robust RMS of the a-priori error of (18) [V]
+OUT_SIZE = 8
+
+
+@njit(cache=True)
+def _eig_sym2(a: float, b: float, d: float):
+    """Eigenvalues (large, small) of the symmetric 2x2 matrix [[a, b], [b, d]]."""
+    half_tr = 0.5 * (a + d)
+    disc = math.sqrt(0.25 * (a - d) * (a - d) + b * b)
+    return half_tr + disc, half_tr - disc
+
+
+@njit(cache=True)
+def _bound_covariance(cov: np.ndarray, j: int, p_min: float, p_max: float) -> bool:
+    """Clip the eigenvalues of cov[j] to [p_min, p_max]; returns True when it acted.
+
+    Symmetric 2x2: P = l2 I + (l1 - l2) u u^T with u the unit eigenvector of l1, so the
+    clipped matrix is rebuilt without a general eigen-solver."""
+    a = cov[j, 0, 0]
+    b = 0.5 * (cov[j, 0, 1] + cov[j, 1, 0])
+    d = cov[j, 1, 1]
+    l1, l2 = _eig_sym2(a, b, d)
+    if l1 <= p_max and l2 >= p_min:
+        cov[j, 0, 1] = b
+        cov[j, 1, 0] = b
+        return False
+    c1 = min(max(l1, p_min), p_max)
+    c2 = min(max(l2, p_min), p_max)
+    # Eigenvector of l1: (b, l1 - a) or (l1 - d, b); take the better conditioned one.
+    ux, uy = b, l1 - a
+    wx, wy = l1 - d, b
+    nu = ux * ux + uy * uy
+    nw = wx * wx + wy * wy
+    if nw > nu:
+        ux, uy, nu = wx, wy, nw
+    if nu <= 0.0 or not math.isfinite(nu):
+        # Isotropic (or unusable) matrix: any direction is an eigenvector.
+        cov[j, 0, 0] = c1
+        cov[j, 1, 1] = c1
+        cov[j, 0, 1] = 0.0
+        cov[j, 1, 0] = 0.0
+        return True
+    ux2 = ux * ux / nu
+    uxy = ux * uy / nu
+    uy2 = uy * uy / nu
+    dc = c1 - c2
+    cov[j, 0, 0] = c2 + dc * ux2
+    cov[j, 1, 1] = c2 + dc * uy2
+    cov[j, 0, 1] = dc * uxy
+    cov[j, 1, 0] = dc * uxy
+    return True
+
+
+@njit(cache=True)
+def _ring_rms(ring: np.ndarray, j: int, count: int) -> float:
+    if count <= 0:
+        return math.nan
+    s = 0.0
+    for m in range(count):
+        s += ring[j, m]
+    return math.sqrt(s / count)
+
+
+@njit(cache=True)
+def _channel_valid(j: int, cfg: np.ndarray, theta: np.ndarray, cov: np.ndarray,
+                   istate: np.ndarray) -> bool:
+    """Valid: excited, settled, C and R finite and plausible, P finite."""
+    if istate[j, IS_EXCITED] == 0:
+        return False
+    if istate[j, IS_SETTLE] < cfg[CFG_SETTLE]:
+        return False
+    th2 = theta[j, 1]
+    if not (th2 > 0.0 and math.isfinite(th2) and math.isfinite(theta[j, 0])):
+        return False
+    c = cfg[CFG_PREWARP] / th2
+    if c < cfg[CFG_C_MIN] or c > cfg[CFG_C_MAX]:
+        return False
+    r = theta[j, 0]
+    if r < cfg[CFG_R_MIN] or r > cfg[CFG_R_MAX]:
+        return False
+    if not (math.isfinite(cov[j, 0, 0]) and math.isfinite(cov[j, 0, 1])
+            and math.isfinite(cov[j, 1, 1])):
+        return False
+    return True
+
+
+@njit(cache=True)
+def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.ndarray,
+                     theta: np.ndarray, cov: np.ndarray, fstate: np.ndarray,
+                     ring_dv2: np.ndarray, ring_di2: np.ndarray, ring_v: np.ndarray,
+                     istate: np.ndarray, counts: np.ndarray, out: np.ndarray,
+                     trace_c: np.ndarray, trace_r: np.ndarray, trace_valid: np.ndarray,
+                     use_trace: bool) -> None:
+    lam = cfg[CFG_LAMBDA]
+    p_min = cfg[CFG_P_MIN]
+    p_max = cfg[CFG_P_MAX]
+    inc_gain = cfg[CFG_INC_GAIN]
+    v_thr = cfg[CFG_V_THRESH]
+    i_thr = cfg[CFG_I_THRESH]
+    window = int(cfg[CFG_WINDOW])
+    clip = cfg[CFG_CLIP]
+    outlier = cfg[CFG_OUTLIER]
+    rate = cfg[CFG_SCALE_RATE]
+    up = math.exp(rate)
+    down = math.exp(-rate)
+    n = v.shape[0]
+    for k in range(start, n):
+        xv = v[k]
+        xi = i[k]
+        if not (math.isfinite(xv) and math.isfinite(xi)
+                and abs(xv) <= ABS_VOLTAGE_LIMIT and abs(xi) <= ABS_CURRENT_LIMIT):
+            # Skip the sample; (18) needs k and k-1, so the pair restarts at the next one.
+            counts[j, CT_INVALID] += 1
+            istate[j, IS_HAS_PREV] = 0
+            istate[j, IS_SETTLE] = 0
+            istate[j, IS_EXCITED] = 0
+        else:
+            # Drive-voltage moving average over one excitation period.
+            pos = istate[j, IS_V_POS]
+            ring_v[j, pos] = xv
+            istate[j, IS_V_POS] = (pos + 1) % window
+            if istate[j, IS_V_COUNT] < window:
+                istate[j, IS_V_COUNT] += 1
+            if istate[j, IS_HAS_PREV] == 1:
+                dv = xv - fstate[j, FS_V_PREV]
+                di = xi - fstate[j, FS_I_PREV]
+                si = xi + fstate[j, FS_I_PREV]
+                counts[j, CT_PAIRS] += 1
+                pos = istate[j, IS_PAIR_POS]
+                ring_dv2[j, pos] = dv * dv
+                ring_di2[j, pos] = di * di
+                istate[j, IS_PAIR_POS] = (pos + 1) % window
+                if istate[j, IS_PAIR_COUNT] < window:
+                    istate[j, IS_PAIR_COUNT] += 1
+                excited = False
+                if istate[j, IS_PAIR_COUNT] == window:
+                    exc_v = _ring_rms(ring_dv2, j, window) / inc_gain
+                    exc_i = _ring_rms(ring_di2, j, window) / inc_gain
+                    excited = exc_v >= v_thr and exc_i >= i_thr
+                if excited:
+                    # RLS step with exponential forgetting, eq. (18) as y = phi^T theta.
+                    p00 = cov[j, 0, 0]
+                    p01 = cov[j, 0, 1]
+                    p11 = cov[j, 1, 1]
+                    pp0 = p00 * di + p01 * si
+                    pp1 = p01 * di + p11 * si
+                    den = lam + di * pp0 + si * pp1
+                    err = dv - theta[j, 0] * di - theta[j, 1] * si
+                    if den > 0.0 and math.isfinite(den) and math.isfinite(err):
+                        # Robust (Huber) step: the error is clipped at clip * sigma, sigma from
+                        # a running median of |e|, so that a transient that (18) does not
+                        # model (excitation switched on/off, a drive corner, a glitch) moves
+                        # theta by a bounded amount; a gross outlier also restarts settling.
+                        med = fstate[j, FS_ERR_MEDIAN]
+                        abs_err = abs(err)
+                        if math.isnan(med):
+                            fstate[j, FS_ERR_MEDIAN] = abs_err
+                        else:
+                            sigma = med * MEDIAN_ABS_TO_SIGMA
+                            if outlier > 0.0 and abs_err > outlier * sigma:
+                                counts[j, CT_OUTLIERS] += 1
+                                istate[j, IS_SETTLE] = -1
+                            if clip > 0.0 and abs_err > clip * sigma:
+                                err = clip * sigma if err > 0.0 else -clip * sigma
+                                counts[j, CT_CLIPPED] += 1
+                            # Log-domain median tracker: +-rate per sample, outlier-proof.
+                            fstate[j, FS_ERR_MEDIAN] = med * (up if abs_err > med else down)
+                        k0 = pp0 / den
+                        k1 = pp1 / den
+                        theta[j, 0] += k0 * err
+                        theta[j, 1] += k1 * err
+                        cov[j, 0, 0] = (p00 - k0 * pp0) / lam
+                        q01 = (p01 - k0 * pp1) / lam
+                        cov[j, 0, 1] = q01
+                        cov[j, 1, 0] = q01
+                        cov[j, 1, 1] = (p11 - k1 * pp1) / lam
+                        if _bound_covariance(cov, j, p_min, p_max):
+                            counts[j, CT_BOUND] += 1
+                        counts[j, CT_UPDATES] += 1
+                        istate[j, IS_UPDATES] += 1
+                        istate[j, IS_SETTLE] += 1
+                        istate[j, IS_EXCITED] = 1
+                    else:
+                        counts[j, CT_NUMERIC] += 1
+                        istate[j, IS_SETTLE] = 0
+                        istate[j, IS_EXCITED] = 0
+                else:
+                    # Weak or absent excitation: hold theta and P exactly (no forgetting),
+                    # so P cannot wind up and the estimate cannot drift on noise.
+                    counts[j, CT_HELD] += 1
+                    istate[j, IS_SETTLE] = 0
+                    istate[j, IS_EXCITED] = 0
+            fstate[j, FS_V_PREV] = xv
+            fstate[j, FS_I_PREV] = xi
+            istate[j, IS_HAS_PREV] = 1
+        if use_trace:
+            th2 = theta[j, 1]
+            trace_c[j, k] = cfg[CFG_PREWARP] / th2 if th2 > 0.0 else math.nan
+            trace_r[j, k] = theta[j, 0]
+            trace_valid[j, k] = _channel_valid(j, cfg, theta, cov, istate)
+
+    th2 = theta[j, 1]
+    out[j, OUT_C] = cfg[CFG_PREWARP] / th2 if th2 > 0.0 else math.nan
+    out[j, OUT_R] = theta[j, 0]
+    vc = istate[j, IS_V_COUNT]
+    if vc > 0:
+        s = 0.0
+        for m in range(vc):
+            s += ring_v[j, m]
+        out[j, OUT_DRIVE] = s / vc
+    else:
+        out[j, OUT_DRIVE] = math.nan
+    pc = istate[j, IS_PAIR_COUNT]
+    out[j, OUT_EXC_V] = _ring_rms(ring_dv2, j, pc) / inc_gain
+    out[j, OUT_EXC_I] = _ring_rms(ring_di2, j, pc) / inc_gain
+    out[j, OUT_VALID] = 1.0 if _channel_valid(j, cfg, theta, cov, istate) else 0.0
+    l1, _ = _eig_sym2(cov[j, 0, 0], cov[j, 0, 1], cov[j, 1, 1])
+    out[j, OUT_P_MAX_EIG] = l1
+    out[j, OUT_ERR_SIGMA] = fstate[j, FS_ERR_MEDIAN] * MEDIAN_ABS_TO_SIGMA
+
+
+@njit(cache=True)
+def rls_block(v1: np.ndarray, i1: np.ndarray, v2: np.ndarray, i2: np.ndarray, start: int,
+              cfg: np.ndarray, theta: np.ndarray, cov: np.ndarray, fstate: np.ndarray,
+              ring_dv2: np.ndarray, ring_di2: np.ndarray, ring_v: np.ndarray,
+              istate: np.ndarray, counts: np.ndarray, out: np.ndarray,
+              trace_c: np.ndarray, trace_r: np.ndarray, trace_valid: np.ndarray) -> None:
+    """Process samples ``start..n-1`` of both channels (v [V], i [A], float64, length n).
+
+    Updates theta (2,2) [Ohm], cov (2,2,2) [A^-2], fstate, rings and istate in place; zeroes
+    and fills counts (2, CT_SIZE) and writes out (2, OUT_SIZE). When trace_c has at least
+    n columns, the per-sample C [F], R [Ohm] and validity are written to trace_* [j, k].
+    """
+    for j in range(2):
+        for c in range(CT_SIZE):
+            counts[j, c] = 0
+    use_trace = trace_c.shape[1] >= v1.shape[0]
+    _process_channel(v1, i1, start, 0, cfg, theta, cov, fstate, ring_dv2, ring_di2, ring_v,
+                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace)
+    _process_channel(v2, i2, start, 1, cfg, theta, cov, fstate, ring_dv2, ring_di2, ring_v,
+                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace)
