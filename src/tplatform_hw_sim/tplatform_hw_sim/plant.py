@@ -1,0 +1,229 @@
+"""The simulated robot: the full model (12) with an external force, stepped at the sampling rate.
+
+Integrator: exponential Rosenbrock-Euler (order 2, exact Jacobian ``full_A``)::
+
+    x+ = x + h phi_1(h A(x)) f(x, u, w),   phi_1(z) = (e^z - 1) / z
+
+It is exact for linear dynamics, so the stiff axial beam mode (several kHz,
+eigenvalues about -4e3 +- 2.5e4 i s^-1 with the appendix values) is propagated
+with its true frequency and damping at h = T_s = 100 us, where explicit RK4 would
+need h < 90 us just to be stable and far less to be accurate (paper Section V-E:
+RK4 for EKF3 from 25.6 kHz on). phi_1 comes from one 7x7 matrix exponential of
+the augmented matrix [[h A, h f], [0, 0]] (Pade 13 with scaling and squaring,
+Higham 2005), computed after scaling velocities by h so that the matrix is well
+balanced (||.|| ~ 10 instead of 1e4). ``u`` and ``w`` are held over a step.
+
+Accuracy is checked against scipy's Radau at rtol 1e-10 on every scenario
+(test/hw_sim/test_plant_integrator.py).
+
+All kernels are numba ``njit(cache=True)`` and write into preallocated work arrays.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from tplatform_estimation.model import full_A, full_f, full_h
+
+# Pade 13 coefficients and the scaling threshold theta_13 (Higham 2005, Table 2.3).
+_PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
+                    1187353796428800.0, 129060195264000.0, 10559470521600.0,
+                    670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0,
+                    16380.0, 182.0, 1.0])
+_THETA13 = 5.371920351148152
+N_AUG = 7
+
+
+@njit(cache=True)
+def _matmul(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
+    n = a.shape[0]
+    for i in range(n):
+        for j in range(n):
+            acc = 0.0
+            for k in range(n):
+                acc += a[i, k] * b[k, j]
+            out[i, j] = acc
+
+
+@njit(cache=True)
+def _solve_inplace(a: np.ndarray, b: np.ndarray, piv: np.ndarray) -> None:
+    """Solve a X = b for square X, overwriting b with X and a with its LU (partial pivoting)."""
+    n = a.shape[0]
+    for k in range(n):
+        p = k
+        big = abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                big = abs(a[i, k])
+                p = i
+        piv[k] = p
+        if p != k:
+            for j in range(n):
+                a[k, j], a[p, j] = a[p, j], a[k, j]
+                b[k, j], b[p, j] = b[p, j], b[k, j]
+        d = a[k, k]
+        for i in range(k + 1, n):
+            f = a[i, k] / d
+            if f != 0.0:
+                for j in range(k + 1, n):
+                    a[i, j] -= f * a[k, j]
+                for j in range(n):
+                    b[i, j] -= f * b[k, j]
+            a[i, k] = 0.0
+    for k in range(n - 1, -1, -1):
+        for j in range(n):
+            acc = b[k, j]
+            for i in range(k + 1, n):
+                acc -= a[k, i] * b[i, j]
+            b[k, j] = acc / a[k, k]
+
+
+@njit(cache=True)
+def expm_inplace(m: np.ndarray, work: np.ndarray, out: np.ndarray, piv: np.ndarray) -> None:
+    """out = exp(m) for a small square matrix (Pade 13, scaling and squaring). ``m`` is destroyed.
+
+    ``work`` is a (6, n, n) scratch array, ``piv`` an int64 (n,) array.
+    """
+    n = m.shape[0]
+    norm = 0.0
+    for j in range(n):
+        col = 0.0
+        for i in range(n):
+            col += abs(m[i, j])
+        norm = max(norm, col)
+    s = 0
+    if norm > _THETA13:
+        s = int(math.ceil(math.log2(norm / _THETA13)))
+        scale = 0.5 ** s
+        for i in range(n):
+            for j in range(n):
+                m[i, j] *= scale
+    b = _PADE13
+    m2 = work[0]
+    m4 = work[1]
+    m6 = work[2]
+    t = work[3]
+    u = work[4]
+    v = work[5]
+    _matmul(m, m, m2)
+    _matmul(m2, m2, m4)
+    _matmul(m4, m2, m6)
+    for i in range(n):
+        for j in range(n):
+            t[i, j] = b[13] * m6[i, j] + b[11] * m4[i, j] + b[9] * m2[i, j]
+    _matmul(m6, t, u)
+    for i in range(n):
+        for j in range(n):
+            u[i, j] += b[7] * m6[i, j] + b[5] * m4[i, j] + b[3] * m2[i, j]
+        u[i, i] += b[1]
+    _matmul(m, u, t)           # t = U
+    for i in range(n):
+        for j in range(n):
+            u[i, j] = b[12] * m6[i, j] + b[10] * m4[i, j] + b[8] * m2[i, j]
+    _matmul(m6, u, v)
+    for i in range(n):
+        for j in range(n):
+            v[i, j] += b[6] * m6[i, j] + b[4] * m4[i, j] + b[2] * m2[i, j]
+        v[i, i] += b[0]
+    # (V - U) R = (V + U)
+    for i in range(n):
+        for j in range(n):
+            m2[i, j] = v[i, j] - t[i, j]
+            out[i, j] = v[i, j] + t[i, j]
+    _solve_inplace(m2, out, piv)
+    for _ in range(s):
+        _matmul(out, out, m2)
+        for i in range(n):
+            for j in range(n):
+                out[i, j] = m2[i, j]
+
+
+@njit(cache=True)
+def plant_step(x: np.ndarray, u: np.ndarray, w: np.ndarray, p: np.ndarray, h: float,
+               n_sub: int, work: np.ndarray, piv: np.ndarray) -> None:
+    """Advance the full-model state ``x`` [m, m, rad, m/s, m/s, rad/s] by ``h`` [s] in place.
+
+    ``n_sub`` exponential Rosenbrock-Euler steps of h / n_sub with ``u`` [V^2] and ``w``
+    [N, N, N m] held. ``work`` and ``piv`` come from :func:`plant_work`.
+    """
+    f = work[0, 0, :6]
+    a = work[1, :6, :6]
+    aug = work[2]
+    out = work[3]
+    scratch = work[4:10]
+    dt = h / n_sub
+    for _ in range(n_sub):
+        full_f(x, u, w, p, f)
+        full_A(x, u, w, p, a)
+        # augmented, velocity-scaled: B = T (dt A) T^-1 with T = diag(1, 1, 1, dt, dt, dt)
+        for i in range(N_AUG):
+            for j in range(N_AUG):
+                aug[i, j] = 0.0
+        for i in range(6):
+            ti = 1.0 if i < 3 else dt
+            for j in range(6):
+                tj = 1.0 if j < 3 else dt
+                aug[i, j] = ti * dt * a[i, j] / tj
+            aug[i, 6] = ti * dt * f[i]
+        expm_inplace(aug, scratch, out, piv)
+        for i in range(6):
+            ti = 1.0 if i < 3 else dt
+            x[i] += out[i, 6] / ti
+
+
+def plant_work() -> tuple[np.ndarray, np.ndarray]:
+    """Scratch arrays (float, pivots) for :func:`plant_step`, allocated once per simulator."""
+    return np.zeros((10, N_AUG, N_AUG)), np.zeros(N_AUG, dtype=np.int64)
+
+
+def rest_equilibrium(p: np.ndarray, u: np.ndarray, guess: np.ndarray, *, tol: float = 1e-13,
+                     max_iter: int = 200) -> np.ndarray:
+    """A stable rest state x = [q, 0] of (12) with input ``u`` [V^2], near ``guess`` q [m, m, rad].
+
+    Damped Newton on the acceleration M^-1(-dV/dq + J^T Gamma_e u) = 0 with the exact
+    Jacobian. Raises ValueError if it does not converge or the rest state is unstable
+    (an eigenvalue of A with non-negative real part).
+    """
+    x = np.zeros(6)
+    x[:3] = guess
+    f = np.zeros(6)
+    a = np.zeros((6, 6))
+    w = np.zeros(3)
+    uu = np.asarray(u, dtype=np.float64)
+    for _ in range(max_iter):
+        full_f(x, uu, w, p, f)
+        res = f[3:].copy()
+        if np.max(np.abs(res)) < tol * max(1.0, np.max(np.abs(x[:3]))):
+            break
+        full_A(x, uu, w, p, a)
+        step = np.linalg.solve(a[3:, :3], -res)
+        lam = 1.0
+        norm0 = np.linalg.norm(res)
+        for _ in range(30):
+            trial = x.copy()
+            trial[:3] += lam * step
+            full_f(trial, uu, w, p, f)
+            if np.linalg.norm(f[3:]) < norm0:
+                break
+            lam *= 0.5
+        x = trial
+        if np.linalg.norm(lam * step) < 1e-15:
+            break
+    full_f(x, uu, w, p, f)
+    scale = np.array([1e3, 1e3, 1.0])   # residual in m/s^2 and rad/s^2
+    if not np.all(np.isfinite(x)) or np.max(np.abs(f[3:]) / scale) > 1e-6:
+        raise ValueError(f'rest equilibrium did not converge from q = {list(guess)} '
+                         f'(residual {np.abs(f[3:]).max():.3g})')
+    full_A(x, uu, w, p, a)
+    if np.max(np.linalg.eigvals(a).real) >= 0.0:
+        raise ValueError(f'rest state q = {list(x[:3])} near {list(guess)} is unstable')
+    return x
+
+
+def lengths(x: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """l_DE(q) [m] of both actuators, eq. (3)."""
+    out = np.zeros(2)
+    full_h(x, p, out)
+    return out
