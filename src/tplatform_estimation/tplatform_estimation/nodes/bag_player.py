@@ -1,0 +1,135 @@
+"""bag_player: replay a rosbag2 (sqlite3 or MCAP) onto its topics, for machines without ``ros2 bag play``.
+
+The recorded CDR bytes are published unchanged, so header stamps (the
+measurement times) are kept exactly. Timing follows the recorded log times,
+scaled by ``--rate``; ``--rate 0`` publishes as fast as possible, and with
+``--reliable`` DDS retransmits whatever a subscriber missed, as long as it stays
+within RELIABLE_DEPTH messages (and within its own subscription depth). Each topic is offered with the QoS it was recorded with, unless
+``--reliable`` asks for reliable delivery on every topic (pair it with a
+``qos_overrides`` reliability override on the subscribing node for a lossless replay).
+
+Examples:
+    ros2 run tplatform_estimation bag_player bags/steps
+    ros2 run tplatform_estimation bag_player bags/sine --rate 2 --topics /tplatform/electrical
+    ros2 run tplatform_estimation bag_player bags/sine --rate 0 --reliable --wait-for-subscribers 1
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import rclpy
+from rclpy.duration import Duration
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from tplatform_estimation import bagio
+from tplatform_estimation.nodes.recorder import import_message_type
+
+# Reliable history per topic: how far the player may run ahead of a subscriber
+# before DDS drops the oldest unacknowledged message (10 s of a 1 kHz stream).
+RELIABLE_DEPTH = 10_000
+
+
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(prog='bag_player', description=__doc__.split('\n\n')[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog='\n\n'.join(__doc__.split('\n\n')[1:]))
+    ap.add_argument('bag', type=Path, help='rosbag2 folder (or .mcap / .db3 file)')
+    ap.add_argument('--rate', type=float, default=1.0,
+                    help='playback speed factor; 0 = as fast as subscribers keep up (default 1)')
+    ap.add_argument('--topics', nargs='+', default=None, help='only these topics (default: all)')
+    ap.add_argument('--reliable', action='store_true', help='offer every topic as reliable')
+    ap.add_argument('--wait-for-subscribers', type=int, default=0, metavar='N',
+                    help='wait until every played topic has at least N subscribers (default 0)')
+    ap.add_argument('--wait-timeout', type=float, default=30.0, help='seconds to wait for them (default 30)')
+    args = ap.parse_args(argv)
+    if args.rate < 0:
+        ap.error('--rate must be >= 0')
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    own = argv[:argv.index('--ros-args')] if '--ros-args' in argv else argv
+    args = parse_args(own)
+    rclpy.init(args=['bag_player', *argv[len(own):]])
+    node = rclpy.create_node('bag_player')
+    try:
+        return play(node, args)
+    except bagio.BagError as exc:
+        print(f'bag_player: {exc}', file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def play(node, args: argparse.Namespace) -> int:
+    from rosbags.highlevel import AnyReader
+
+    if not args.bag.exists():
+        raise bagio.BagError(f'bag {args.bag} does not exist')
+    try:
+        reader = AnyReader([args.bag], default_typestore=bagio.typestore())
+        reader.open()
+    except Exception as exc:  # rosbags raises several unrelated types on bad files
+        raise bagio.BagError(f'cannot open bag {args.bag}: {exc}') from exc
+    conns = [c for c in reader.connections if args.topics is None or c.topic in args.topics]
+    if args.topics:
+        missing = set(args.topics) - {c.topic for c in conns}
+        if missing:
+            raise bagio.BagError(f'bag {args.bag} has no topic {", ".join(sorted(missing))}')
+    pubs = {}
+    for conn in conns:
+        if conn.topic in pubs:
+            continue
+        offered = conn.ext.offered_qos_profiles if hasattr(conn.ext, 'offered_qos_profiles') else []
+        best_effort = bool(offered) and offered[0].reliability.name == 'BEST_EFFORT'
+        if args.reliable:
+            qos = QoSProfile(depth=RELIABLE_DEPTH, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.VOLATILE)
+        else:
+            qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT if best_effort
+                             else ReliabilityPolicy.RELIABLE)
+        pubs[conn.topic] = node.create_publisher(import_message_type(conn.msgtype), conn.topic, qos)
+
+    if args.wait_for_subscribers:
+        deadline = time.monotonic() + args.wait_timeout
+        while any(p.get_subscription_count() < args.wait_for_subscribers for p in pubs.values()):
+            if time.monotonic() > deadline:
+                print('bag_player: timed out waiting for subscribers', file=sys.stderr)
+                return 3
+            time.sleep(0.05)
+
+    count = 0
+    t_bag0 = None
+    t_wall0 = time.monotonic()
+    try:
+        for conn, log_time, raw in reader.messages(connections=conns):
+            if t_bag0 is None:
+                t_bag0 = log_time
+            if args.rate > 0:
+                due = t_wall0 + (log_time - t_bag0) * 1e-9 / args.rate
+                delay = due - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+            pub = pubs[conn.topic]
+            pub.publish(bytes(raw))
+            count += 1
+    except Exception as exc:
+        raise bagio.BagError(f'bag {args.bag} is unreadable after {count} messages: {exc}') from exc
+    finally:
+        reader.close()
+    for pub in pubs.values():
+        # Let reliable subscribers receive the tail before the publishers vanish.
+        pub.wait_for_all_acked(Duration(seconds=10 if args.reliable else 1))
+    print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,72 @@
+"""bag_player replays a bag onto its topics from a separate process: every message, stamps kept,
+bytes unchanged; a bad bag gives a clear error and a non-zero exit."""
+from __future__ import annotations
+
+import subprocess
+
+import numpy as np
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+from conftest import installed_executable, spin_until
+from tplatform_estimation import bagio
+
+N = 300
+
+
+def _write(path):
+    store = bagio.typestore()
+    cls = store.types[bagio.ACTUATOR_STATE]
+    t0 = 1_700_000_000_000_000_000
+    with bagio.BagWriter(path) as bag:
+        bag.add_topic(bagio.ACTUATOR_STATE_TOPIC, bagio.ACTUATOR_STATE, sensor_data=True)
+        for k in range(N):
+            stamp = t0 + k * 1_000_000
+            msg = cls(header=bagio.header_msg(stamp), last_sequence=10 * k + 9,
+                      capacitance=np.array([1e-9 + k * 1e-15, 2e-9]), resistance=np.array([1e4, 2e4]),
+                      length=np.array([0.038, 0.039]), drive_voltage=np.array([k * 1.0, 0.0]),
+                      excitation_amplitude=np.array([70.0, 70.0]), valid=np.array([True, k % 2 == 0]))
+            bag.write(bagio.ACTUATOR_STATE_TOPIC, msg, stamp + 50_000)
+    return t0
+
+
+def test_replay_delivers_every_message_with_its_stamp(tmp_path, rclpy_context):
+    rclpy = rclpy_context
+    from tplatform_interfaces.msg import ActuatorState
+
+    bag = tmp_path / 'bag'
+    t0 = _write(bag)
+    node = rclpy.create_node('replay_probe')
+    got = []
+    node.create_subscription(ActuatorState, bagio.ACTUATOR_STATE_TOPIC, got.append,
+                             QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE))
+    player = subprocess.Popen([str(installed_executable('tplatform_estimation', 'bag_player')), str(bag),
+                               '--rate', '0', '--reliable', '--wait-for-subscribers', '1'],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert spin_until(node, lambda: len(got) == N, timeout=60.0), f'{len(got)} of {N}'
+        out = player.communicate(timeout=30)[0]
+    finally:
+        node.destroy_node()
+        if player.poll() is None:
+            player.kill()
+    assert player.returncode == 0 and f'published {N} messages' in out
+    for k, msg in enumerate(got):
+        assert msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec == t0 + k * 1_000_000
+        assert msg.last_sequence == 10 * k + 9
+        assert msg.capacitance[0] == 1e-9 + k * 1e-15 and bool(msg.valid[1]) == (k % 2 == 0)
+
+
+def test_bad_bag_is_refused_with_a_message(tmp_path):
+    exe = str(installed_executable('tplatform_estimation', 'bag_player'))
+    res = subprocess.run([exe, str(tmp_path / 'none')], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and 'does not exist' in res.stderr
+    bag = tmp_path / 'bag'
+    _write(bag)
+    res = subprocess.run([exe, str(bag), '--topics', '/nope'], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and 'has no topic /nope' in res.stderr
+    mcap = next(bag.glob('*.mcap'))
+    mcap.write_bytes(mcap.read_bytes()[:200])
+    res = subprocess.run([exe, str(bag), '--rate', '0'], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and 'bag_player:' in res.stderr
+    res = subprocess.run([exe, '--help'], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0 and 'Examples:' in res.stdout
