@@ -1,0 +1,275 @@
+"""amplifier_sim: the simulated two-channel HV amplifier driver with the T-Platform behind it.
+
+Stands in for the real hardware: publishes 10 kHz voltage/current monitor samples
+in blocks on /tplatform/electrical (ElectricalSamples, sensor-data QoS), the drive
+actually applied on /tplatform/applied_voltage, and the camera's ground truth on
+/tplatform/ground_truth; follows /tplatform/voltage_command when
+scenario:=external. The simulation itself is tplatform_hw_sim.simulator (no
+rclpy); this node only paces it on the node clock and translates.
+
+Pacing: a thread produces block k when the node clock passes the time its last
+sample is complete (start + (k + 1) N T_s) and publishes it at once; it never
+skips a block (a late block is published late, the lag is measured and reported
+on /diagnostics with p50/p99/max every diagnostics_period, and on events:
+command clamped, rejected or timed out).
+
+Example:
+    ros2 run tplatform_hw_sim amplifier_sim --ros-args \\
+        --params-file config/hw_sim/amplifier_sim.yaml -p scenario:=steps
+"""
+from __future__ import annotations
+
+import array
+import collections
+import sys
+import threading
+import time
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import SetParametersResult
+from rclpy._rclpy_pybind11 import RCLError
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+
+from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
+                                        GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
+from tplatform_estimation.params import ParameterError
+from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.parameters import DeclaredParameters
+from tplatform_hw_sim.camera import CameraFrame
+from tplatform_hw_sim.messages import BASE_FRAME
+from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS, NODE_NAME, check_rating
+from tplatform_hw_sim.simulator import BlockOutput, HardwareSimulator
+from tplatform_interfaces.msg import CameraMeasurement, ElectricalSamples, VoltageCommand
+
+NS = 1_000_000_000
+#: Lag above which the diagnostics level is WARN / ERROR [s] (issue target: p99 < 5 ms).
+LAG_WARN_S = 5e-3
+LAG_ERROR_S = 50e-3
+#: Event-driven diagnostics at most this often [s].
+EVENT_MIN_INTERVAL_S = 0.1
+
+
+def _stamp(msg_header, stamp_ns: int) -> None:
+    msg_header.stamp.sec, msg_header.stamp.nanosec = divmod(int(stamp_ns), NS)
+
+
+def _plain(value):
+    return value.tolist() if hasattr(value, 'tolist') else value
+
+
+class AmplifierSim(Node):
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._lock = threading.Lock()
+        self._stats_lock = threading.Lock()
+        self.params = DeclaredParameters(self, AMPLIFIER_SIM_PARAMS, on_change=self._on_change)
+        values = dict(self.params.values)
+        check_rating(values)          # a bad start-up file is a configuration error
+        # warm up the compiled kernels on a throw-away copy, so that the first real block,
+        # due one block after start, is not late by the numba cache load
+        HardwareSimulator(values).next_block()
+        start_ns = self.get_clock().now().nanoseconds
+        self.sim = HardwareSimulator(values, start_ns=start_ns)
+        self.add_on_set_parameters_callback(self._check_rating)
+        self.pub_electrical = self.create_publisher(ElectricalSamples, ELECTRICAL_TOPIC,
+                                                    qos_profile_sensor_data)
+        self.pub_applied = self.create_publisher(VoltageCommand, APPLIED_VOLTAGE_TOPIC,
+                                                 qos_profile_sensor_data)
+        self.pub_camera = self.create_publisher(CameraMeasurement, GROUND_TRUTH_TOPIC,
+                                                qos_profile_sensor_data)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
+                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        self._pending: collections.deque[CameraFrame] = collections.deque()
+        self._lags: list[float] = []
+        self._blocks = 0
+        self._frames = 0
+        self._max_lag = 0.0
+        self._last_event_s = 0.0
+        self._events: list[str] = []
+        self._was_timed_out = False
+        self._diag_timer = self.create_timer(float(values['diagnostics_period']),
+                                             self._publish_diagnostics)
+        self._running = True
+        self._thread = threading.Thread(target=self._pace, name='amplifier_sim_pacing',
+                                        daemon=True)
+        self._thread.start()
+        self.get_logger().info(
+            f"simulating scenario {values['scenario']!r}, {1 / self.sim.ts:.0f} Hz in blocks of "
+            f'{self.sim.n}, plant {self.sim.platform.provenance.splitlines()[0] if self.sim.platform.provenance else "loaded"}; '
+            f'rest state q = {np.round(self.sim.x0[:3], 5).tolist()}')
+
+    # -- parameters ----------------------------------------------------------------------------
+    def _check_rating(self, params: list[Parameter]) -> SetParametersResult:
+        changes = {p.name: _plain(p.value) for p in params if p.name in AMPLIFIER_SIM_PARAMS}
+        try:
+            with self._lock:
+                self.sim.check_update(changes)
+        except ParameterError as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _on_change(self, changed: dict) -> None:
+        with self._lock:
+            self.sim.reconfigure(changed)
+        if 'diagnostics_period' in changed:
+            self._diag_timer.cancel()
+            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
+                                                 self._publish_diagnostics)
+        self.get_logger().info(f'parameters changed: {changed}')
+
+    # -- commands ----------------------------------------------------------------------------
+    def _on_command(self, msg: VoltageCommand) -> None:
+        now = self.get_clock().now().nanoseconds
+        with self._lock:
+            report = self.sim.command(np.asarray(msg.voltage, dtype=np.float64), now)
+            ignored = self.sim.values['scenario'] != 'external'
+        if not report.accepted or report.clamped or report.rate_limited:
+            text = ('rejected: ' if not report.accepted else '') + report.reason
+            if ignored:
+                text += f" (ignored: scenario is {self.sim.values['scenario']!r})"
+            self.get_logger().warning(f'voltage_command {list(msg.voltage)}: {text}',
+                                      throttle_duration_sec=1.0)
+            self._event(f'voltage_command: {text}')
+
+    # -- pacing ----------------------------------------------------------------------------------
+    def _pace(self) -> None:
+        clock = self.get_clock()
+        while self._running and rclpy.ok():
+            with self._lock:
+                ready = self.sim.time_ns + self.sim.n * self.sim.ts_ns
+            wait = (ready - clock.now().nanoseconds) / NS
+            if wait > 0.0:
+                time.sleep(wait)
+                continue
+            try:
+                with self._lock:
+                    out = self.sim.next_block()
+                    timed_out = self.sim.timed_out
+            except FloatingPointError as exc:
+                self.get_logger().fatal(f'simulation failed: {exc}')
+                self._running = False
+                break
+            try:
+                self._publish_block(out)
+            except RCLError:
+                if not rclpy.ok():       # shutting down: the context went away under us
+                    break
+                raise
+            now = clock.now().nanoseconds
+            lag = (now - out.electrical.ready_ns) / NS
+            with self._stats_lock:
+                self._lags.append(lag)
+            self._max_lag = max(self._max_lag, lag)
+            if timed_out != self._was_timed_out:
+                self._was_timed_out = timed_out
+                self._event('command timeout: drive ramping to 0 V' if timed_out
+                            else 'command timeout cleared')
+
+    def _publish_block(self, out: BlockOutput) -> None:
+        b = out.electrical
+        msg = ElectricalSamples()
+        _stamp(msg.header, b.stamp_ns)
+        msg.sample_period = b.sample_period
+        msg.first_sequence = b.first_sequence
+        msg.voltage_1 = array.array('d', b.voltage_1.tobytes())
+        msg.current_1 = array.array('d', b.current_1.tobytes())
+        msg.voltage_2 = array.array('d', b.voltage_2.tobytes())
+        msg.current_2 = array.array('d', b.current_2.tobytes())
+        self.pub_electrical.publish(msg)
+        applied = VoltageCommand()
+        _stamp(applied.header, out.applied.stamp_ns)
+        applied.voltage = out.applied.voltage
+        self.pub_applied.publish(applied)
+        self._blocks += 1
+        self._pending.extend(out.frames)
+        now = self.get_clock().now().nanoseconds
+        while self._pending and self._pending[0].publish_ns <= now:
+            frame = self._pending.popleft()
+            cam = CameraMeasurement()
+            _stamp(cam.header, frame.stamp_ns)
+            cam.header.frame_id = BASE_FRAME
+            cam.q = frame.q
+            cam.length = frame.length
+            self.pub_camera.publish(cam)
+            self._frames += 1
+
+    # -- diagnostics -------------------------------------------------------------------------
+    def _event(self, text: str) -> None:
+        with self._stats_lock:
+            self._events.append(text)
+        now = time.monotonic()
+        if now - self._last_event_s >= EVENT_MIN_INTERVAL_S:
+            self._last_event_s = now
+            self._publish_diagnostics()
+
+    def _publish_diagnostics(self) -> None:
+        with self._stats_lock:     # called from the timer and from the pacing thread
+            lags, self._lags = self._lags, []
+            events, self._events = self._events, []
+        with self._lock:
+            counters = self.sim.counters.as_dict()
+            timed_out = self.sim.timed_out
+            scenario = self.sim.values['scenario']
+            sequence = self.sim.sequence
+        status = DiagnosticStatus(name=f'{self.get_name()}: driver', hardware_id='tplatform_hw_sim')
+        p50 = float(np.percentile(lags, 50)) if lags else float('nan')
+        p99 = float(np.percentile(lags, 99)) if lags else float('nan')
+        level, message = DiagnosticStatus.OK, 'publishing on time'
+        if lags and p99 > LAG_ERROR_S:
+            level, message = DiagnosticStatus.ERROR, f'publishing late: lag p99 {p99 * 1e3:.1f} ms'
+        elif lags and p99 > LAG_WARN_S:
+            level, message = DiagnosticStatus.WARN, f'publishing late: lag p99 {p99 * 1e3:.1f} ms'
+        if timed_out:
+            level = max(level, DiagnosticStatus.WARN)
+            message = 'command timeout: drive at/ramping to 0 V; ' + message
+        if events:
+            level = max(level, DiagnosticStatus.WARN)
+            message = events[-1] + '; ' + message
+        status.level = level
+        status.message = message
+        values = {'scenario': scenario, 'blocks_published': self._blocks,
+                  'frames_published': self._frames, 'next_sequence': sequence,
+                  'lag_p50_ms': p50 * 1e3, 'lag_p99_ms': p99 * 1e3,
+                  'lag_max_ms_since_start': self._max_lag * 1e3, 'timed_out': timed_out,
+                  'events_since_last_report': len(events), **counters}
+        status.values = [KeyValue(key=k, value=f'{v:.3f}' if isinstance(v, float) else str(v))
+                         for k, v in values.items()]
+        diag = DiagnosticArray(status=[status])
+        diag.header.stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(diag)
+
+    def stop(self) -> None:
+        self._running = False
+        if self._thread.is_alive():
+            self._thread.join(timeout=2.0)
+
+
+def main(argv: list[str] | None = None) -> int:
+    if print_help_if_asked(__doc__, argv):
+        return 0
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        node = AmplifierSim()
+    except (ParameterError, FileNotFoundError, ValueError) as exc:
+        print(f'amplifier_sim: cannot start: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.stop()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

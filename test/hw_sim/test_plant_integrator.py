@@ -1,0 +1,84 @@
+"""The simulator's plant integrator (exponential Rosenbrock-Euler at T_s = 100 us) against scipy's
+Radau at rtol 1e-10 on every built-in scenario, with the plant the simulator plays.
+
+Stated bound (asserted): over the first 20 s of each scenario, at every 10 kHz sample,
+|q_x error| and |q_y error| below 2 um and |alpha error| below 2e-4 rad (0.011 deg): a
+tenth of the camera's noise (20 um, 1.5 mrad), so integration error is invisible in the
+ground truth. Both integrators see the same input: the scenario's drive (with the
+excitation bias) squared, held per sample at the sample midpoint for the simulator, and
+continuous for Radau, which makes the comparison second-order consistent.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import njit
+from scipy.integrate import solve_ivp
+
+from tplatform_estimation.model import full_A, full_f, load_platform
+from tplatform_hw_sim.plant import plant_step, plant_work, rest_equilibrium
+from tplatform_hw_sim.scenarios import ScenarioShape, scenario_inputs
+
+ROOT = Path(__file__).resolve().parents[2]
+PLANT_FILE = ROOT / 'config' / 'platform' / 'paper_appendix.yaml'
+TS = 1e-4
+DURATION = 20.0
+BIAS = 120.0
+INITIAL_POSE = np.array([0.0, 0.0, 0.35])
+BOUND_Q = np.array([2e-6, 2e-6, 2e-4])        # m, m, rad
+
+
+@njit(cache=True)
+def _integrate(x0, u, w, p, ts, n_sub, out):
+    work = np.zeros((10, 7, 7))
+    piv = np.zeros(7, dtype=np.int64)
+    x = x0.copy()
+    out[0] = x
+    for k in range(u.shape[0]):
+        plant_step(x, u[k], w[k], p, ts, n_sub, work, piv)
+        out[k + 1] = x
+
+
+def _inputs(name, t, shape):
+    drive, w = scenario_inputs(name, t, shape)
+    return np.maximum(drive, BIAS) ** 2, w
+
+
+@pytest.fixture(scope='module')
+def plant():
+    return load_platform(PLANT_FILE).to_array()
+
+
+@pytest.mark.parametrize('name', ['sine', 'modulated_sine', 'steps', 'stairs', 'manual_pushing'])
+def test_exponential_integrator_matches_radau(name, plant):
+    p = plant
+    shape = ScenarioShape()
+    x0 = rest_equilibrium(p, np.full(2, BIAS ** 2), INITIAL_POSE)
+    n = int(round(DURATION / TS))
+    u, w = _inputs(name, (np.arange(n) + 0.5) * TS, shape)
+    ours = np.zeros((n + 1, 6))
+    _integrate(x0, u, w, p, TS, 1, ours)
+
+    f = np.zeros(6)
+    a = np.zeros((6, 6))
+
+    def rhs(t, x):
+        uu, ww = _inputs(name, np.array([t]), shape)
+        full_f(x, uu[0], ww[0], p, f)
+        return f.copy()
+
+    def jac(t, x):
+        uu, ww = _inputs(name, np.array([t]), shape)
+        full_A(x, uu[0], ww[0], p, a)
+        return a.copy()
+
+    t_eval = np.arange(n + 1) * TS
+    ref = solve_ivp(rhs, (0.0, DURATION), x0, method='Radau', jac=jac, t_eval=t_eval,
+                    rtol=1e-10, atol=[1e-12, 1e-12, 1e-11, 1e-9, 1e-9, 1e-8])
+    assert ref.success, ref.message
+    err = np.abs(ours[:, :3] - ref.y[:3].T).max(axis=0)
+    assert np.all(err < BOUND_Q), (name, err)
+    # the run did move the platform (not a trivial comparison)
+    assert np.ptp(ref.y[2]) > np.radians(1.0)
