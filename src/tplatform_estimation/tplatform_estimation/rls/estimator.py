@@ -51,8 +51,10 @@ No rclpy here.
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -60,8 +62,13 @@ import numpy as np
 from tplatform_estimation.rls import kernels as K
 from tplatform_estimation.rls.length_map import LengthMap, length_map_eval
 from tplatform_estimation.rls.parameters import EstimatorConfig
-from tplatform_estimation.rls.status import (INFORMATIONAL_STATUS, REJECTING_FAULTS, ChannelStatus,
-                                             InputFault)
+from tplatform_estimation.rls.status import REJECTING_FAULTS, ChannelStatus, InputFault
+
+# InputFault values as plain ints: IntFlag arithmetic costs ~2 us per operation, and a block
+# passes a dozen of them.
+_F = SimpleNamespace(**{f.name: int(f) for f in InputFault if f.name})
+_REJECTING = int(REJECTING_FAULTS)
+_STATUS = {v: ChannelStatus(v) for v in range(64)}
 
 _EMPTY_TRACE_F = np.zeros((2, 0))
 _EMPTY_TRACE_B = np.zeros((2, 0), dtype=np.bool_)
@@ -208,8 +215,30 @@ class CapacitanceEstimator:
         cfg[K.CFG_SCALE_RATE] = c.noise_tracking_rate
 
     def _apply_length_map(self) -> None:
-        if self._length_map is not None:
-            self._map_coeffs[:] = self._length_map.coefficients.reshape(2, 8)
+        lmap = self._length_map
+        self._cfg[K.CFG_HAS_MAP] = 0.0 if lmap is None else 1.0
+        if lmap is not None:
+            self._map_coeffs[:] = lmap.coefficients.reshape(2, 8)
+            self._cfg[K.CFG_MAP_C_SCALE] = lmap.capacitance_scale
+            self._cfg[K.CFG_MAP_V_SCALE] = lmap.voltage_scale
+        # Re-evaluate the held estimate with the new map (no new samples needed).
+        if not np.isnan(self._out[0, K.OUT_C]):
+            for j in range(2):
+                self._out[j, K.OUT_LENGTH] = (
+                    np.nan if lmap is None else
+                    lmap.evaluate(j, self._out[j, K.OUT_C], self._out[j, K.OUT_DRIVE]).item())
+
+    def warm_up(self) -> None:
+        """Compile (or load from the numba cache) every kernel now, on scratch state, so
+        that the first real block is not delayed by compilation; this estimator's state is
+        untouched."""
+        scratch = CapacitanceEstimator(self._config, self._length_map)
+        k = np.arange(4 * self._config.window_samples, dtype=np.float64)
+        v = 100.0 * np.sin(2.0 * np.pi * k / self._config.window_samples)
+        i = 1e-3 * np.cos(2.0 * np.pi * k / self._config.window_samples)
+        scratch.process_block(v, i, v, i, 0, 0, self._config.sample_period,
+                              SampleTrace.allocate(k.size))
+        length_map_eval(self._map_coeffs[0], 1.0e-9, 1.0e3, 1.0e-9, 1.0)
 
     # ------------------------------------------------------------------------------ state
     def reset(self) -> None:
@@ -273,7 +302,7 @@ class CapacitanceEstimator:
                  sample_period: float, trace: SampleTrace | None,
                  check_length: bool) -> BlockResult:
         cfg = self._config
-        faults = InputFault.NONE
+        faults = 0
         messages: list[str] = []
         lost = 0
         start = 0
@@ -284,36 +313,36 @@ class CapacitanceEstimator:
         stamp_ns = int(stamp_ns)
 
         if any(m != n for m in lengths) or n < 0:
-            faults |= InputFault.UNEQUAL_LENGTHS
+            faults |= _F.UNEQUAL_LENGTHS
             messages.append('voltage_1/current_1/voltage_2/current_2 lengths differ '
                             f'({lengths}): block rejected')
         elif n == 0:
-            faults |= InputFault.EMPTY_BLOCK
+            faults |= _F.EMPTY_BLOCK
             messages.append('block has no samples: ignored')
         try:
             sample_period = float(sample_period)
-            period_ok = np.isfinite(sample_period) and sample_period > 0.0
+            period_ok = math.isfinite(sample_period) and sample_period > 0.0
         except (TypeError, ValueError):
             period_ok = False
         if not period_ok:
-            faults |= InputFault.BAD_SAMPLE_PERIOD
+            faults |= _F.BAD_SAMPLE_PERIOD
             messages.append(f'sample_period {sample_period!r} is not a positive number: '
                             'block rejected')
         elif abs(sample_period - cfg.sample_period) > cfg.sample_period_tolerance * cfg.sample_period:
-            faults |= InputFault.SAMPLE_PERIOD_MISMATCH
+            faults |= _F.SAMPLE_PERIOD_MISMATCH
             messages.append(f'sample_period {sample_period:g} s differs from the configured '
                             f'{cfg.sample_period:g} s by more than '
                             f'{cfg.sample_period_tolerance:g} (relative): block rejected')
 
         restart = False
-        if not faults & REJECTING_FAULTS:
+        if not faults & _REJECTING:
             if self._expected_seq is None:
                 pass  # first block of a stream
             elif first_sequence == self._expected_seq:
                 self._old_run = 0
             elif first_sequence > self._expected_seq:
                 lost = first_sequence - self._expected_seq
-                faults |= InputFault.SEQUENCE_GAP
+                faults |= _F.SEQUENCE_GAP
                 messages.append(f'sequence gap: expected {self._expected_seq}, got '
                                 f'{first_sequence} ({lost} samples lost): regression restarted')
                 restart = True
@@ -321,13 +350,13 @@ class CapacitanceEstimator:
             else:
                 tail_new = first_sequence + n > self._expected_seq
                 if first_sequence == 0 and self._last_first_seq > 0:
-                    faults |= InputFault.SEQUENCE_RESET
+                    faults |= _F.SEQUENCE_RESET
                     messages.append(f'sequence restarted at 0 (was at {self._expected_seq}): '
                                     'stream followed again, regression restarted')
                     restart = True
                 elif tail_new and first_sequence > self._last_first_seq:
                     start = self._expected_seq - first_sequence
-                    faults |= InputFault.REORDERED_BLOCK
+                    faults |= _F.REORDERED_BLOCK
                     messages.append(f'block overlaps the stream (first_sequence {first_sequence}, '
                                     f'expected {self._expected_seq}): first {start} samples '
                                     'skipped')
@@ -335,30 +364,30 @@ class CapacitanceEstimator:
                 else:
                     self._old_run += 1
                     if self._old_run >= cfg.resync_after_blocks:
-                        faults |= InputFault.SEQUENCE_RESET
+                        faults |= _F.SEQUENCE_RESET
                         messages.append(f'{self._old_run} blocks in a row older than the '
                                         f'stream (now {first_sequence}, expected '
                                         f'{self._expected_seq}): taken as a stream restart, '
                                         'regression restarted')
                         restart = True
                     elif first_sequence == self._last_first_seq:
-                        faults |= InputFault.DUPLICATE_BLOCK
+                        faults |= _F.DUPLICATE_BLOCK
                         messages.append(f'duplicate block (first_sequence {first_sequence}): '
                                         'rejected')
                     else:
-                        faults |= InputFault.REORDERED_BLOCK
+                        faults |= _F.REORDERED_BLOCK
                         messages.append(f'out-of-order block (first_sequence {first_sequence}, '
                                         f'expected {self._expected_seq}): rejected')
             if restart:
                 self._old_run = 0
 
-        accepted = not faults & (REJECTING_FAULTS | InputFault.DUPLICATE_BLOCK) and not (
-            faults & InputFault.REORDERED_BLOCK and start == 0)
+        accepted = not faults & (_REJECTING | _F.DUPLICATE_BLOCK) and not (
+            faults & _F.REORDERED_BLOCK and start == 0)
         self.counters.blocks += 1
         if not accepted:
             self.counters.blocks_rejected += 1
-            self.counters.count(faults)
-            return self._result(False, faults, messages, lost)
+            self.counters.count(InputFault(faults))
+            return self._result(False, InputFault(faults), messages, lost)
 
         # Clock consistency against the previous accepted block (not across restarts).
         if self._expected_seq is not None and not restart:
@@ -366,11 +395,11 @@ class CapacitanceEstimator:
                 (first_sequence - self._last_first_seq) * sample_period * 1e9)
             jump = (stamp_ns - expected_stamp) * 1e-9
             if abs(jump) > cfg.clock_jump_tolerance:
-                faults |= InputFault.CLOCK_JUMP
+                faults |= _F.CLOCK_JUMP
                 messages.append(f'clock jump of {jump * 1e3:+.3f} ms against sequence * T_s: '
                                 'time base re-anchored (estimates unaffected)')
         if check_length and cfg.block_length and n != cfg.block_length:
-            faults |= InputFault.BLOCK_LENGTH_MISMATCH
+            faults |= _F.BLOCK_LENGTH_MISMATCH
             messages.append(f'block has {n} samples, expected {cfg.block_length}: processed')
         if restart:
             self._restart_regression()
@@ -384,10 +413,10 @@ class CapacitanceEstimator:
         a = [np.ascontiguousarray(x) for x in arrays]
         K.rls_block(a[0], a[1], a[2], a[3], start, self._cfg, self._theta, self._cov,
                     self._fstate, self._ring_dv2, self._ring_di2, self._ring_v, self._istate,
-                    self._counts, self._out, tc, tr, tv)
+                    self._counts, self._out, tc, tr, tv, self._map_coeffs)
         invalid = self._counts[:, K.CT_INVALID]
         if invalid.any():
-            faults |= InputFault.INVALID_SAMPLE
+            faults |= _F.INVALID_SAMPLE
             messages.append(f'non-finite or absurd samples skipped: actuator 1: {invalid[0]}, '
                             f'actuator 2: {invalid[1]}; sample pair restarted after each')
             self.counters.invalid_samples[0] += int(invalid[0])
@@ -399,8 +428,10 @@ class CapacitanceEstimator:
         self._last_sequence = first_sequence + n - 1
         self._last_out_stamp_ns = stamp_ns + round((n - 1) * sample_period * 1e9)
         self.counters.lost_samples += lost
-        self.counters.count(faults)
-        return self._result(True, faults, messages, lost)
+        result_faults = InputFault(faults)
+        if faults:
+            self.counters.count(result_faults)
+        return self._result(True, result_faults, messages, lost)
 
     def process_recording(self, voltage: np.ndarray, current: np.ndarray,
                           sample_period: float, *, first_sequence: int = 0,
@@ -421,52 +452,32 @@ class CapacitanceEstimator:
     def _result(self, accepted: bool, faults: InputFault, messages: list[str],
                 lost: int) -> BlockResult:
         out = self._out
-        cfg = self._config
-        statuses = []
-        valid = np.zeros(2, dtype=np.bool_)
-        length = np.full(2, np.nan)
-        for j in range(2):
-            st = ChannelStatus.NONE
-            if not accepted or self._counts[j, K.CT_PAIRS] == 0:
-                st |= ChannelStatus.NO_DATA
-            exc_v, exc_i = out[j, K.OUT_EXC_V], out[j, K.OUT_EXC_I]
-            if not (exc_v >= cfg.excitation_threshold and exc_i >= cfg.current_threshold) \
-                    or self._istate[j, K.IS_PAIR_COUNT] < cfg.window_samples:
-                st |= ChannelStatus.NO_EXCITATION
-            if self._istate[j, K.IS_SETTLE] < cfg.settle_samples:
-                st |= ChannelStatus.SETTLING
-            c, r = out[j, K.OUT_C], out[j, K.OUT_R]
-            if not (cfg.capacitance_range[0] <= c <= cfg.capacitance_range[1]
-                    and cfg.resistance_range[0] <= r <= cfg.resistance_range[1]):
-                st |= ChannelStatus.OUT_OF_RANGE
-            if accepted and self._counts[j, K.CT_BOUND]:
-                st |= ChannelStatus.COVARIANCE_BOUNDED
-            if accepted and self._counts[j, K.CT_NUMERIC]:
-                st |= ChannelStatus.NUMERIC
-            valid[j] = accepted and out[j, K.OUT_VALID] > 0.5 \
-                and not (st & ~INFORMATIONAL_STATUS)
-            if self._length_map is not None:
-                length[j] = length_map_eval(self._map_coeffs[j], self._length_map.capacitance_scale,
-                                            self._length_map.voltage_scale, c,
-                                            out[j, K.OUT_DRIVE])
-            statuses.append(st)
-        counts = self._counts if accepted else np.zeros_like(self._counts)
+        if accepted:
+            status = (_STATUS[int(out[0, K.OUT_STATUS])], _STATUS[int(out[1, K.OUT_STATUS])])
+            valid = out[:, K.OUT_VALID] > 0.5
+            updates = self._counts[:, K.CT_UPDATES].copy()
+            invalid = self._counts[:, K.CT_INVALID].copy()
+        else:
+            status = (ChannelStatus.NO_DATA, ChannelStatus.NO_DATA)
+            valid = np.zeros(2, dtype=np.bool_)
+            updates = np.zeros(2, dtype=np.int64)
+            invalid = np.zeros(2, dtype=np.int64)
         return BlockResult(
             accepted=accepted,
             last_sequence=self._last_sequence,
             stamp_ns=self._last_out_stamp_ns,
             capacitance=out[:, K.OUT_C].copy(),
             resistance=out[:, K.OUT_R].copy(),
-            length=length,
+            length=out[:, K.OUT_LENGTH].copy(),
             drive_voltage=out[:, K.OUT_DRIVE].copy(),
             excitation_amplitude=out[:, K.OUT_EXC_V].copy(),
             excitation_current=out[:, K.OUT_EXC_I].copy(),
             valid=valid,
             faults=faults,
-            channel_status=(statuses[0], statuses[1]),
+            channel_status=status,
             messages=tuple(messages),
-            updates=counts[:, K.CT_UPDATES].copy(),
-            invalid_samples=counts[:, K.CT_INVALID].copy(),
+            updates=updates,
+            invalid_samples=invalid,
             lost_samples=lost,
             covariance_max_eig=out[:, K.OUT_P_MAX_EIG].copy(),
         )

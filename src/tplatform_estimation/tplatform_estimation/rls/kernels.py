@@ -20,6 +20,8 @@ import math
 import numpy as np
 from numba import njit
 
+from tplatform_estimation.rls.length_map import length_map_eval as length_eval
+
 # Largest ring buffer (samples in one excitation period) the state arrays hold.
 WINDOW_MAX = 256
 
@@ -45,7 +47,19 @@ CFG_SETTLE = 12       # settle samples (integer-valued)
 CFG_CLIP = 13         # Huber clip of the a-priori error, in sigma (0: off) [-]
 CFG_OUTLIER = 14      # a-priori error beyond this many sigma restarts settling (0: off) [-]
 CFG_SCALE_RATE = 15   # step of the log-median tracker of |e| per sample [-]
-CFG_SIZE = 16
+CFG_HAS_MAP = 16      # 1.0 when a length map is loaded
+CFG_MAP_C_SCALE = 17  # length-map capacitance scale [F]
+CFG_MAP_V_SCALE = 18  # length-map voltage scale [V]
+CFG_SIZE = 19
+
+# Channel status bits, equal to tplatform_estimation.rls.status.ChannelStatus.
+ST_NO_EXCITATION = 1
+ST_SETTLING = 2
+ST_OUT_OF_RANGE = 4
+ST_NO_DATA = 8
+ST_COVARIANCE_BOUNDED = 16
+ST_NUMERIC = 32
+ST_INFORMATIONAL = ST_COVARIANCE_BOUNDED | ST_NUMERIC
 
 # fstate: float64[2, FS_SIZE], persistent per channel
 FS_V_PREV = 0         # last valid voltage sample [V]
@@ -87,7 +101,9 @@ OUT_EXC_I = 4         # excitation current RMS from the current increments [A]
 OUT_VALID = 5         # 1.0 when valid, else 0.0
 OUT_P_MAX_EIG = 6     # largest eigenvalue of P [A^-2]
 OUT_ERR_SIGMA = 7     # robust RMS of the a-priori error of (18) [V]
-OUT_SIZE = 8
+OUT_STATUS = 8        # ST_* bits (exact small integer stored as float)
+OUT_LENGTH = 9        # l_DE from the length map (25) [m] (NaN without a map)
+OUT_SIZE = 10
 
 
 @njit(cache=True)
@@ -178,7 +194,7 @@ def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.n
                      ring_dv2: np.ndarray, ring_di2: np.ndarray, ring_v: np.ndarray,
                      istate: np.ndarray, counts: np.ndarray, out: np.ndarray,
                      trace_c: np.ndarray, trace_r: np.ndarray, trace_valid: np.ndarray,
-                     use_trace: bool) -> None:
+                     use_trace: bool, map_coeffs: np.ndarray) -> None:
     lam = cfg[CFG_LAMBDA]
     p_min = cfg[CFG_P_MIN]
     p_max = cfg[CFG_P_MAX]
@@ -301,10 +317,32 @@ def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.n
     pc = istate[j, IS_PAIR_COUNT]
     out[j, OUT_EXC_V] = _ring_rms(ring_dv2, j, pc) / inc_gain
     out[j, OUT_EXC_I] = _ring_rms(ring_di2, j, pc) / inc_gain
-    out[j, OUT_VALID] = 1.0 if _channel_valid(j, cfg, theta, cov, istate) else 0.0
     l1, _ = _eig_sym2(cov[j, 0, 0], cov[j, 0, 1], cov[j, 1, 1])
     out[j, OUT_P_MAX_EIG] = l1
     out[j, OUT_ERR_SIGMA] = fstate[j, FS_ERR_MEDIAN] * MEDIAN_ABS_TO_SIGMA
+    status = 0
+    if counts[j, CT_PAIRS] == 0:
+        status |= ST_NO_DATA
+    if not (pc == window and out[j, OUT_EXC_V] >= v_thr and out[j, OUT_EXC_I] >= i_thr):
+        status |= ST_NO_EXCITATION
+    if istate[j, IS_SETTLE] < cfg[CFG_SETTLE]:
+        status |= ST_SETTLING
+    c = out[j, OUT_C]
+    r = out[j, OUT_R]
+    if not (cfg[CFG_C_MIN] <= c <= cfg[CFG_C_MAX] and cfg[CFG_R_MIN] <= r <= cfg[CFG_R_MAX]):
+        status |= ST_OUT_OF_RANGE
+    if counts[j, CT_BOUND] > 0:
+        status |= ST_COVARIANCE_BOUNDED
+    if counts[j, CT_NUMERIC] > 0:
+        status |= ST_NUMERIC
+    out[j, OUT_STATUS] = status
+    valid = (status & ~ST_INFORMATIONAL) == 0 and _channel_valid(j, cfg, theta, cov, istate)
+    out[j, OUT_VALID] = 1.0 if valid else 0.0
+    if cfg[CFG_HAS_MAP] > 0.0:
+        out[j, OUT_LENGTH] = length_eval(map_coeffs[j], cfg[CFG_MAP_C_SCALE], cfg[CFG_MAP_V_SCALE],
+                                         c, out[j, OUT_DRIVE])
+    else:
+        out[j, OUT_LENGTH] = math.nan
 
 
 @njit(cache=True)
@@ -312,7 +350,8 @@ def rls_block(v1: np.ndarray, i1: np.ndarray, v2: np.ndarray, i2: np.ndarray, st
               cfg: np.ndarray, theta: np.ndarray, cov: np.ndarray, fstate: np.ndarray,
               ring_dv2: np.ndarray, ring_di2: np.ndarray, ring_v: np.ndarray,
               istate: np.ndarray, counts: np.ndarray, out: np.ndarray,
-              trace_c: np.ndarray, trace_r: np.ndarray, trace_valid: np.ndarray) -> None:
+              trace_c: np.ndarray, trace_r: np.ndarray, trace_valid: np.ndarray,
+              map_coeffs: np.ndarray) -> None:
     """Process samples ``start..n-1`` of both channels (v [V], i [A], float64, length n).
 
     Updates theta (2,2) [Ohm], cov (2,2,2) [A^-2], fstate, rings and istate in place; zeroes
@@ -324,6 +363,6 @@ def rls_block(v1: np.ndarray, i1: np.ndarray, v2: np.ndarray, i2: np.ndarray, st
             counts[j, c] = 0
     use_trace = trace_c.shape[1] >= v1.shape[0]
     _process_channel(v1, i1, start, 0, cfg, theta, cov, fstate, ring_dv2, ring_di2, ring_v,
-                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace)
+                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace, map_coeffs)
     _process_channel(v2, i2, start, 1, cfg, theta, cov, fstate, ring_dv2, ring_di2, ring_v,
-                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace)
+                     istate, counts, out, trace_c, trace_r, trace_valid, use_trace, map_coeffs)

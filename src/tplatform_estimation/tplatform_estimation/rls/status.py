@@ -53,21 +53,23 @@ REJECTING_FAULTS = (InputFault.UNEQUAL_LENGTHS | InputFault.EMPTY_BLOCK
 
 
 class ChannelStatus(enum.IntFlag):
-    """Why an actuator's estimate is (in)valid at the end of a block; NONE means valid."""
+    """Why an actuator's estimate is (in)valid at the end of a block; NONE means valid.
+
+    The values are fixed: the compiled kernel writes them (``kernels.ST_*``)."""
 
     NONE = 0
     #: Excitation below threshold (voltage or current): theta and P held, not updated.
-    NO_EXCITATION = enum.auto()
+    NO_EXCITATION = 1
     #: Fewer than settle_samples updates since reset, hold or fault.
-    SETTLING = enum.auto()
+    SETTLING = 2
     #: C or R outside capacitance_range / resistance_range, or theta_2 <= 0.
-    OUT_OF_RANGE = enum.auto()
+    OUT_OF_RANGE = 4
     #: The block had no usable sample for this actuator (rejected block, all invalid).
-    NO_DATA = enum.auto()
+    NO_DATA = 8
     #: The covariance bound or floor acted during the block (informational).
-    COVARIANCE_BOUNDED = enum.auto()
+    COVARIANCE_BOUNDED = 16
     #: An update was refused as numerically unusable (informational).
-    NUMERIC = enum.auto()
+    NUMERIC = 32
 
     def describe(self) -> list[str]:
         return [f.name.lower() for f in ChannelStatus if f and f in self and f.name]

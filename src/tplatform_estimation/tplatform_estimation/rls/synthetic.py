@@ -5,7 +5,8 @@ C(t) and R(t), driven by a low-frequency drive voltage plus the sensing excitati
 (f_e = 1 kHz, +-100 V, Section V-B). The charge q obeys dq/dt = (v(t) - q/C(t)) / R(t);
 it is integrated with the exact exponential step for an input that is linear over a
 sub-step (first-order hold) with R and C frozen over the sub-step, ``substeps`` per
-sample period. The capacitor voltage is q/C, so a changing capacitance produces the
+sample period (50 by default: current within ~1e-4 of the analytic
+response). The capacitor voltage is q/C, so a changing capacitance produces the
 physical current v dC/dt as well. The monitors add white noise and round to their ADC
 step (quantisation).
 

@@ -1,0 +1,284 @@
+"""capacitance_estimator: actuator-level self-sensing (Section IV-A), eqs. (18), (19), (25).
+
+Subscribes /tplatform/electrical (ElectricalSamples, blocks of 10 kHz samples, sensor-data
+QoS); for every accepted block publishes one /tplatform/actuator_state (ActuatorState,
+stamped at the block's last sample: first stamp + (n-1) T_s) with the RLS capacitance and
+resistance of both DEAs, the drive voltage and the length from the calibrated map (25).
+/diagnostics carries one status per actuator and one for the input stream (fault
+counters, rate, processing time, CPU share), every diagnostics_period and when a fault
+occurs. All numerics are in tplatform_estimation.rls; this node only translates.
+
+Example:
+    ros2 run tplatform_estimation capacitance_estimator --ros-args \\
+        --params-file config/estimation/capacitance_estimator.yaml \\
+        -p length_map_file:=config/calibration/length_map.yaml
+"""
+from __future__ import annotations
+
+import sys
+import time
+from collections import deque
+from pathlib import Path
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import qos_profile_sensor_data
+from rcl_interfaces.msg import SetParametersResult
+from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
+
+from tplatform_estimation.bagio import ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC
+from tplatform_estimation.params import ParameterError, Value
+from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
+                                      CapacitanceEstimator, ChannelStatus, EstimatorConfig,
+                                      LengthMap, LengthMapError)
+from tplatform_estimation.rls.parameters import NODE_NAME
+from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.parameters import DeclaredParameters
+
+DIAGNOSTICS_TOPIC = '/diagnostics'
+PACKAGE = 'tplatform_estimation'
+# A burst of bad blocks is reported at most this often on /diagnostics [s].
+EVENT_MIN_INTERVAL = 0.1
+
+
+def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
+    """The file named by parameter length_map_file: as given, else relative to the working
+    directory, else relative to the package share folder. Returns (path or None, reason)."""
+    if not value:
+        return None, 'no length map configured (length_map_file is empty)'
+    path = Path(value)
+    if path.is_absolute():
+        return (path, '') if path.is_file() else (None, f'length map file {path} not found')
+    tried = [Path.cwd() / path]
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        tried.append(Path(get_package_share_directory(PACKAGE)) / path)
+    except (ImportError, LookupError, ValueError):
+        pass
+    for cand in tried:
+        if cand.is_file():
+            return cand, ''
+    return None, 'length map file not found: tried ' + ', '.join(str(p) for p in tried)
+
+
+def _plain(value):
+    return value.tolist() if hasattr(value, 'tolist') else value
+
+
+class CapacitanceEstimatorNode(Node):
+    """Thin adapter: ElectricalSamples -> CapacitanceEstimator.process_block -> ActuatorState."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._params = DeclaredParameters(self, CAPACITANCE_ESTIMATOR_PARAMS, self._on_change)
+        # Cross-parameter checks (Nyquist, ordered ranges, bounds): refuse a bad start ...
+        config = EstimatorConfig.from_params(self._params.values)
+        # ... and a bad change (the table checks each value; this checks them together).
+        self.add_on_set_parameters_callback(self._check_together)
+        self._estimator = CapacitanceEstimator(config)
+        self._estimator.warm_up()      # compile before the first block arrives, not during it
+        self._map_status = ''
+        self._map_path: Path | None = None
+        self._load_length_map(str(self._params['length_map_file']))
+
+        self._pub = self.create_publisher(ActuatorState, ACTUATOR_STATE_TOPIC,
+                                          qos_profile_sensor_data)
+        self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
+        self._sub = self.create_subscription(ElectricalSamples, ELECTRICAL_TOPIC,
+                                             self._on_samples, qos_profile_sensor_data)
+        self._last: BlockResult | None = None
+        self._recent_messages: deque[str] = deque(maxlen=5)
+        self._period_blocks = 0
+        self._period_faulty = 0
+        self._period_latency: list[float] = []
+        self._published = 0
+        self._last_event = 0.0
+        self._period_start = time.monotonic()
+        self._cpu_start = time.process_time()
+        self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
+                                             self._publish_diagnostics)
+        self.get_logger().info(
+            f'estimating C, R of both DEAs from {ELECTRICAL_TOPIC}; '
+            f'f_e = {config.excitation_frequency:g} Hz, T_s = {config.sample_period:g} s, '
+            f'lambda = {config.forgetting_factor:g}; '
+            + (f'length map {self._map_path}' if self._map_path else self._map_status))
+
+    # ----------------------------------------------------------------------- parameters
+    def _check_together(self, params: list[Parameter]) -> SetParametersResult:
+        merged = dict(self._params.values)
+        try:
+            for p in params:
+                if p.name in CAPACITANCE_ESTIMATOR_PARAMS:
+                    merged[p.name] = CAPACITANCE_ESTIMATOR_PARAMS[p.name].validate(_plain(p.value))
+            EstimatorConfig.from_params(merged)
+        except ParameterError as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _on_change(self, changed: dict[str, Value]) -> None:
+        if 'length_map_file' in changed:
+            self._load_length_map(str(changed['length_map_file']))
+        if 'diagnostics_period' in changed:
+            self._diag_timer.cancel()
+            self.destroy_timer(self._diag_timer)
+            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
+                                                 self._publish_diagnostics)
+        rest = {k: v for k, v in changed.items() if k != 'length_map_file'}
+        if rest and self._estimator.reconfigure(rest):
+            self.get_logger().info(f'estimator reset after change of {sorted(rest)}')
+
+    def _load_length_map(self, value: str) -> None:
+        path, why = resolve_length_map_path(value)
+        lmap = None
+        if path is not None:
+            try:
+                lmap = LengthMap.load(path)
+            except LengthMapError as exc:
+                why = str(exc)
+        self._estimator.set_length_map(lmap)
+        self._map_path = path if lmap is not None else None
+        self._map_status = why if lmap is None else f'loaded {path} ({lmap.date}, {lmap.source})'
+        if lmap is None:
+            self.get_logger().warning(f'{why}: lengths are published as NaN')
+
+    # ------------------------------------------------------------------------ streaming
+    def _on_samples(self, msg: ElectricalSamples) -> None:
+        t0 = time.perf_counter()
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        res = self._estimator.process_block(
+            np.asarray(msg.voltage_1, dtype=np.float64), np.asarray(msg.current_1, dtype=np.float64),
+            np.asarray(msg.voltage_2, dtype=np.float64), np.asarray(msg.current_2, dtype=np.float64),
+            msg.first_sequence, stamp_ns, msg.sample_period)
+        if res.accepted:
+            self._pub.publish(self._to_message(res))
+            self._published += 1
+        self._period_latency.append(time.perf_counter() - t0)
+        self._period_blocks += 1
+        self._last = res
+        if res.messages:
+            self._period_faulty += 1
+            self._recent_messages.extend(res.messages)
+            now = time.monotonic()
+            if now - self._last_event >= EVENT_MIN_INTERVAL:
+                self._last_event = now
+                self._publish_diagnostics(event=True)
+
+    @staticmethod
+    def _to_message(res: BlockResult) -> ActuatorState:
+        out = ActuatorState()
+        out.header.stamp.sec, out.header.stamp.nanosec = divmod(res.stamp_ns, 1_000_000_000)
+        out.last_sequence = max(0, res.last_sequence)
+        out.capacitance = res.capacitance
+        out.resistance = res.resistance
+        out.length = res.length
+        out.drive_voltage = res.drive_voltage
+        out.excitation_amplitude = res.excitation_amplitude
+        out.valid = [bool(x) for x in res.valid]
+        return out
+
+    # ---------------------------------------------------------------------- diagnostics
+    def _publish_diagnostics(self, event: bool = False) -> None:
+        now = time.monotonic()
+        elapsed = max(now - self._period_start, 1e-9)
+        cpu = time.process_time() - self._cpu_start
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        arr.status = [self._actuator_status(j) for j in range(2)]
+        arr.status.append(self._input_status(elapsed, cpu))
+        self._diag_pub.publish(arr)
+        if not event:
+            self._period_start = now
+            self._cpu_start = time.process_time()
+            self._period_blocks = 0
+            self._period_faulty = 0
+            self._period_latency = []
+
+    def _actuator_status(self, j: int) -> DiagnosticStatus:
+        st = DiagnosticStatus(name=f'{NODE_NAME}: actuator {j + 1}', hardware_id=f'tplatform/dea{j + 1}')
+        res = self._last
+        if res is None:
+            st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
+            return st
+        status = res.channel_status[j]
+        if res.valid[j]:
+            st.level, st.message = DiagnosticStatus.OK, 'valid'
+        elif ChannelStatus.OUT_OF_RANGE in status:
+            st.level = DiagnosticStatus.ERROR
+            st.message = 'invalid: ' + ', '.join(status.describe())
+        else:
+            st.level = DiagnosticStatus.WARN
+            st.message = 'invalid: ' + (', '.join(status.describe()) or 'input fault')
+        if self._map_path is None:
+            st.message += '; no length map'
+        values = {
+            'capacitance [F]': res.capacitance[j], 'resistance [Ohm]': res.resistance[j],
+            'length [m]': res.length[j], 'drive_voltage [V]': res.drive_voltage[j],
+            'excitation_rms [V]': res.excitation_amplitude[j],
+            'excitation_current_rms [A]': res.excitation_current[j],
+            'covariance_max_eigenvalue [A^-2]': res.covariance_max_eig[j],
+            'invalid_samples_total': self._estimator.counters.invalid_samples[j],
+            'status': ', '.join(status.describe()) or 'ok',
+        }
+        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        return st
+
+    def _input_status(self, elapsed: float, cpu: float) -> DiagnosticStatus:
+        c = self._estimator.counters
+        st = DiagnosticStatus(name=f'{NODE_NAME}: input {ELECTRICAL_TOPIC}', hardware_id='tplatform')
+        if self._last is None:
+            st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
+        elif self._period_faulty:
+            st.level = DiagnosticStatus.WARN
+            st.message = f'{self._period_faulty} faulty blocks: ' + ' | '.join(self._recent_messages)
+        else:
+            st.level, st.message = DiagnosticStatus.OK, 'ok'
+        lat = np.array(self._period_latency) if self._period_latency else np.array([np.nan])
+        values = {
+            'block_rate [1/s]': self._period_blocks / elapsed,
+            'blocks_total': c.blocks, 'blocks_rejected_total': c.blocks_rejected,
+            'states_published_total': self._published,
+            'lost_samples_total': c.lost_samples,
+            'invalid_samples_total': sum(c.invalid_samples),
+            'processing_time_p50 [s]': float(np.median(lat)),
+            'processing_time_max [s]': float(np.max(lat)),
+            'cpu_share': cpu / elapsed,
+            'length_map': str(self._map_path) if self._map_path else self._map_status,
+        }
+        for name, count in sorted(c.by_fault.items()):
+            values[f'fault_{name}_total'] = count
+        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        return st
+
+
+def _text(value) -> str:
+    if isinstance(value, (float, np.floating)):
+        return f'{float(value):.6g}'
+    return str(value)
+
+
+def main(argv: list[str] | None = None) -> int:
+    if print_help_if_asked(__doc__, argv):
+        return 0
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        node = CapacitanceEstimatorNode()
+    except ParameterError as exc:
+        print(f'{NODE_NAME}: {exc}', file=sys.stderr, flush=True)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
