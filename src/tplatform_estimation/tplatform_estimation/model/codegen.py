@@ -264,6 +264,29 @@ def reduced_rhs(s: Symbols, red: Reduced) -> sp.Matrix:
     return sp.Matrix.vstack(red.rd, Minv * force)
 
 
+def reduced_jacobian_structured(s: Symbols, red: Reduced, xi: sp.Matrix):
+    """A = d f_xi / d xi of (17), written as
+    d(M_r^-1 F)/dz = M_r^-1 (dF/dz - dM_r/dz M_r^-1 F)
+    with M_r^-1 and M_r^-1 F as prelude symbols: the same derivative as
+    ``reduced_rhs(...).jacobian(xi)`` (a test checks it) without differentiating the
+    inverse, which keeps the generated kernel about half as long."""
+    t = reduced_terms(s, red)
+    Mr = t['M_r']
+    force = -t['C_r_rd'] - t['D_r'] * red.rd - t['grad_V_r'] + t['actuation']
+    det_s, i11, i12, i22, acc1, acc2 = sp.symbols('det_Mr Mri_11 Mri_12 Mri_22 acc_1 acc_2',
+                                                  real=True)
+    pre = [(det_s, Mr[0, 0] * Mr[1, 1] - Mr[0, 1] * Mr[1, 0]),
+           (i11, Mr[1, 1] / det_s), (i12, -Mr[0, 1] / det_s), (i22, Mr[0, 0] / det_s),
+           (acc1, i11 * force[0] + i12 * force[1]), (acc2, i12 * force[0] + i22 * force[1])]
+    Minv = sp.Matrix([[i11, i12], [i12, i22]])
+    acc = sp.Matrix([acc1, acc2])
+    dF = force.jacobian(xi)
+    cols = [Minv * (dF[:, k] - sp.diff(Mr, xi[k]) * acc) for k in range(4)]
+    lower = sp.Matrix.hstack(*cols)
+    upper = sp.Matrix([[0, 0, 1, 0], [0, 0, 0, 1]])
+    return pre, sp.Matrix.vstack(upper, lower)
+
+
 def reduced_energy(s: Symbols, red: Reduced) -> sp.Expr:
     t = reduced_terms(s, red)
     return (red.rd.T * t['M_r'] * red.rd)[0, 0] / 2 + potential(s, red.q_of_r)
@@ -474,12 +497,14 @@ def build_kernels() -> list[Kernel]:
             syms |= e.free_symbols
         return tuple((sym, e) for sym, e in qy_pre if sym in syms)
 
-    def kern(name, doc, inputs, outputs_fn):
+    def kern(name, doc, inputs, outputs_fn, extra_pre=()):
         out = outputs_fn()
         out = with_qy(out)
+        extra = tuple((sym, sub(e)) for sym, e in extra_pre)
         flat = [out] if not isinstance(out, sp.MatrixBase) else list(out)
-        # Prelude entries may refer to each other only through r, so include the needed ones.
-        kernels.append(Kernel(name, doc, inputs, out, needed(flat)))
+        # q_y(r) and its derivatives first (they depend on r only), then the extra prelude.
+        kernels.append(Kernel(name, doc, inputs, out,
+                              needed(flat + [e for _, e in extra]) + extra))
 
     kern('q_of_r', 'Eq. (14)-(15): q(r) = [q_x, q_y(q_x, alpha), alpha] [m, m, rad]; '
          'r = [q_x, alpha], out[3].', (rin, P), lambda: red.q_of_r)
@@ -494,8 +519,9 @@ def build_kernels() -> list[Kernel]:
     fxi = reduced_rhs(s, red)
     kern('reduced_f', 'Eq. (17): out = f_xi(xi, u); xi = [q_x, alpha, q_x_dot, alpha_dot] '
          '(SI), u = [v_DE1^2, v_DE2^2] [V^2], out[4].', (xiin, uin, P), lambda: fxi)
+    A_pre, A_xi = reduced_jacobian_structured(s, red, xi)
     kern('reduced_A', 'A = df_xi/dxi (exact), out[4, 4].', (xiin, uin, P),
-         lambda: _zero_safe(fxi.jacobian(xi)))
+         lambda: _zero_safe(A_xi), extra_pre=A_pre)
     lde_r = _lde_at(s, red.q_of_r)
     kern('reduced_h', 'Eq. (17): zeta = h_xi(xi) = l_DE(q(r)) [m], out[2].', (xiin, P),
          lambda: lde_r)
