@@ -1,7 +1,5 @@
 """Make the stand-in models importable and keep plots headless."""
 import os
-import sys
-from pathlib import Path
 
 os.environ.setdefault('MPLBACKEND', 'Agg')
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+# test/ekf is on the pytest pythonpath (pytest.ini), so standin_models imports by name.

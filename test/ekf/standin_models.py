@@ -97,3 +97,28 @@ def pend_C(x, p, out):
     out[0, 1] = 0.0
     out[1, 0] = p[3] * math.sin(x[0])
     out[1, 1] = 0.0
+
+
+@njit(cache=True)
+def pend_f_fragile(x, u, w, p, out):
+    """The pendulum, but dividing by zero (Python error model: raises) for |theta| > 3 rad,
+    like a generated model kernel evaluated at a diverged state."""
+    if abs(x[0]) > 3.0:
+        raise ZeroDivisionError('division by zero')
+    pend_f(x, u, w, p, out)
+
+
+def pend_kinematic(z, guess=None):
+    """Purely kinematic inversion of the pendulum output: theta = atan2(z0, -z1), rate 0."""
+    if not np.all(np.isfinite(z)):
+        return None
+    return np.array([math.atan2(z[0], -z[1]), 0.0])
+
+
+def pend_truth(t, theta_amp=0.8, freq=0.7):
+    """A smooth reference trajectory (theta, theta_dot) and its outputs."""
+    w = 2 * np.pi * freq
+    theta = theta_amp * np.sin(w * t)
+    theta_dot = theta_amp * w * np.cos(w * t)
+    z = np.stack([PEND_P[3] * np.sin(theta), -PEND_P[3] * np.cos(theta)], 1)
+    return theta, theta_dot, z

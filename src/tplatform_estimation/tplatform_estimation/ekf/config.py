@@ -37,21 +37,23 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
     ParamSpec('rk45_max_substeps', 64, '-', 'RK45 bound on attempted substeps per update '
               'interval; at the bound the rest is taken in one step and flagged', low=1,
               high=100000),
-    ParamSpec('S_f_ekf2', (1.0e-10, 1.0e-8, 1.0e-3, 1.0), 'SI^2/s', 'Diagonal of the '
+    ParamSpec('S_f_ekf2', (1.0e-10, 1.0e-8, 1.0e-4, 1.0e3), 'SI^2/s', 'Diagonal of the '
               'process noise S_f (20)-(21b) for EKF2, order [q_x, alpha, q_x_dot, alpha_dot]',
               low=0.0, high=1.0e6, length=4),
     ParamSpec('S_f_ekf3', (1.0e-10, 1.0e-10, 1.0e-8, 1.0e-3, 1.0e-3, 1.0), 'SI^2/s',
               'Diagonal of the process noise S_f for EKF3, order [q; q_dot]', low=0.0,
               high=1.0e6, length=6),
-    ParamSpec('S_h', (1.0e-9, 1.0e-9), 'm^2', 'Diagonal of the measurement noise S_h (20), '
+    ParamSpec('S_h', (1.0e-8, 1.0e-8), 'm^2', 'Diagonal of the measurement noise S_h (20), '
               '(23) of [l_DE1, l_DE2]', low=1e-20, high=1.0, length=2),
     ParamSpec('initial_state', 'kinematic', '-', "Start (and reset) state: 'x0' = the x0 "
               "parameter; 'kinematic' = purely kinematic inversion of the first valid "
               'measurement, (3) with (14), velocity zero; falls back to x0 if it fails',
               choices=('x0', 'kinematic')),
-    ParamSpec('x0', (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 'm, m, rad, m/s, m/s, rad/s',
-              'Initial state [q_x, q_y, alpha, q_x_dot, q_y_dot, alpha_dot]; EKF2 uses '
-              'q_x, alpha and their rates', low=-10.0, high=10.0, length=6),
+    ParamSpec('x0', (-0.01196, -0.002953, 0.5205, 0.0, 0.0, 0.0), 'm, m, rad, m/s, m/s, rad/s',
+              'Initial state [q_x, q_y, alpha, q_x_dot, q_y_dot, alpha_dot], also the first '
+              'guess of the kinematic inversion; EKF2 uses q_x, alpha and their rates '
+              '(default: zero-voltage equilibrium of paper_appendix.yaml)', low=-10.0,
+              high=10.0, length=6),
     ParamSpec('P0', (1.0e-6, 1.0e-8, 1.0e-3, 1.0e-4, 1.0e-6, 1.0e-1), 'SI^2', 'Diagonal of '
               'the initial covariance of [q; q_dot] (EKF2: the q_x, alpha entries)',
               low=1e-24, high=1.0e3, length=6),

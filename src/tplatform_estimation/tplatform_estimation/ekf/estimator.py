@@ -26,8 +26,6 @@ from tplatform_estimation.ekf import kernels as kn
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.models import EstimatorModel, build_model, full_trajectory
 
-#: set_state workspace bounds of q = [q_x [m], q_y [m], alpha [rad]].
-WORKSPACE_BOUNDS = (0.05, 0.02, math.radians(90.0))
 
 
 class EstimatorStatus(str, Enum):
@@ -273,7 +271,7 @@ class PoseEstimator:
             return False, 'q, q_dot need 3 numbers and variance 6 numbers'
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd)) and np.all(np.isfinite(v))):
             return False, 'rejected: q, q_dot and variance must be finite'
-        for name, value, bound in zip(('q_x', 'q_y', 'alpha'), q, WORKSPACE_BOUNDS):
+        for name, value, bound in zip(('q_x', 'q_y', 'alpha'), q, self.model.workspace):
             if abs(value) > bound:
                 return False, (f'rejected: {name} = {value:g} outside the workspace '
                                f'(|{name}| <= {bound:g})')
@@ -393,11 +391,16 @@ class PoseEstimator:
             self._commit_measurement(t)
             return self._report(EstimatorStatus.RECOVERED, reason + ': re-initialised from '
                                 + self.recoveries[-1].source, stamp=t)
-        steps, flags, t_last = self.model.kernels.advance(
-            self.x, self.P, self.h, self._t_prev, self._u_prev, self._z_prev, self._m_prev,
-            t, self._u_new, self._z_new, self._m_new, self._u_last, self._w, self.Sf, self.Sh,
-            self.model.p, self.cfg, kn.FLAGS_FATAL, *self._ws_args, self._zi, self._mi,
-            self._ui)
+        try:
+            steps, flags, t_last = self.model.kernels.advance(
+                self.x, self.P, self.h, self._t_prev, self._u_prev, self._z_prev, self._m_prev,
+                t, self._u_new, self._z_new, self._m_new, self._u_last, self._w, self.Sf,
+                self.Sh, self.model.p, self.cfg, kn.FLAGS_FATAL, *self._ws_args, self._zi,
+                self._mi, self._ui)
+        except ArithmeticError:
+            # a model kernel compiled with Python's error model raised (e.g. 1/0 at a
+            # diverged state): same as a non-finite state
+            steps, flags, t_last = 1, kn.FLAG_NONFINITE, t
         self._commit_measurement(t)
         if steps == 0:
             return self._report(self.status, 'decimated: no update-grid time reached',
@@ -529,9 +532,16 @@ class PoseEstimator:
         lag = max(1, int(round(self.config.last_good_interval / h)))
         k = 1
         while k < K:
-            k_stop = self.model.kernels.run(x, P, h, Ug, Zg, Mg, self._w, self.Sf, self.Sh,
-                                            self.model.p, cfg, k, stop_mask, *args, X_out,
-                                            P_out, info_out, innov_out)
+            ws.aux[kn.AUX_PROGRESS] = k - 1
+            try:
+                k_stop = self.model.kernels.run(x, P, h, Ug, Zg, Mg, self._w, self.Sf, self.Sh,
+                                                self.model.p, cfg, k, stop_mask, *args, X_out,
+                                                P_out, info_out, innov_out)
+            except ArithmeticError:
+                # a model kernel raised (1/0 at a diverged state): that step is non-finite
+                k_stop = int(ws.aux[kn.AUX_PROGRESS]) + 1
+                info_out[k_stop, kn.INFO_FLAGS] = kn.FLAG_NONFINITE
+                info_out[k_stop, kn.INFO_NIS] = np.nan
             if k_stop >= K:
                 break
             reason = describe_flags(int(info_out[k_stop, kn.INFO_FLAGS]) & stop_mask)

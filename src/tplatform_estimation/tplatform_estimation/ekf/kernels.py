@@ -1,12 +1,12 @@
 """Compiled continuous-discrete EKF, paper Section IV-B, eqs. (20)-(24).
 
-:func:`build_filter_kernels` takes the njit kernels of a state-space model
+The algorithm is in ``_filter_body.py``; for the model kernels
 
 ``f(x, u, w, p, out[n])``, ``A(x, u, w, p, out[n, n])``, ``h(x, p, out[m])``,
 ``C(x, p, out[m, n])``
 
-and returns njit functions that close over them (the model calls are resolved
-at compile time, so one filter step is one call into machine code):
+it provides njit functions in which the model calls are resolved at compile
+time, so one filter step is one call into machine code:
 
 * ``step``: prediction (21a)-(21b) over one interval by forward Euler, RK4 or
   adaptive Dormand-Prince RK45, then the update (23) in Joseph form, then the
@@ -17,81 +17,36 @@ at compile time, so one filter step is one call into machine code):
   the previous and the new measurement (update rate above the measurement rate)
   or decimated (below it).
 
+:func:`platform_kernels` returns the numba-cached kernels of EKF2 / EKF3 from
+the generated modules ``_compiled_ekf2`` / ``_compiled_ekf3`` (written by
+``python -m tplatform_estimation.ekf.generate_kernels``);
+:func:`build_filter_kernels` compiles the same body for any other model
+(stand-ins in tests; not cached, since numba cannot cache closures over
+run-time dispatchers).
+
 Every array is preallocated by the caller (:class:`FilterWorkspace`); nothing
 allocates per step. Units are those of the model (SI); time in seconds.
 """
 from __future__ import annotations
 
-import math
+import importlib
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable, NamedTuple
 
 import numpy as np
-from numba import njit
 
-from tplatform_estimation.ekf.linalg import all_finite, cholesky_lower, cholesky_solve_inplace
+from tplatform_estimation.ekf.constants import *  # noqa: F401,F403 (re-exported names)
+from tplatform_estimation.ekf.constants import (AUX_H45, AUX_NIS_COUNT, AUX_NIS_MEAN,
+                                                AUX_NIS_POS, AUX_NIS_RUN, AUX_NIS_SUM,
+                                                AUX_SIZE, CFG_ATOL_P, CFG_ATOL_X, CFG_CORRECT,
+                                                CFG_MAX_SUB, CFG_METHOD, CFG_NIS_LEVEL,
+                                                CFG_NIS_STEPS, CFG_RTOL, CFG_SIZE,
+                                                CFG_SUBSTEPS, INFO_SIZE, METHOD_CODES)
 
-# -- step flags (bit mask, reported per step) ---------------------------------------------
-FLAG_RK45_LIMIT = 1          # RK45 hit its substep bound; the remainder was taken in one step
-FLAG_NONFINITE = 2           # state or covariance not finite after the step
-FLAG_P_NOT_PD = 4            # covariance lost positive definiteness
-FLAG_S_NOT_PD = 8            # innovation covariance not PD: update skipped
-FLAG_NO_MEASUREMENT = 16     # no valid output row: prediction only
-FLAG_PARTIAL_MEASUREMENT = 32  # only some output rows were valid and used
-FLAG_NIS_ALARM = 64          # windowed NIS above the alarm level for the alarm duration
-#: Flags after which the filter state must not be trusted (recovery needed).
-FLAGS_FATAL = FLAG_NONFINITE | FLAG_P_NOT_PD | FLAG_NIS_ALARM
-
-# -- integrator codes (cfg[CFG_METHOD]) ---------------------------------------------------
-METHOD_FWE = 0
-METHOD_RK4 = 1
-METHOD_RK45 = 2
-METHOD_CODES = {'fwe': METHOD_FWE, 'rk4': METHOD_RK4, 'rk45': METHOD_RK45}
-
-# -- cfg vector layout (float64) ----------------------------------------------------------
-CFG_METHOD = 0        # METHOD_* code
-CFG_SUBSTEPS = 1      # fixed substeps per interval (fwe, rk4) [-]
-CFG_RTOL = 2          # RK45 relative tolerance [-]
-CFG_ATOL_X = 3        # RK45 absolute tolerance on x [SI]
-CFG_ATOL_P = 4        # RK45 absolute tolerance on P entries [SI^2]
-CFG_MAX_SUB = 5       # RK45 maximum attempted substeps per interval [-]
-CFG_NIS_LEVEL = 6     # alarm level of the windowed mean of NIS/dof [-] (<= 0: off)
-CFG_NIS_STEPS = 7     # consecutive steps above the level that raise the alarm [-]
-CFG_CORRECT = 8       # 1: apply the update (EKF), 0: prediction only (open-loop model)
-CFG_SIZE = 9
-
-# -- aux vector layout (filter-internal scalars that persist between steps) --------------
-AUX_NIS_SUM = 0       # running sum of the NIS ring
-AUX_NIS_POS = 1       # next ring index
-AUX_NIS_COUNT = 2     # filled ring entries
-AUX_NIS_RUN = 3       # consecutive steps with windowed mean above the level
-AUX_H45 = 4           # last proposed RK45 substep [s] (0: none yet)
-AUX_NIS_MEAN = 5      # windowed mean of NIS/dof [-]
-AUX_GRID_K = 6        # online: index of the next update-grid time
-AUX_GRID_T0 = 7       # online: anchor time of the update grid [s]
-AUX_SIZE = 8
-
-# -- info vector layout (per-step report) -------------------------------------------------
-INFO_FLAGS = 0        # FLAG_* bit mask
-INFO_NIS = 1          # NIS nu^T S^-1 nu of the update (NaN without update) [-]
-INFO_SUBSTEPS = 2     # integrator substeps taken (RK45: accepted + rejected attempts)
-INFO_ROWS = 3         # output rows used in the update
-INFO_NIS_MEAN = 4     # windowed mean of NIS/dof after this step [-]
-INFO_SIZE = 5
-
-# Dormand-Prince 5(4) tableau (Dormand & Prince 1980), FSAL.
-_DP_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
-_DP_A = np.array([
-    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [1 / 5, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3 / 40, 9 / 40, 0.0, 0.0, 0.0, 0.0],
-    [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0, 0.0],
-    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0, 0.0],
-    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0.0],
-    [35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84],
-])
-# 5th-order minus embedded 4th-order weights: the local error estimate.
-_DP_E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
+BODY_FILE = Path(__file__).with_name('_filter_body.py')
+BINDING_START = '# BINDING-START'
+BINDING_END = '# BINDING-END'
 
 
 class FilterKernels(NamedTuple):
@@ -144,399 +99,49 @@ class FilterWorkspace:
         for k in (AUX_NIS_SUM, AUX_NIS_POS, AUX_NIS_COUNT, AUX_NIS_RUN, AUX_H45, AUX_NIS_MEAN):
             self.aux[k] = 0.0
 
+def body_source(binding: str) -> str:
+    """The filter body with its binding section replaced by ``binding`` (Python text)."""
+    text = BODY_FILE.read_text()
+    start = text.index(BINDING_START)
+    end = text.index(BINDING_END) + len(BINDING_END)
+    return text[:start] + binding.rstrip('\n') + text[end:]
+
+
+def _collect(namespace: dict, n: int, m: int) -> FilterKernels:
+    return FilterKernels(n=n, m=m, step=namespace['step'], run=namespace['run'],
+                         advance=namespace['advance'], predict=namespace['predict'],
+                         update=namespace['update'])
+
 
 def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
                          n: int, m: int) -> FilterKernels:
-    """Compile the EKF for the model kernels ``f, A, h, C`` with n states and m outputs.
+    """Compile the EKF body for the njit model kernels ``f, A, h, C`` (n states, m outputs).
 
-    The kernels must be numba dispatchers with the signatures in the module
-    docstring. The returned functions are cached by numba per model.
+    Requires m <= n. Compiled at first call in each process (not cached).
     """
-    n = int(n)
-    m = int(m)
-    dp_c = _DP_C
-    dp_a = _DP_A
-    dp_e = _DP_E
+    if not (1 <= int(m) <= int(n)):
+        raise ValueError(f'need 1 <= m <= n (got n={n}, m={m})')
+    namespace = {'__name__': f'tplatform_estimation.ekf._dynamic_{id(f):x}',
+                 'CACHE': False, 'n': int(n), 'm': int(m),
+                 'model_f': f, 'model_A': A, 'model_h': h, 'model_C': C}
+    binding = '# model bound at run time by build_filter_kernels\n'
+    code = compile(body_source(binding), f'<ekf kernels for {getattr(f, "__name__", f)}>',
+                   'exec')
+    exec(code, namespace)  # noqa: S102 - our own file, the model functions injected
+    return _collect(namespace, int(n), int(m))
 
-    @njit(cache=True)
-    def set_u(ubuf, u0, u1, frac):
-        for i in range(2):
-            ubuf[i] = u0[i] + (u1[i] - u0[i]) * frac
 
-    @njit(cache=True)
-    def deriv(x, P, u, w, Sf, p, Abuf, fx, Pd):
-        # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22)
-        f(x, u, w, p, fx)
-        A(x, u, w, p, Abuf)
-        for i in range(n):
-            for j in range(i, n):
-                s = 0.0
-                for k in range(n):
-                    s += Abuf[i, k] * P[k, j] + P[i, k] * Abuf[j, k]
-                Pd[i, j] = s
-                Pd[j, i] = s
-            Pd[i, i] += Sf[i]
+#: Generated, numba-cached kernel modules of the platform models.
+PLATFORM_KERNEL_MODULES = {'EKF2': 'tplatform_estimation.ekf._compiled_ekf2',
+                           'EKF3': 'tplatform_estimation.ekf._compiled_ekf3'}
 
-    @njit(cache=True)
-    def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf):
-        Abuf = mats[0]
-        xs = kx[7]
-        Ps = kP[7]
-        set_u(ubuf, u0, u1, tau / hfull)
-        deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
-        if method == METHOD_FWE:
-            for i in range(n):
-                x[i] += hh * kx[0, i]
-                for j in range(n):
-                    P[i, j] += hh * kP[0, i, j]
-            return
-        half = 0.5 * hh
-        for i in range(n):
-            xs[i] = x[i] + half * kx[0, i]
-            for j in range(n):
-                Ps[i, j] = P[i, j] + half * kP[0, i, j]
-        set_u(ubuf, u0, u1, (tau + half) / hfull)
-        deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[1], kP[1])
-        for i in range(n):
-            xs[i] = x[i] + half * kx[1, i]
-            for j in range(n):
-                Ps[i, j] = P[i, j] + half * kP[1, i, j]
-        deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[2], kP[2])
-        for i in range(n):
-            xs[i] = x[i] + hh * kx[2, i]
-            for j in range(n):
-                Ps[i, j] = P[i, j] + hh * kP[2, i, j]
-        set_u(ubuf, u0, u1, (tau + hh) / hfull)
-        deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[3], kP[3])
-        sixth = hh / 6.0
-        for i in range(n):
-            x[i] += sixth * (kx[0, i] + 2.0 * kx[1, i] + 2.0 * kx[2, i] + kx[3, i])
-            for j in range(n):
-                P[i, j] += sixth * (kP[0, i, j] + 2.0 * kP[1, i, j] + 2.0 * kP[2, i, j]
-                                    + kP[3, i, j])
 
-    @njit(cache=True)
-    def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
-        """Adaptive Dormand-Prince over [0, hfull]; returns (flags, attempts)."""
-        Abuf = mats[0]
-        xs = kx[7]
-        Ps = kP[7]
-        rtol = cfg[CFG_RTOL]
-        atol_x = cfg[CFG_ATOL_X]
-        atol_p = cfg[CFG_ATOL_P]
-        max_sub = max(1, int(cfg[CFG_MAX_SUB]))
-        hs = aux[AUX_H45]
-        if not (hs > 0.0) or hs > hfull:
-            hs = hfull
-        tau = 0.0
-        attempts = 0
-        flags = 0
-        have_k0 = False
-        end = hfull * (1.0 - 1e-12)
-        while tau < end:
-            forced = attempts >= max_sub - 1
-            if forced:
-                hs = hfull - tau
-                flags |= FLAG_RK45_LIMIT
-            h_try = min(hs, hfull - tau)
-            if not have_k0:
-                set_u(ubuf, u0, u1, tau / hfull)
-                deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
-                have_k0 = True
-            for s in range(1, 7):
-                for i in range(n):
-                    acc = 0.0
-                    for j in range(s):
-                        acc += dp_a[s, j] * kx[j, i]
-                    xs[i] = x[i] + h_try * acc
-                    for q in range(n):
-                        acc = 0.0
-                        for j in range(s):
-                            acc += dp_a[s, j] * kP[j, i, q]
-                        Ps[i, q] = P[i, q] + h_try * acc
-                set_u(ubuf, u0, u1, (tau + dp_c[s] * h_try) / hfull)
-                deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[s], kP[s])
-            # xs, Ps now hold the 5th-order solution (last stage point, FSAL)
-            err2 = 0.0
-            for i in range(n):
-                e = 0.0
-                for j in range(7):
-                    e += dp_e[j] * kx[j, i]
-                sc = atol_x + rtol * max(abs(x[i]), abs(xs[i]))
-                err2 += (h_try * e / sc) ** 2
-                for q in range(n):
-                    e = 0.0
-                    for j in range(7):
-                        e += dp_e[j] * kP[j, i, q]
-                    sc = atol_p + rtol * max(abs(P[i, q]), abs(Ps[i, q]))
-                    err2 += (h_try * e / sc) ** 2
-            err = math.sqrt(err2 / (n + n * n))
-            attempts += 1
-            if err <= 1.0 or forced:
-                for i in range(n):
-                    x[i] = xs[i]
-                    kx[0, i] = kx[6, i]
-                    for q in range(n):
-                        P[i, q] = Ps[i, q]
-                        kP[0, i, q] = kP[6, i, q]
-                tau += h_try
-                if forced:
-                    break
-                fac = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
-                hs = h_try * fac
-                aux[AUX_H45] = hs
-            else:
-                if math.isfinite(err):
-                    fac = max(0.2, 0.9 * err ** -0.2)
-                else:
-                    fac = 0.2
-                hs = h_try * fac
-        return flags, attempts
-
-    @njit(cache=True)
-    def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
-        """Integrate (21a)-(21b) over one interval hfull [s]; returns (flags, substeps)."""
-        method = int(cfg[CFG_METHOD])
-        if method == METHOD_RK45:
-            return rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
-        nsub = max(1, int(cfg[CFG_SUBSTEPS]))
-        hh = hfull / nsub
-        for s in range(nsub):
-            fixed_step(x, P, s * hh, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf)
-        return 0, nsub
-
-    @njit(cache=True)
-    def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
-        """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
-        h(x, p, hbuf)
-        C(x, p, Cbuf)
-        rows = 0
-        for r in range(m):
-            innov[r] = np.nan
-            if zmask[r] > 0.5 and math.isfinite(z[r]):
-                # compact the valid rows to the top: row r -> row `rows` (rows <= r)
-                innov[r] = z[r] - hbuf[r]
-                mv[0, rows] = innov[r]
-                mv[2, rows] = Sh[r]
-                for j in range(n):
-                    Cbuf[rows, j] = Cbuf[r, j]
-                rows += 1
-        if rows == 0:
-            return FLAG_NO_MEASUREMENT, np.nan, 0
-        flags = FLAG_PARTIAL_MEASUREMENT if rows < m else 0
-        S = Sbuf[0]
-        L = Sbuf[1]
-        PCt = mats[1]  # n x rows, stored in the first columns
-        for i in range(n):
-            for r in range(rows):
-                s = 0.0
-                for k in range(n):
-                    s += P[i, k] * Cbuf[r, k]
-                PCt[i, r] = s
-        for a in range(rows):
-            for b in range(rows):
-                s = 0.0
-                for k in range(n):
-                    s += Cbuf[a, k] * PCt[k, b]
-                S[a, b] = s
-            S[a, a] += mv[2, a]
-        if not cholesky_lower(S, rows, L):
-            return flags | FLAG_S_NOT_PD, np.nan, rows
-        # K^T = S^-1 (C P) column by column of (C P) = PCt^T  (23a), no inverse
-        for i in range(n):
-            for r in range(rows):
-                mv[1, r] = PCt[i, r]
-            cholesky_solve_inplace(L, rows, mv[1])
-            for r in range(rows):
-                Kbuf[i, r] = mv[1, r]
-        # NIS = nu^T S^-1 nu
-        for r in range(rows):
-            mv[1, r] = mv[0, r]
-        cholesky_solve_inplace(L, rows, mv[1])
-        nis = 0.0
-        for r in range(rows):
-            nis += mv[0, r] * mv[1, r]
-        # (23b)
-        for i in range(n):
-            s = 0.0
-            for r in range(rows):
-                s += Kbuf[i, r] * mv[0, r]
-            x[i] += s
-        # (23c) Joseph form: (I - K C) P (I - K C)^T + K S_h K^T
-        IKC = mats[4]
-        T = mats[2]
-        for i in range(n):
-            for j in range(n):
-                s = 1.0 if i == j else 0.0
-                for r in range(rows):
-                    s -= Kbuf[i, r] * Cbuf[r, j]
-                IKC[i, j] = s
-        for i in range(n):
-            for j in range(n):
-                s = 0.0
-                for k in range(n):
-                    s += IKC[i, k] * P[k, j]
-                T[i, j] = s
-        for i in range(n):
-            for j in range(i, n):
-                s = 0.0
-                for k in range(n):
-                    s += T[i, k] * IKC[j, k]
-                for r in range(rows):
-                    s += Kbuf[i, r] * mv[2, r] * Kbuf[j, r]
-                P[i, j] = s
-                P[j, i] = s
-        return flags, nis, rows
-
-    @njit(cache=True)
-    def monitor(nis, rows, cfg, ring, aux):
-        """Windowed mean of NIS/dof; returns FLAG_NIS_ALARM when sustained above the level."""
-        wlen = ring.shape[0]
-        val = min(nis / rows, 1e6)
-        pos = int(aux[AUX_NIS_POS])
-        count = int(aux[AUX_NIS_COUNT])
-        if count >= wlen:
-            aux[AUX_NIS_SUM] -= ring[pos]
-        ring[pos] = val
-        aux[AUX_NIS_SUM] += val
-        pos += 1
-        if pos >= wlen:
-            pos = 0
-            total = 0.0  # exact re-sum once per window against drift
-            for k in range(wlen):
-                total += ring[k]
-            aux[AUX_NIS_SUM] = total
-        count = min(count + 1, wlen)
-        aux[AUX_NIS_POS] = pos
-        aux[AUX_NIS_COUNT] = count
-        mean = aux[AUX_NIS_SUM] / count
-        aux[AUX_NIS_MEAN] = mean
-        level = cfg[CFG_NIS_LEVEL]
-        if level > 0.0 and count >= wlen and mean > level:
-            aux[AUX_NIS_RUN] += 1.0
-        else:
-            aux[AUX_NIS_RUN] = 0.0
-        if level > 0.0 and aux[AUX_NIS_RUN] >= max(1.0, cfg[CFG_NIS_STEPS]):
-            return FLAG_NIS_ALARM
-        return 0
-
-    @njit(cache=True)
-    def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
-             kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov):
-        """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
-
-        Returns the FLAG_* mask (also in info[INFO_FLAGS])."""
-        flags, nsub = predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
-        info[INFO_SUBSTEPS] = nsub
-        info[INFO_NIS] = np.nan
-        info[INFO_ROWS] = 0
-        # keep P symmetric: products and stage sums leave round-off asymmetry
-        for i in range(n):
-            for j in range(i + 1, n):
-                s = 0.5 * (P[i, j] + P[j, i])
-                P[i, j] = s
-                P[j, i] = s
-        if not (all_finite(x) and all_finite(P)):
-            flags |= FLAG_NONFINITE
-            info[INFO_FLAGS] = flags
-            info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
-            return flags
-        if cfg[CFG_CORRECT] > 0.5:
-            uflags, nis, rows = update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv,
-                                       innov)
-            flags |= uflags
-            info[INFO_NIS] = nis
-            info[INFO_ROWS] = rows
-            if rows > 0 and (uflags & FLAG_S_NOT_PD) == 0:
-                flags |= monitor(nis, rows, cfg, ring, aux)
-        else:
-            flags |= FLAG_NO_MEASUREMENT
-        if not (all_finite(x) and all_finite(P)):
-            flags |= FLAG_NONFINITE
-        elif not cholesky_lower(P, n, mats[3]):
-            flags |= FLAG_P_NOT_PD
-        info[INFO_FLAGS] = flags
-        info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
-        return flags
-
-    @njit(cache=True)
-    def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
-            kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
-            X_out, P_out, info_out, innov_out):
-        """Offline loop over an update grid with constant step hfull [s].
-
-        Row k of U [V^2], Z [m], M (1 valid / 0 invalid) belongs to grid time t_0 + k hfull.
-        Steps k = start..N-1 (predict from row k-1 to row k, update with Z[k]); writes
-        X_out[k], info_out[k], innov_out[k] and, if P_out has N rows, P_out[k].
-        Stops after the first step whose flags intersect stop_mask and returns its
-        index; returns N when the grid is done.
-        """
-        N = U.shape[0]
-        keep_p = P_out.shape[0] == N
-        for k in range(start, N):
-            flags = step(x, P, hfull, U[k - 1], U[k], w, Z[k], M[k], Sf, Sh, p, cfg,
-                         kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
-                         innov)
-            for i in range(n):
-                X_out[k, i] = x[i]
-            if keep_p:
-                for i in range(n):
-                    for j in range(n):
-                        P_out[k, i, j] = P[i, j]
-            for i in range(info.shape[0]):
-                info_out[k, i] = info[i]
-            for r in range(m):
-                innov_out[k, r] = innov[r]
-            if (flags & stop_mask) != 0:
-                return k
-        return N
-
-    @njit(cache=True)
-    def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_new,
-                u_last, w, Sf, Sh, p, cfg, stop_mask,
-                kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
-                zi, mi, ui):
-        """Online: take every update-grid step with grid time in (t_prev, t_new] [s].
-
-        z and u at a grid time are interpolated linearly between the previous
-        measurement (t_prev, z_prev, u_prev) and the new one; a row is valid when
-        it is valid at both ends. ``u_last`` holds u at the last grid time and is
-        updated. Returns (steps taken, OR of their flags, grid time of the last
-        step); stops early after a step whose flags intersect stop_mask.
-        """
-        span = t_new - t_prev
-        tol = 1e-9 * hgrid
-        steps = 0
-        flags_all = 0
-        t_last = np.nan
-        t0 = aux[AUX_GRID_T0]
-        while True:
-            k = aux[AUX_GRID_K]
-            tg = t0 + k * hgrid
-            if tg > t_new + tol:
-                break
-            frac = 1.0 if span <= 0.0 else (tg - t_prev) / span
-            frac = min(1.0, max(0.0, frac))
-            for r in range(m):
-                zi[r] = z_prev[r] + (z_new[r] - z_prev[r]) * frac
-                mi[r] = 1.0 if (m_prev[r] > 0.5 and m_new[r] > 0.5) else 0.0
-            for i in range(2):
-                ui[i] = u_prev[i] + (u_new[i] - u_prev[i]) * frac
-            flags = step(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg,
-                         kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
-                         innov)
-            for i in range(2):
-                u_last[i] = ui[i]
-            aux[AUX_GRID_K] = k + 1.0
-            steps += 1
-            flags_all |= flags
-            t_last = tg
-            if (flags & stop_mask) != 0:
-                break
-        return steps, flags_all, t_last
-
-    return FilterKernels(n=n, m=m, step=step, run=run, advance=advance,
-                         predict=predict, update=update)
+def platform_kernels(model: str) -> FilterKernels:
+    """Cached compiled kernels of 'EKF2' (reduced model (17)) or 'EKF3' (full model (12))."""
+    if model not in PLATFORM_KERNEL_MODULES:
+        raise ValueError(f"model {model!r} unknown (known: {', '.join(PLATFORM_KERNEL_MODULES)})")
+    mod = importlib.import_module(PLATFORM_KERNEL_MODULES[model])
+    return _collect(vars(mod), mod.n, mod.m)
 
 
 def make_cfg(method: str, *, substeps: int = 1, rtol: float = 1e-6, atol_x: float = 1e-9,

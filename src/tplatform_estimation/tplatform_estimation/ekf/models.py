@@ -18,16 +18,18 @@ EKF2/EKF3 model is built, so this module works without it.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-from numba import njit
 
-from tplatform_estimation.ekf.kernels import FilterKernels, build_filter_kernels
+from tplatform_estimation.ekf.kernels import FilterKernels, build_filter_kernels, platform_kernels
 
 #: Plausible upper bound of an actuator length l_DE [m] (the platform's are ~40 mm).
 L_DE_MAX = 0.5
+#: set_state workspace bounds of the platform: |q_x| [m], |q_y| [m], |alpha| [rad].
+WORKSPACE_BOUNDS = (0.05, 0.02, math.radians(90.0))
 #: Entries of [q; q_dot] that the EKF2 state xi holds, in xi order.
 EKF2_FULL_INDEX = (0, 2, 3, 5)
 
@@ -49,6 +51,8 @@ class EstimatorModel:
     #: Plausible range of a measurement entry (outside: the row is invalid) [m].
     z_low: float = -np.inf
     z_high: float = np.inf
+    #: set_state bounds |q_x| [m], |q_y| [m], |alpha| [rad] of the workspace.
+    workspace: tuple[float, float, float] = (np.inf, np.inf, np.inf)
     #: The raw kernels (f, A, h, C) in the filter signature, for independent re-implementations.
     raw: tuple = ()
     #: Extra objects kept alive (the platform module, parameters).
@@ -88,11 +92,14 @@ class EstimatorModel:
 
 def generic_model(name: str, f: Callable, A: Callable, h: Callable, C: Callable,
                   n: int, m: int, p: np.ndarray,
-                  kinematic: Callable | None = None) -> EstimatorModel:
-    """A model from njit kernels with the filter signatures (identity state map)."""
+                  kinematic: Callable | None = None,
+                  workspace: tuple[float, float, float] = (np.inf, np.inf, np.inf)
+                  ) -> EstimatorModel:
+    """A model from njit kernels with the filter signatures (state = the first n entries
+    of [q; q_dot])."""
     return EstimatorModel(name=name, kernels=build_filter_kernels(f, A, h, C, n, m),
                           p=np.ascontiguousarray(p, dtype=np.float64), kinematic=kinematic,
-                          raw=(f, A, h, C))
+                          raw=(f, A, h, C), workspace=workspace)
 
 
 # -- the platform models --------------------------------------------------------------
@@ -109,76 +116,12 @@ def _platform_module():
     return platform
 
 
-_CACHE: dict[str, FilterKernels] = {}
-
-
-def _full_kernels() -> FilterKernels:
-    if 'EKF3' not in _CACHE:
-        pm = _platform_module()
-        _CACHE['EKF3'] = build_filter_kernels(pm.full_f, pm.full_A, pm.full_h, pm.full_C, 6, 2)
-        _CACHE['EKF3_raw'] = (pm.full_f, pm.full_A, pm.full_h, pm.full_C)
-    return _CACHE['EKF3']
-
-
-def _reduced_adapters():
-    pm = _platform_module()
-    reduced_f, reduced_A = pm.reduced_f, pm.reduced_A
-    q_of_r, J_qr = pm.q_of_r, pm.J_qr
-
-    @njit(cache=True)
-    def f_w(x, u, w, p, out):
-        # (17) has no external-force input: w is ignored
-        reduced_f(x, u, p, out)
-
-    @njit(cache=True)
-    def A_w(x, u, w, p, out):
-        reduced_A(x, u, p, out)
-
-    @njit(cache=True)
-    def to_full(xi, P, p, x6, P6):
-        # q = q(r) (14)-(15), q_dot = J_qr r_dot; P6 = G P G^T, G = blockdiag(J_qr, J_qr)
-        r = xi[:2]
-        q = x6[:3]
-        q_of_r(r, p, q)
-        J = np.empty((3, 2))
-        J_qr(r, p, J)
-        for i in range(3):
-            x6[3 + i] = J[i, 0] * xi[2] + J[i, 1] * xi[3]
-        G = np.zeros((6, 4))
-        for i in range(3):
-            for j in range(2):
-                G[i, j] = J[i, j]
-                G[3 + i, 2 + j] = J[i, j]
-        for a in range(6):
-            for b in range(6):
-                s = 0.0
-                for k in range(4):
-                    for q2 in range(4):
-                        s += G[a, k] * P[k, q2] * G[b, q2]
-                P6[a, b] = s
-
-    @njit(cache=True)
-    def to_full_many(X, p, out):
-        # rows of X [xi] -> rows of out [q; q_dot]
-        J = np.empty((3, 2))
-        for k in range(X.shape[0]):
-            q_of_r(X[k, :2], p, out[k, :3])
-            J_qr(X[k, :2], p, J)
-            for i in range(3):
-                out[k, 3 + i] = J[i, 0] * X[k, 2] + J[i, 1] * X[k, 3]
-
-    return f_w, A_w, to_full, to_full_many
-
-
-def _reduced_kernels():
-    if 'EKF2' not in _CACHE:
-        pm = _platform_module()
-        f_w, A_w, to_full, to_full_many = _reduced_adapters()
-        _CACHE['EKF2'] = build_filter_kernels(f_w, A_w, pm.reduced_h, pm.reduced_C, 4, 2)
-        _CACHE['EKF2_to_full'] = to_full
-        _CACHE['EKF2_to_full_many'] = to_full_many
-        _CACHE['EKF2_raw'] = (f_w, A_w, pm.reduced_h, pm.reduced_C)
-    return _CACHE['EKF2'], _CACHE['EKF2_to_full'], _CACHE['EKF2_to_full_many']
+def _platform_raw(model: str) -> tuple:
+    """The generated module's model functions (filter signature) for the filterpy twin."""
+    import importlib  # noqa: PLC0415
+    from tplatform_estimation.ekf.kernels import PLATFORM_KERNEL_MODULES  # noqa: PLC0415
+    mod = importlib.import_module(PLATFORM_KERNEL_MODULES[model])
+    return (mod.model_f, mod.model_A, mod.model_h, mod.model_C)
 
 
 def platform_p(platform_file: str, model: str, ekf2_d_y: float = 0.0) -> np.ndarray:
@@ -196,9 +139,11 @@ def ekf3_model(p: np.ndarray) -> EstimatorModel:
     from tplatform_estimation.ekf.baselines import KinematicInverter  # noqa: PLC0415
     p = np.ascontiguousarray(p, dtype=np.float64)
     inverter = KinematicInverter(p)
-    return EstimatorModel(name='EKF3', kernels=_full_kernels(), p=p,
+    _platform_module()
+    return EstimatorModel(name='EKF3', kernels=platform_kernels('EKF3'), p=p,
                           kinematic=lambda z, guess=None: inverter.full_state(z, guess),
-                          raw=_CACHE['EKF3_raw'], z_low=0.0, z_high=L_DE_MAX,
+                          raw=_platform_raw('EKF3'), z_low=0.0, z_high=L_DE_MAX,
+                          workspace=WORKSPACE_BOUNDS,
                           extra={'inverter': inverter})
 
 
@@ -206,7 +151,9 @@ def ekf2_model(p: np.ndarray) -> EstimatorModel:
     """EKF2: reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot], outputs l_DE(q(r))."""
     from tplatform_estimation.ekf.baselines import KinematicInverter  # noqa: PLC0415
     p = np.ascontiguousarray(p, dtype=np.float64)
-    kernels, to_full, to_full_many = _reduced_kernels()
+    _platform_module()
+    from tplatform_estimation.ekf.ekf2_map import ekf2_to_full, ekf2_to_full_many  # noqa: PLC0415
+    kernels = platform_kernels('EKF2')
     inverter = KinematicInverter(p)
 
     def kinematic(z: np.ndarray, guess: np.ndarray | None = None) -> np.ndarray | None:
@@ -217,10 +164,11 @@ def ekf2_model(p: np.ndarray) -> EstimatorModel:
         x6 = inverter.full_state(z, g6)
         return None if x6 is None else x6[list(EKF2_FULL_INDEX)].copy()
 
-    return EstimatorModel(name='EKF2', kernels=kernels, p=p, to_full_kernel=to_full,
+    return EstimatorModel(name='EKF2', kernels=kernels, p=p, to_full_kernel=ekf2_to_full,
                           full_index=EKF2_FULL_INDEX, kinematic=kinematic,
-                          raw=_CACHE['EKF2_raw'], z_low=0.0, z_high=L_DE_MAX,
-                          extra={'inverter': inverter, 'to_full_many': to_full_many})
+                          raw=_platform_raw('EKF2'), z_low=0.0, z_high=L_DE_MAX,
+                          workspace=WORKSPACE_BOUNDS,
+                          extra={'inverter': inverter, 'to_full_many': ekf2_to_full_many})
 
 
 def build_model(model: str, platform_file: str, ekf2_d_y: float = 0.0) -> EstimatorModel:

@@ -1,0 +1,417 @@
+"""Body of the compiled continuous-discrete EKF (paper Section IV-B, eqs. (20)-(24)).
+
+Not imported directly: :mod:`tplatform_estimation.ekf.kernels` executes this
+text for a model given at run time (uncached), and ``generate_kernels`` writes
+it, with the model binding in place of the section between the BINDING
+markers, into the cached modules ``_compiled_ekf2.py`` / ``_compiled_ekf3.py``.
+The model functions are ``model_f(x, u, w, p, out[n])``, ``model_A(x, u, w, p,
+out[n, n])``, ``model_h(x, p, out[m])``, ``model_C(x, p, out[m, n])``.
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from tplatform_estimation.ekf.constants import (
+    _DP_A, _DP_C, _DP_E, AUX_GRID_K, AUX_GRID_T0, AUX_H45, AUX_NIS_COUNT, AUX_NIS_MEAN,
+    AUX_NIS_POS, AUX_NIS_RUN, AUX_NIS_SUM, AUX_PROGRESS, CFG_ATOL_P, CFG_ATOL_X, CFG_CORRECT,
+    CFG_MAX_SUB, CFG_METHOD, CFG_NIS_LEVEL, CFG_NIS_STEPS, CFG_RTOL, CFG_SUBSTEPS,
+    FLAG_NO_MEASUREMENT, FLAG_NONFINITE, FLAG_NIS_ALARM, FLAG_P_NOT_PD,
+    FLAG_PARTIAL_MEASUREMENT, FLAG_RK45_LIMIT, FLAG_S_NOT_PD, INFO_FLAGS, INFO_NIS,
+    INFO_NIS_MEAN, INFO_ROWS, INFO_SUBSTEPS, METHOD_FWE, METHOD_RK45)
+from tplatform_estimation.ekf.linalg import all_finite, cholesky_lower, cholesky_solve_inplace
+
+# BINDING-START: replaced by the model binding (n, m, CACHE, model_f/A/h/C)
+CACHE = False
+n = 1
+m = 1
+
+
+def model_f(x, u, w, p, out):
+    raise NotImplementedError('template: bind a model first')
+
+
+model_A = model_h = model_C = model_f
+# BINDING-END
+
+
+@njit(cache=CACHE, error_model='numpy')
+def set_u(ubuf, u0, u1, frac):
+    for i in range(2):
+        ubuf[i] = u0[i] + (u1[i] - u0[i]) * frac
+
+@njit(cache=CACHE, error_model='numpy')
+def deriv(x, P, u, w, Sf, p, Abuf, fx, Pd):
+    # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22)
+    model_f(x, u, w, p, fx)
+    model_A(x, u, w, p, Abuf)
+    for i in range(n):
+        for j in range(i, n):
+            s = 0.0
+            for k in range(n):
+                s += Abuf[i, k] * P[k, j] + P[i, k] * Abuf[j, k]
+            Pd[i, j] = s
+            Pd[j, i] = s
+        Pd[i, i] += Sf[i]
+
+@njit(cache=CACHE, error_model='numpy')
+def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf):
+    Abuf = mats[0]
+    xs = kx[7]
+    Ps = kP[7]
+    set_u(ubuf, u0, u1, tau / hfull)
+    deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
+    if method == METHOD_FWE:
+        for i in range(n):
+            x[i] += hh * kx[0, i]
+            for j in range(n):
+                P[i, j] += hh * kP[0, i, j]
+        return
+    half = 0.5 * hh
+    for i in range(n):
+        xs[i] = x[i] + half * kx[0, i]
+        for j in range(n):
+            Ps[i, j] = P[i, j] + half * kP[0, i, j]
+    set_u(ubuf, u0, u1, (tau + half) / hfull)
+    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[1], kP[1])
+    for i in range(n):
+        xs[i] = x[i] + half * kx[1, i]
+        for j in range(n):
+            Ps[i, j] = P[i, j] + half * kP[1, i, j]
+    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[2], kP[2])
+    for i in range(n):
+        xs[i] = x[i] + hh * kx[2, i]
+        for j in range(n):
+            Ps[i, j] = P[i, j] + hh * kP[2, i, j]
+    set_u(ubuf, u0, u1, (tau + hh) / hfull)
+    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[3], kP[3])
+    sixth = hh / 6.0
+    for i in range(n):
+        x[i] += sixth * (kx[0, i] + 2.0 * kx[1, i] + 2.0 * kx[2, i] + kx[3, i])
+        for j in range(n):
+            P[i, j] += sixth * (kP[0, i, j] + 2.0 * kP[1, i, j] + 2.0 * kP[2, i, j]
+                                + kP[3, i, j])
+
+@njit(cache=CACHE, error_model='numpy')
+def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
+    """Adaptive Dormand-Prince over [0, hfull]; returns (flags, attempts)."""
+    Abuf = mats[0]
+    xs = kx[7]
+    Ps = kP[7]
+    rtol = cfg[CFG_RTOL]
+    atol_x = cfg[CFG_ATOL_X]
+    atol_p = cfg[CFG_ATOL_P]
+    max_sub = max(1, int(cfg[CFG_MAX_SUB]))
+    hs = aux[AUX_H45]
+    if not (hs > 0.0) or hs > hfull:
+        hs = hfull
+    tau = 0.0
+    attempts = 0
+    flags = 0
+    have_k0 = False
+    end = hfull * (1.0 - 1e-12)
+    while tau < end:
+        forced = attempts >= max_sub - 1
+        if forced:
+            hs = hfull - tau
+            flags |= FLAG_RK45_LIMIT
+        h_try = min(hs, hfull - tau)
+        if not have_k0:
+            set_u(ubuf, u0, u1, tau / hfull)
+            deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
+            have_k0 = True
+        for s in range(1, 7):
+            for i in range(n):
+                acc = 0.0
+                for j in range(s):
+                    acc += _DP_A[s, j] * kx[j, i]
+                xs[i] = x[i] + h_try * acc
+                for q in range(n):
+                    acc = 0.0
+                    for j in range(s):
+                        acc += _DP_A[s, j] * kP[j, i, q]
+                    Ps[i, q] = P[i, q] + h_try * acc
+            set_u(ubuf, u0, u1, (tau + _DP_C[s] * h_try) / hfull)
+            deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[s], kP[s])
+        # xs, Ps now hold the 5th-order solution (last stage point, FSAL)
+        err2 = 0.0
+        for i in range(n):
+            e = 0.0
+            for j in range(7):
+                e += _DP_E[j] * kx[j, i]
+            sc = atol_x + rtol * max(abs(x[i]), abs(xs[i]))
+            err2 += (h_try * e / sc) ** 2
+            for q in range(n):
+                e = 0.0
+                for j in range(7):
+                    e += _DP_E[j] * kP[j, i, q]
+                sc = atol_p + rtol * max(abs(P[i, q]), abs(Ps[i, q]))
+                err2 += (h_try * e / sc) ** 2
+        err = math.sqrt(err2 / (n + n * n))
+        attempts += 1
+        if err <= 1.0 or forced:
+            for i in range(n):
+                x[i] = xs[i]
+                kx[0, i] = kx[6, i]
+                for q in range(n):
+                    P[i, q] = Ps[i, q]
+                    kP[0, i, q] = kP[6, i, q]
+            tau += h_try
+            if forced:
+                break
+            fac = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
+            hs = h_try * fac
+            aux[AUX_H45] = hs
+        else:
+            if math.isfinite(err):
+                fac = max(0.2, 0.9 * err ** -0.2)
+            else:
+                fac = 0.2
+            hs = h_try * fac
+    return flags, attempts
+
+@njit(cache=CACHE, error_model='numpy')
+def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
+    """Integrate (21a)-(21b) over one interval hfull [s]; returns (flags, substeps)."""
+    method = int(cfg[CFG_METHOD])
+    if method == METHOD_RK45:
+        return rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
+    nsub = max(1, int(cfg[CFG_SUBSTEPS]))
+    hh = hfull / nsub
+    for s in range(nsub):
+        fixed_step(x, P, s * hh, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf)
+    return 0, nsub
+
+@njit(cache=CACHE, error_model='numpy')
+def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
+    """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
+    model_h(x, p, hbuf)
+    model_C(x, p, Cbuf)
+    rows = 0
+    for r in range(m):
+        innov[r] = np.nan
+        if zmask[r] > 0.5 and math.isfinite(z[r]):
+            # compact the valid rows to the top: row r -> row `rows` (rows <= r)
+            innov[r] = z[r] - hbuf[r]
+            mv[0, rows] = innov[r]
+            mv[2, rows] = Sh[r]
+            for j in range(n):
+                Cbuf[rows, j] = Cbuf[r, j]
+            rows += 1
+    if rows == 0:
+        return FLAG_NO_MEASUREMENT, np.nan, 0
+    flags = FLAG_PARTIAL_MEASUREMENT if rows < m else 0
+    S = Sbuf[0]
+    L = Sbuf[1]
+    PCt = mats[1]  # n x rows, stored in the first columns
+    for i in range(n):
+        for r in range(rows):
+            s = 0.0
+            for k in range(n):
+                s += P[i, k] * Cbuf[r, k]
+            PCt[i, r] = s
+    for a in range(rows):
+        for b in range(rows):
+            s = 0.0
+            for k in range(n):
+                s += Cbuf[a, k] * PCt[k, b]
+            S[a, b] = s
+        S[a, a] += mv[2, a]
+    if not cholesky_lower(S, rows, L):
+        return flags | FLAG_S_NOT_PD, np.nan, rows
+    # K^T = S^-1 (C P) column by column of (C P) = PCt^T  (23a), no inverse
+    for i in range(n):
+        for r in range(rows):
+            mv[1, r] = PCt[i, r]
+        cholesky_solve_inplace(L, rows, mv[1])
+        for r in range(rows):
+            Kbuf[i, r] = mv[1, r]
+    # NIS = nu^T S^-1 nu
+    for r in range(rows):
+        mv[1, r] = mv[0, r]
+    cholesky_solve_inplace(L, rows, mv[1])
+    nis = 0.0
+    for r in range(rows):
+        nis += mv[0, r] * mv[1, r]
+    # (23b)
+    for i in range(n):
+        s = 0.0
+        for r in range(rows):
+            s += Kbuf[i, r] * mv[0, r]
+        x[i] += s
+    # (23c) Joseph form: (I - K C) P (I - K C)^T + K S_h K^T
+    IKC = mats[4]
+    T = mats[2]
+    for i in range(n):
+        for j in range(n):
+            s = 1.0 if i == j else 0.0
+            for r in range(rows):
+                s -= Kbuf[i, r] * Cbuf[r, j]
+            IKC[i, j] = s
+    for i in range(n):
+        for j in range(n):
+            s = 0.0
+            for k in range(n):
+                s += IKC[i, k] * P[k, j]
+            T[i, j] = s
+    for i in range(n):
+        for j in range(i, n):
+            s = 0.0
+            for k in range(n):
+                s += T[i, k] * IKC[j, k]
+            for r in range(rows):
+                s += Kbuf[i, r] * mv[2, r] * Kbuf[j, r]
+            P[i, j] = s
+            P[j, i] = s
+    return flags, nis, rows
+
+@njit(cache=CACHE, error_model='numpy')
+def monitor(nis, rows, cfg, ring, aux):
+    """Windowed mean of NIS/dof; returns FLAG_NIS_ALARM when sustained above the level."""
+    wlen = ring.shape[0]
+    val = min(nis / rows, 1e6)
+    pos = int(aux[AUX_NIS_POS])
+    count = int(aux[AUX_NIS_COUNT])
+    if count >= wlen:
+        aux[AUX_NIS_SUM] -= ring[pos]
+    ring[pos] = val
+    aux[AUX_NIS_SUM] += val
+    pos += 1
+    if pos >= wlen:
+        pos = 0
+        total = 0.0  # exact re-sum once per window against drift
+        for k in range(wlen):
+            total += ring[k]
+        aux[AUX_NIS_SUM] = total
+    count = min(count + 1, wlen)
+    aux[AUX_NIS_POS] = pos
+    aux[AUX_NIS_COUNT] = count
+    mean = aux[AUX_NIS_SUM] / count
+    aux[AUX_NIS_MEAN] = mean
+    level = cfg[CFG_NIS_LEVEL]
+    if level > 0.0 and count >= wlen and mean > level:
+        aux[AUX_NIS_RUN] += 1.0
+    else:
+        aux[AUX_NIS_RUN] = 0.0
+    if level > 0.0 and aux[AUX_NIS_RUN] >= max(1.0, cfg[CFG_NIS_STEPS]):
+        return FLAG_NIS_ALARM
+    return 0
+
+@njit(cache=CACHE, error_model='numpy')
+def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
+         kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov):
+    """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
+
+    Returns the FLAG_* mask (also in info[INFO_FLAGS])."""
+    flags, nsub = predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
+    info[INFO_SUBSTEPS] = nsub
+    info[INFO_NIS] = np.nan
+    info[INFO_ROWS] = 0
+    # keep P symmetric: products and stage sums leave round-off asymmetry
+    for i in range(n):
+        for j in range(i + 1, n):
+            s = 0.5 * (P[i, j] + P[j, i])
+            P[i, j] = s
+            P[j, i] = s
+    if not (all_finite(x) and all_finite(P)):
+        flags |= FLAG_NONFINITE
+        info[INFO_FLAGS] = flags
+        info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
+        return flags
+    if cfg[CFG_CORRECT] > 0.5:
+        uflags, nis, rows = update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv,
+                                   innov)
+        flags |= uflags
+        info[INFO_NIS] = nis
+        info[INFO_ROWS] = rows
+        if rows > 0 and (uflags & FLAG_S_NOT_PD) == 0:
+            flags |= monitor(nis, rows, cfg, ring, aux)
+    else:
+        flags |= FLAG_NO_MEASUREMENT
+    if not (all_finite(x) and all_finite(P)):
+        flags |= FLAG_NONFINITE
+    elif not cholesky_lower(P, n, mats[3]):
+        flags |= FLAG_P_NOT_PD
+    info[INFO_FLAGS] = flags
+    info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
+    return flags
+
+@njit(cache=CACHE, error_model='numpy')
+def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
+        kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
+        X_out, P_out, info_out, innov_out):
+    """Offline loop over an update grid with constant step hfull [s].
+
+    Row k of U [V^2], Z [m], M (1 valid / 0 invalid) belongs to grid time t_0 + k hfull.
+    Steps k = start..N-1 (predict from row k-1 to row k, update with Z[k]); writes
+    X_out[k], info_out[k], innov_out[k] and, if P_out has N rows, P_out[k].
+    Stops after the first step whose flags intersect stop_mask and returns its
+    index; returns N when the grid is done.
+    """
+    N = U.shape[0]
+    keep_p = P_out.shape[0] == N
+    for k in range(start, N):
+        flags = step(x, P, hfull, U[k - 1], U[k], w, Z[k], M[k], Sf, Sh, p, cfg,
+                     kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
+                     innov)
+        for i in range(n):
+            X_out[k, i] = x[i]
+        if keep_p:
+            for i in range(n):
+                for j in range(n):
+                    P_out[k, i, j] = P[i, j]
+        for i in range(info.shape[0]):
+            info_out[k, i] = info[i]
+        for r in range(m):
+            innov_out[k, r] = innov[r]
+        if (flags & stop_mask) != 0:
+            return k
+    return N
+
+@njit(cache=CACHE, error_model='numpy')
+def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_new,
+            u_last, w, Sf, Sh, p, cfg, stop_mask,
+            kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
+            zi, mi, ui):
+    """Online: take every update-grid step with grid time in (t_prev, t_new] [s].
+
+    z and u at a grid time are interpolated linearly between the previous
+    measurement (t_prev, z_prev, u_prev) and the new one; a row is valid when
+    every end it is interpolated from is valid. ``u_last`` holds u at the last grid time and is
+    updated. Returns (steps taken, OR of their flags, grid time of the last
+    step); stops early after a step whose flags intersect stop_mask.
+    """
+    span = t_new - t_prev
+    tol = 1e-9 * hgrid
+    steps = 0
+    flags_all = 0
+    t_last = np.nan
+    t0 = aux[AUX_GRID_T0]
+    while True:
+        k = aux[AUX_GRID_K]
+        tg = t0 + k * hgrid
+        if tg > t_new + tol:
+            break
+        frac = 1.0 if span <= 0.0 else (tg - t_prev) / span
+        frac = min(1.0, max(0.0, frac))
+        for r in range(m):
+            zi[r] = z_prev[r] + (z_new[r] - z_prev[r]) * frac
+            # valid where the interpolation only uses valid ends
+            ok_new = m_new[r] > 0.5 or frac < 1e-9
+            ok_prev = m_prev[r] > 0.5 or frac > 1.0 - 1e-9
+            mi[r] = 1.0 if (ok_new and ok_prev) else 0.0
+        for i in range(2):
+            ui[i] = u_prev[i] + (u_new[i] - u_prev[i]) * frac
+        flags = step(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg,
+                     kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
+                     innov)
+        for i in range(2):
+            u_last[i] = ui[i]
+        aux[AUX_GRID_K] = k + 1.0
+        steps += 1
+        flags_all |= flags
+        t_last = tg
+        if (flags & stop_mask) != 0:
+            break
+    return steps, flags_all, t_last
+
