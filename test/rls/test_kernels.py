@@ -32,6 +32,10 @@ def test_bound_covariance_clips_eigenvalues(log_l1, log_l2, angle, log_lo, log_h
         assert acted == clearly_outside
     np.testing.assert_allclose(cov[0], want, rtol=1e-6, atol=1e-9 * hi)
     np.testing.assert_allclose(cov[0], cov[0].T)
+    # the scalar form used inside the RLS loop gives the same matrix
+    a, b, d, acted2 = kernels._bound2(p[0, 0], p[0, 1], p[1, 1], lo, hi)
+    np.testing.assert_allclose([[a, b], [b, d]], cov[0], rtol=1e-12, atol=1e-12 * hi)
+    assert acted2 == acted
 
 
 def test_noise_free_rc_is_identified_exactly():

@@ -27,7 +27,7 @@ def sample_length_map(path):
 
 @pytest.fixture
 def node_env(repo_root, tmp_path, start_node):
-    from conftest import installed_executable
+    from tplatform_testing import installed_executable
     exe = installed_executable('tplatform_estimation', 'capacitance_estimator')
     if not exe.exists():
         pytest.fail(f'{exe} is missing: build the workspace (./tplatform exec ...)')
@@ -60,7 +60,7 @@ def test_node_estimates_publishes_and_reports(rclpy_context, node_env):
     from rclpy.qos import qos_profile_sensor_data
     from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
 
-    from conftest import spin_until
+    from tplatform_testing import spin_until
 
     proc, lmap = node_env
     rec = synthetic.simulate(0.6, (synthetic.ChannelSpec(),
@@ -167,7 +167,7 @@ def test_node_estimates_publishes_and_reports(rclpy_context, node_env):
 
 
 def test_node_refuses_inconsistent_start_parameters(repo_root):
-    from conftest import installed_executable
+    from tplatform_testing import installed_executable
     exe = installed_executable('tplatform_estimation', 'capacitance_estimator')
     proc = subprocess.run([str(exe), '--ros-args', '-p', 'excitation_frequency:=6000.0'],
                           capture_output=True, text=True, timeout=60)
@@ -176,7 +176,7 @@ def test_node_refuses_inconsistent_start_parameters(repo_root):
 
 
 def test_node_help_has_example(repo_root):
-    from conftest import installed_executable
+    from tplatform_testing import installed_executable
     exe = installed_executable('tplatform_estimation', 'capacitance_estimator')
     proc = subprocess.run([str(exe), '--help'], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0

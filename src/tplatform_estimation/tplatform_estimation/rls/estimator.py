@@ -273,6 +273,10 @@ class CapacitanceEstimator:
         for col in (K.IS_HAS_PREV, K.IS_PAIR_POS, K.IS_PAIR_COUNT, K.IS_V_POS, K.IS_V_COUNT,
                     K.IS_SETTLE, K.IS_EXCITED):
             ist[:, col] = 0
+        self._ring_dv2[:] = 0.0
+        self._ring_di2[:] = 0.0
+        self._fstate[:, K.FS_SUM_DV2] = 0.0
+        self._fstate[:, K.FS_SUM_DI2] = 0.0
 
     @property
     def theta(self) -> np.ndarray:

@@ -65,7 +65,9 @@ ST_INFORMATIONAL = ST_COVARIANCE_BOUNDED | ST_NUMERIC
 FS_V_PREV = 0         # last valid voltage sample [V]
 FS_I_PREV = 1         # last valid current sample [A]
 FS_ERR_MEDIAN = 2     # running median of |a-priori error| [V] (NaN until the first update)
-FS_SIZE = 3
+FS_SUM_DV2 = 3        # sum of ring_dv2 [V^2]
+FS_SUM_DI2 = 4        # sum of ring_di2 [A^2]
+FS_SIZE = 5
 
 # |e| of a Gaussian error has median 0.6745 sigma.
 MEDIAN_ABS_TO_SIGMA = 1.0 / 0.6744897501960817
@@ -123,6 +125,12 @@ def _bound_covariance(cov: np.ndarray, j: int, p_min: float, p_max: float) -> bo
     a = cov[j, 0, 0]
     b = 0.5 * (cov[j, 0, 1] + cov[j, 1, 0])
     d = cov[j, 1, 1]
+    ab = abs(b)
+    # Gershgorin discs inside [p_min, p_max]: the eigenvalues are too; skip the square root.
+    if a - ab >= p_min and d - ab >= p_min and a + ab <= p_max and d + ab <= p_max:
+        cov[j, 0, 1] = b
+        cov[j, 1, 0] = b
+        return False
     l1, l2 = _eig_sym2(a, b, d)
     if l1 <= p_max and l2 >= p_min:
         cov[j, 0, 1] = b
@@ -189,6 +197,29 @@ def _channel_valid(j: int, cfg: np.ndarray, theta: np.ndarray, cov: np.ndarray,
 
 
 @njit(cache=True)
+def _bound2(a: float, b: float, d: float, p_min: float, p_max: float):
+    """Scalar form of :func:`_bound_covariance`: returns (a, b, d, acted)."""
+    ab = abs(b)
+    if a - ab >= p_min and d - ab >= p_min and a + ab <= p_max and d + ab <= p_max:
+        return a, b, d, False
+    l1, l2 = _eig_sym2(a, b, d)
+    if l1 <= p_max and l2 >= p_min:
+        return a, b, d, False
+    c1 = min(max(l1, p_min), p_max)
+    c2 = min(max(l2, p_min), p_max)
+    ux, uy = b, l1 - a
+    wx, wy = l1 - d, b
+    nu = ux * ux + uy * uy
+    nw = wx * wx + wy * wy
+    if nw > nu:
+        ux, uy, nu = wx, wy, nw
+    if nu <= 0.0 or not math.isfinite(nu):
+        return c1, 0.0, c1, True
+    dc = c1 - c2
+    return c2 + dc * ux * ux / nu, dc * ux * uy / nu, c2 + dc * uy * uy / nu, True
+
+
+@njit(cache=True)
 def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.ndarray,
                      theta: np.ndarray, cov: np.ndarray, fstate: np.ndarray,
                      ring_dv2: np.ndarray, ring_di2: np.ndarray, ring_v: np.ndarray,
@@ -202,11 +233,48 @@ def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.n
     v_thr = cfg[CFG_V_THRESH]
     i_thr = cfg[CFG_I_THRESH]
     window = int(cfg[CFG_WINDOW])
+    settle_needed = int(cfg[CFG_SETTLE])
+    prewarp = cfg[CFG_PREWARP]
+    c_min = cfg[CFG_C_MIN]
+    c_max = cfg[CFG_C_MAX]
+    r_min = cfg[CFG_R_MIN]
+    r_max = cfg[CFG_R_MAX]
     clip = cfg[CFG_CLIP]
     outlier = cfg[CFG_OUTLIER]
     rate = cfg[CFG_SCALE_RATE]
     up = math.exp(rate)
     down = math.exp(-rate)
+    v_sum_thr = (v_thr * inc_gain) ** 2 * window
+    i_sum_thr = (i_thr * inc_gain) ** 2 * window
+
+    # The state lives in locals inside the loop (registers, no aliasing); stored back after.
+    th0 = theta[j, 0]
+    th1 = theta[j, 1]
+    p00 = cov[j, 0, 0]
+    p01 = cov[j, 0, 1]
+    p11 = cov[j, 1, 1]
+    v_prev = fstate[j, FS_V_PREV]
+    i_prev = fstate[j, FS_I_PREV]
+    med = fstate[j, FS_ERR_MEDIAN]
+    sum_dv2 = fstate[j, FS_SUM_DV2]
+    sum_di2 = fstate[j, FS_SUM_DI2]
+    has_prev = istate[j, IS_HAS_PREV]
+    pair_pos = istate[j, IS_PAIR_POS]
+    pair_count = istate[j, IS_PAIR_COUNT]
+    v_pos = istate[j, IS_V_POS]
+    v_count = istate[j, IS_V_COUNT]
+    settle = istate[j, IS_SETTLE]
+    excited_last = istate[j, IS_EXCITED]
+    n_updates = istate[j, IS_UPDATES]
+    n_invalid = 0
+    n_pairs = 0
+    n_upd = 0
+    n_held = 0
+    n_bound = 0
+    n_numeric = 0
+    n_clipped = 0
+    n_outliers = 0
+
     n = v.shape[0]
     for k in range(start, n):
         xv = v[k]
@@ -214,126 +282,154 @@ def _process_channel(v: np.ndarray, i: np.ndarray, start: int, j: int, cfg: np.n
         if not (math.isfinite(xv) and math.isfinite(xi)
                 and abs(xv) <= ABS_VOLTAGE_LIMIT and abs(xi) <= ABS_CURRENT_LIMIT):
             # Skip the sample; (18) needs k and k-1, so the pair restarts at the next one.
-            counts[j, CT_INVALID] += 1
-            istate[j, IS_HAS_PREV] = 0
-            istate[j, IS_SETTLE] = 0
-            istate[j, IS_EXCITED] = 0
+            n_invalid += 1
+            has_prev = 0
+            settle = 0
+            excited_last = 0
         else:
             # Drive-voltage moving average over one excitation period.
-            pos = istate[j, IS_V_POS]
-            ring_v[j, pos] = xv
-            istate[j, IS_V_POS] = (pos + 1) % window
-            if istate[j, IS_V_COUNT] < window:
-                istate[j, IS_V_COUNT] += 1
-            if istate[j, IS_HAS_PREV] == 1:
-                dv = xv - fstate[j, FS_V_PREV]
-                di = xi - fstate[j, FS_I_PREV]
-                si = xi + fstate[j, FS_I_PREV]
-                counts[j, CT_PAIRS] += 1
-                pos = istate[j, IS_PAIR_POS]
-                ring_dv2[j, pos] = dv * dv
-                ring_di2[j, pos] = di * di
-                istate[j, IS_PAIR_POS] = (pos + 1) % window
-                if istate[j, IS_PAIR_COUNT] < window:
-                    istate[j, IS_PAIR_COUNT] += 1
-                excited = False
-                if istate[j, IS_PAIR_COUNT] == window:
-                    exc_v = _ring_rms(ring_dv2, j, window) / inc_gain
-                    exc_i = _ring_rms(ring_di2, j, window) / inc_gain
-                    excited = exc_v >= v_thr and exc_i >= i_thr
-                if excited:
+            ring_v[j, v_pos] = xv
+            v_pos += 1
+            if v_pos == window:
+                v_pos = 0
+            if v_count < window:
+                v_count += 1
+            if has_prev == 1:
+                dv = xv - v_prev
+                di = xi - i_prev
+                si = xi + i_prev
+                n_pairs += 1
+                # Excitation monitor: running sums of the squared increments over the last
+                # window pairs (summed afresh at every wrap, so rounding cannot accumulate).
+                dv2 = dv * dv
+                di2 = di * di
+                sum_dv2 += dv2 - ring_dv2[j, pair_pos]
+                sum_di2 += di2 - ring_di2[j, pair_pos]
+                ring_dv2[j, pair_pos] = dv2
+                ring_di2[j, pair_pos] = di2
+                pair_pos += 1
+                if pair_pos == window:
+                    pair_pos = 0
+                    sum_dv2 = 0.0
+                    sum_di2 = 0.0
+                    for m in range(window):
+                        sum_dv2 += ring_dv2[j, m]
+                        sum_di2 += ring_di2[j, m]
+                if pair_count < window:
+                    pair_count += 1
+                # RMS >= threshold  <=>  sum >= (threshold * inc_gain)^2 * window
+                if pair_count == window and sum_dv2 >= v_sum_thr and sum_di2 >= i_sum_thr:
                     # RLS step with exponential forgetting, eq. (18) as y = phi^T theta.
-                    p00 = cov[j, 0, 0]
-                    p01 = cov[j, 0, 1]
-                    p11 = cov[j, 1, 1]
                     pp0 = p00 * di + p01 * si
                     pp1 = p01 * di + p11 * si
                     den = lam + di * pp0 + si * pp1
-                    err = dv - theta[j, 0] * di - theta[j, 1] * si
+                    err = dv - th0 * di - th1 * si
                     if den > 0.0 and math.isfinite(den) and math.isfinite(err):
-                        # Robust (Huber) step: the error is clipped at clip * sigma, sigma from
-                        # a running median of |e|, so that a transient that (18) does not
-                        # model (excitation switched on/off, a drive corner, a glitch) moves
-                        # theta by a bounded amount; a gross outlier also restarts settling.
-                        med = fstate[j, FS_ERR_MEDIAN]
+                        # Robust (Huber) step: the error is clipped at clip * sigma, sigma
+                        # from a running median of |e|, so that a transient (18) does not
+                        # model (excitation switched on/off, a drive corner, a glitch)
+                        # moves theta by a bounded amount; a gross outlier restarts settling.
                         abs_err = abs(err)
                         if math.isnan(med):
-                            fstate[j, FS_ERR_MEDIAN] = abs_err
+                            med = abs_err
                         else:
                             sigma = med * MEDIAN_ABS_TO_SIGMA
                             if outlier > 0.0 and abs_err > outlier * sigma:
-                                counts[j, CT_OUTLIERS] += 1
-                                istate[j, IS_SETTLE] = -1
+                                n_outliers += 1
+                                settle = -1
                             if clip > 0.0 and abs_err > clip * sigma:
                                 err = clip * sigma if err > 0.0 else -clip * sigma
-                                counts[j, CT_CLIPPED] += 1
-                            # Log-domain median tracker: +-rate per sample, outlier-proof.
-                            fstate[j, FS_ERR_MEDIAN] = med * (up if abs_err > med else down)
+                                n_clipped += 1
+                            # Log-domain median tracker: +-rate per update, outlier-proof.
+                            med = med * (up if abs_err > med else down)
                         k0 = pp0 / den
                         k1 = pp1 / den
-                        theta[j, 0] += k0 * err
-                        theta[j, 1] += k1 * err
-                        cov[j, 0, 0] = (p00 - k0 * pp0) / lam
-                        q01 = (p01 - k0 * pp1) / lam
-                        cov[j, 0, 1] = q01
-                        cov[j, 1, 0] = q01
-                        cov[j, 1, 1] = (p11 - k1 * pp1) / lam
-                        if _bound_covariance(cov, j, p_min, p_max):
-                            counts[j, CT_BOUND] += 1
-                        counts[j, CT_UPDATES] += 1
-                        istate[j, IS_UPDATES] += 1
-                        istate[j, IS_SETTLE] += 1
-                        istate[j, IS_EXCITED] = 1
+                        th0 += k0 * err
+                        th1 += k1 * err
+                        p00, p01, p11, acted = _bound2((p00 - k0 * pp0) / lam,
+                                                       (p01 - k0 * pp1) / lam,
+                                                       (p11 - k1 * pp1) / lam, p_min, p_max)
+                        if acted:
+                            n_bound += 1
+                        n_upd += 1
+                        n_updates += 1
+                        settle += 1
+                        excited_last = 1
                     else:
-                        counts[j, CT_NUMERIC] += 1
-                        istate[j, IS_SETTLE] = 0
-                        istate[j, IS_EXCITED] = 0
+                        n_numeric += 1
+                        settle = 0
+                        excited_last = 0
                 else:
                     # Weak or absent excitation: hold theta and P exactly (no forgetting),
                     # so P cannot wind up and the estimate cannot drift on noise.
-                    counts[j, CT_HELD] += 1
-                    istate[j, IS_SETTLE] = 0
-                    istate[j, IS_EXCITED] = 0
-            fstate[j, FS_V_PREV] = xv
-            fstate[j, FS_I_PREV] = xi
-            istate[j, IS_HAS_PREV] = 1
+                    n_held += 1
+                    settle = 0
+                    excited_last = 0
+            v_prev = xv
+            i_prev = xi
+            has_prev = 1
         if use_trace:
-            th2 = theta[j, 1]
-            trace_c[j, k] = cfg[CFG_PREWARP] / th2 if th2 > 0.0 else math.nan
-            trace_r[j, k] = theta[j, 0]
-            trace_valid[j, k] = _channel_valid(j, cfg, theta, cov, istate)
+            c_k = prewarp / th1 if th1 > 0.0 else math.nan
+            trace_c[j, k] = c_k
+            trace_r[j, k] = th0
+            trace_valid[j, k] = (excited_last == 1 and settle >= settle_needed
+                                 and c_min <= c_k <= c_max and r_min <= th0 <= r_max)
 
-    th2 = theta[j, 1]
-    out[j, OUT_C] = cfg[CFG_PREWARP] / th2 if th2 > 0.0 else math.nan
-    out[j, OUT_R] = theta[j, 0]
-    vc = istate[j, IS_V_COUNT]
-    if vc > 0:
+    theta[j, 0] = th0
+    theta[j, 1] = th1
+    cov[j, 0, 0] = p00
+    cov[j, 0, 1] = p01
+    cov[j, 1, 0] = p01
+    cov[j, 1, 1] = p11
+    fstate[j, FS_V_PREV] = v_prev
+    fstate[j, FS_I_PREV] = i_prev
+    fstate[j, FS_ERR_MEDIAN] = med
+    fstate[j, FS_SUM_DV2] = sum_dv2
+    fstate[j, FS_SUM_DI2] = sum_di2
+    istate[j, IS_HAS_PREV] = has_prev
+    istate[j, IS_PAIR_POS] = pair_pos
+    istate[j, IS_PAIR_COUNT] = pair_count
+    istate[j, IS_V_POS] = v_pos
+    istate[j, IS_V_COUNT] = v_count
+    istate[j, IS_SETTLE] = settle
+    istate[j, IS_EXCITED] = excited_last
+    istate[j, IS_UPDATES] = n_updates
+    counts[j, CT_INVALID] = n_invalid
+    counts[j, CT_PAIRS] = n_pairs
+    counts[j, CT_UPDATES] = n_upd
+    counts[j, CT_HELD] = n_held
+    counts[j, CT_BOUND] = n_bound
+    counts[j, CT_NUMERIC] = n_numeric
+    counts[j, CT_CLIPPED] = n_clipped
+    counts[j, CT_OUTLIERS] = n_outliers
+
+    out[j, OUT_C] = prewarp / th1 if th1 > 0.0 else math.nan
+    out[j, OUT_R] = th0
+    if v_count > 0:
         s = 0.0
-        for m in range(vc):
+        for m in range(v_count):
             s += ring_v[j, m]
-        out[j, OUT_DRIVE] = s / vc
+        out[j, OUT_DRIVE] = s / v_count
     else:
         out[j, OUT_DRIVE] = math.nan
-    pc = istate[j, IS_PAIR_COUNT]
-    out[j, OUT_EXC_V] = _ring_rms(ring_dv2, j, pc) / inc_gain
-    out[j, OUT_EXC_I] = _ring_rms(ring_di2, j, pc) / inc_gain
-    l1, _ = _eig_sym2(cov[j, 0, 0], cov[j, 0, 1], cov[j, 1, 1])
+    out[j, OUT_EXC_V] = _ring_rms(ring_dv2, j, pair_count) / inc_gain
+    out[j, OUT_EXC_I] = _ring_rms(ring_di2, j, pair_count) / inc_gain
+    l1, _ = _eig_sym2(p00, p01, p11)
     out[j, OUT_P_MAX_EIG] = l1
-    out[j, OUT_ERR_SIGMA] = fstate[j, FS_ERR_MEDIAN] * MEDIAN_ABS_TO_SIGMA
+    out[j, OUT_ERR_SIGMA] = med * MEDIAN_ABS_TO_SIGMA
     status = 0
-    if counts[j, CT_PAIRS] == 0:
+    if n_pairs == 0:
         status |= ST_NO_DATA
-    if not (pc == window and out[j, OUT_EXC_V] >= v_thr and out[j, OUT_EXC_I] >= i_thr):
+    if not (pair_count == window and out[j, OUT_EXC_V] >= v_thr and out[j, OUT_EXC_I] >= i_thr):
         status |= ST_NO_EXCITATION
-    if istate[j, IS_SETTLE] < cfg[CFG_SETTLE]:
+    if settle < settle_needed:
         status |= ST_SETTLING
     c = out[j, OUT_C]
-    r = out[j, OUT_R]
-    if not (cfg[CFG_C_MIN] <= c <= cfg[CFG_C_MAX] and cfg[CFG_R_MIN] <= r <= cfg[CFG_R_MAX]):
+    if not (c_min <= c <= c_max and r_min <= th0 <= r_max):
         status |= ST_OUT_OF_RANGE
-    if counts[j, CT_BOUND] > 0:
+    if n_bound > 0:
         status |= ST_COVARIANCE_BOUNDED
-    if counts[j, CT_NUMERIC] > 0:
+    if n_numeric > 0:
         status |= ST_NUMERIC
     out[j, OUT_STATUS] = status
     valid = (status & ~ST_INFORMATIONAL) == 0 and _channel_valid(j, cfg, theta, cov, istate)
@@ -358,9 +454,6 @@ def rls_block(v1: np.ndarray, i1: np.ndarray, v2: np.ndarray, i2: np.ndarray, st
     and fills counts (2, CT_SIZE) and writes out (2, OUT_SIZE). When trace_c has at least
     n columns, the per-sample C [F], R [Ohm] and validity are written to trace_* [j, k].
     """
-    for j in range(2):
-        for c in range(CT_SIZE):
-            counts[j, c] = 0
     use_trace = trace_c.shape[1] >= v1.shape[0]
     _process_channel(v1, i1, start, 0, cfg, theta, cov, fstate, ring_dv2, ring_di2, ring_v,
                      istate, counts, out, trace_c, trace_r, trace_valid, use_trace, map_coeffs)
