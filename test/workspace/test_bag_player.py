@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-from conftest import installed_executable, spin_until
+from tplatform_testing import installed_executable, spin_until
 from tplatform_estimation import bagio
 
 N = 300

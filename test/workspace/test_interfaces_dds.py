@@ -24,7 +24,7 @@ def test_every_message_type_round_trips_between_processes(rclpy_context):
     import tplatform_interfaces.msg as tmsg
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-    from conftest import spin_until
+    from tplatform_testing import spin_until
 
     child = subprocess.Popen([sys.executable, str(HERE / 'publish_samples.py')], env=dict(os.environ),
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import psutil
 
-from conftest import ROOT, spin_until
+from tplatform_testing import ROOT, spin_until
 
 TPLATFORM = str(ROOT / 'tplatform')
 

@@ -1,0 +1,49 @@
+"""Helpers shared by the test suite (importable as ``tplatform_testing``: test/ is on the
+pytest pythonpath). Fixtures live in conftest.py."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def installed_executable(pkg: str, exe: str) -> Path:
+    return ROOT / 'install' / pkg / 'lib' / pkg / exe
+
+
+class NodeProcess:
+    """A node started as its own process; stopped with SIGINT like ros2 launch does."""
+
+    def __init__(self, argv: list[str], env: dict[str, str] | None = None) -> None:
+        self.argv = argv
+        self.proc = subprocess.Popen(argv, env=env or dict(os.environ), stdout=subprocess.PIPE,
+                                     stderr=subprocess.STDOUT, text=True)
+
+    def stop(self, timeout: float = 10.0) -> str:
+        if self.proc.poll() is None:
+            self.proc.send_signal(subprocess.signal.SIGINT)
+            try:
+                self.proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        return self.proc.stdout.read() if self.proc.stdout else ''
+
+
+def spin_until(node, predicate, timeout: float = 10.0) -> bool:
+    """Spin ``node`` until ``predicate()`` is true or ``timeout`` seconds pass."""
+    import rclpy
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=0.05)
+        if predicate():
+            return True
+    return predicate()
+
+
+def python_exe() -> str:
+    return sys.executable
