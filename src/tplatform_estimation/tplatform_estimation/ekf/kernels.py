@@ -30,6 +30,7 @@ allocates per step. Units are those of the model (SI); time in seconds.
 from __future__ import annotations
 
 import importlib
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, NamedTuple
@@ -140,8 +141,45 @@ def platform_kernels(model: str) -> FilterKernels:
     """Cached compiled kernels of 'EKF2' (reduced model (17)) or 'EKF3' (full model (12))."""
     if model not in PLATFORM_KERNEL_MODULES:
         raise ValueError(f"model {model!r} unknown (known: {', '.join(PLATFORM_KERNEL_MODULES)})")
-    mod = importlib.import_module(PLATFORM_KERNEL_MODULES[model])
+    name = PLATFORM_KERNEL_MODULES[model]
+    if name not in sys.modules:
+        _drop_stale_cache(name)
+    mod = importlib.import_module(name)
     return _collect(vars(mod), mod.n, mod.m)
+
+
+def _drop_stale_cache(module_name: str) -> None:
+    """Delete numba's cache of a generated kernel module when the model source changed.
+
+    Numba keys a cached function by its own file only, while the model kernels
+    are compiled into it; a changed model would otherwise be served stale. The
+    stamp is a hash of the model package's Python sources.
+    """
+    import hashlib  # noqa: PLC0415
+
+    from numba.core.config import CACHE_DIR  # noqa: PLC0415
+    model_dir = Path(__file__).resolve().parent.parent / 'model'
+    digest = hashlib.sha256()
+    for src in sorted(model_dir.glob('*.py')):
+        digest.update(src.name.encode())
+        digest.update(src.read_bytes())
+    stamp_text = digest.hexdigest()
+    stem = module_name.rsplit('.', 1)[-1]
+    folders = [Path(__file__).resolve().parent / '__pycache__']
+    if CACHE_DIR:
+        folders += [Path(CACHE_DIR)]
+    for folder in folders:
+        stamp = folder / f'{stem}.model-stamp'
+        try:
+            if stamp.exists() and stamp.read_text() == stamp_text:
+                continue
+            files = list(folder.rglob(f'{stem}.*.nbi')) + list(folder.rglob(f'{stem}.*.nbc'))
+            for cached in files:
+                cached.unlink(missing_ok=True)
+            folder.mkdir(parents=True, exist_ok=True)
+            stamp.write_text(stamp_text)
+        except OSError:  # read-only install: numba then caches elsewhere or not at all
+            continue
 
 
 def make_cfg(method: str, *, substeps: int = 1, rtol: float = 1e-6, atol_x: float = 1e-9,

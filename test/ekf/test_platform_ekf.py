@@ -1,0 +1,212 @@
+"""EKF2 / EKF3 on the T-Platform model, on a simulated run with known truth.
+
+The truth is the full model (12) integrated by Radau from the zero-voltage
+equilibrium, driven by alternating unipolar half-sines of 2.9 kV; l_DE is
+measured at 1 kHz with 10 um white noise (ekf.simulation.synthetic_run).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tplatform_estimation.ekf import kernels as kn
+from tplatform_estimation.ekf.baselines import KinematicInverter, run_open_loop
+from tplatform_estimation.ekf.config import PoseEstimatorConfig
+from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
+from tplatform_estimation.ekf.filterpy_twin import FilterpyTwin
+from tplatform_estimation.ekf.models import build_model, platform_p
+from tplatform_estimation.ekf.simulation import synthetic_run
+
+DEG = math.pi / 180.0
+
+
+@pytest.fixture(scope='module')
+def run():
+    return synthetic_run(platform_p('paper_appendix.yaml', 'EKF3'), duration=2.0,
+                         frequency=1.0, noise_std=1e-5, seed=3)
+
+
+@pytest.fixture(scope='module')
+def models():
+    return {name: build_model(name, 'paper_appendix.yaml') for name in ('EKF2', 'EKF3')}
+
+
+def wrong_x0(run):
+    x0 = run.x[0].copy()
+    x0[0] += 2e-3       # 2 mm
+    x0[2] += 3.0 * DEG  # 3 deg
+    return tuple(x0)
+
+
+def config(model, integrator, rate, run, **changes):
+    values = dict(model=model, integrator=integrator, update_rate=rate, initial_state='x0',
+                  x0=wrong_x0(run))
+    values.update(changes)
+    return PoseEstimatorConfig.from_values(values)
+
+
+def truth_on(grid, run):
+    return np.stack([np.interp(grid, run.t, run.x[:, i]) for i in range(6)], 1)
+
+
+def rms(a):
+    return float(np.sqrt(np.mean(a * a)))
+
+
+@pytest.mark.parametrize('model, integrator, rate, tol_qx, tol_alpha_deg', [
+    ('EKF2', 'rk4', 1000.0, 0.5e-3, 1.0),
+    ('EKF2', 'fwe', 6400.0, 0.5e-3, 1.0),  # FWE: P loses PD at 3.2 kHz with these S_f
+    ('EKF3', 'rk45', 1000.0, 0.05e-3, 0.05),
+    ('EKF3', 'rk4', 25600.0, 0.05e-3, 0.05),
+])
+def test_converges_from_a_wrong_initial_state(run, models, model, integrator, rate, tol_qx,
+                                              tol_alpha_deg):
+    est = PoseEstimator(config(model, integrator, rate, run), models[model])
+    res = est.run_offline(run.t, run.z, run.u)
+    assert not res.events
+    err = res.full - truth_on(res.t, run)
+    late = res.t >= 1.0
+    assert abs(err[0, 2]) == pytest.approx(3.0 * DEG, rel=1e-6)
+    assert rms(err[late, 0]) < tol_qx
+    assert rms(err[late, 2]) < tol_alpha_deg * DEG
+    assert np.all(np.isfinite(res.full))
+
+
+def test_online_path_equals_offline_on_the_platform(run, models):
+    est = PoseEstimator(config('EKF2', 'rk4', 1000.0, run), models['EKF2'])
+    for k in range(500):
+        rep = est.step(float(run.t[k]), run.z[k], run.u[k])
+        assert rep.status in (EstimatorStatus.INITIALISED, EstimatorStatus.OK)
+    res = est.run_offline(run.t[:500], run.z[:500], run.u[:500])
+    # same arithmetic up to the rounding of grid times and interpolation weights
+    np.testing.assert_allclose(res.x[-1], est.x, rtol=1e-9, atol=1e-12)
+    e = est.estimate()
+    np.testing.assert_allclose(np.concatenate([e.q, e.q_dot]), res.full[-1], rtol=1e-9,
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize('model, rate, steps', [('EKF2', 1000.0, 1000), ('EKF3', 25600.0, 800)])
+def test_filterpy_twin_agrees_step_by_step(run, models, model, rate, steps):
+    est = PoseEstimator(config(model, 'rk4', rate, run), models[model])
+    h = 1.0 / rate
+    grid = run.t[0] + h * np.arange(steps + 1)
+    Z = np.stack([np.interp(grid, run.t, run.z[:, r]) for r in range(2)], 1)
+    U = np.stack([np.interp(grid, run.t, run.u[:, r]) for r in range(2)], 1)
+    twin = FilterpyTwin(est.model, est.Sf, est.Sh, est.x0, est.P0, integrator='rk4')
+    x, P = est.x0.copy(), est.P0.copy()
+    ws = kn.FilterWorkspace.allocate(est.model.n, 2, 10)
+    ones, w = np.ones(2), np.zeros(3)
+    X = np.empty((steps, est.model.n))
+    D = np.empty((steps, est.model.n))
+    for k in range(1, steps + 1):
+        flags = est.model.kernels.step(x, P, h, U[k - 1], U[k], w, Z[k], ones, est.Sf, est.Sh,
+                                       est.model.p, est.cfg, *ws.arrays())
+        assert flags == 0
+        twin.step(h, U[k - 1], U[k], Z[k])
+        X[k - 1] = x
+        D[k - 1] = x - twin.x
+        np.testing.assert_allclose(P, twin.P, rtol=1e-7, atol=1e-9 * np.abs(P).max())
+    scale = np.abs(X).max(axis=0)
+    assert np.all(np.abs(D) <= 1e-9 * scale), np.abs(D).max(axis=0) / scale
+
+
+@pytest.mark.parametrize('model, integrator, rate', [('EKF2', 'rk4', 1000.0),
+                                                     ('EKF3', 'rk4', 25600.0)])
+def test_covariance_stays_symmetric_positive_definite(run, models, model, integrator, rate):
+    est = PoseEstimator(config(model, integrator, rate, run), models[model])
+    res = est.run_offline(run.t, run.z, run.u, keep_covariance=True)
+    P = res.P[1:]
+    np.testing.assert_array_equal(P, np.transpose(P, (0, 2, 1)))
+    assert np.all(np.linalg.eigvalsh(P[:: max(1, P.shape[0] // 4000)]) > 0.0)
+    assert not np.any(res.flags & kn.FLAGS_FATAL)
+
+
+def test_injected_divergence_is_recovered_online(run, models):
+    est = PoseEstimator(config('EKF2', 'rk4', 1000.0, run), models['EKF2'])
+    for k in range(600):
+        est.step(float(run.t[k]), run.z[k], run.u[k])
+    est.x[:] = np.nan
+    rep = est.step(float(run.t[600]), run.z[600], run.u[600])
+    assert rep.status is EstimatorStatus.RECOVERED
+    assert est.recoveries[-1].source == 'kinematic'
+    errs = []
+    for k in range(601, run.t.shape[0]):
+        rep = est.step(float(run.t[k]), run.z[k], run.u[k])
+        assert rep.status is EstimatorStatus.OK
+        errs.append(est.estimate().q[2] - run.x[k, 2])
+    assert rms(np.array(errs[-500:])) < 1.0 * DEG
+
+
+def test_sensor_fault_raises_the_nis_alarm_and_is_recovered(run, models):
+    est = PoseEstimator(config('EKF3', 'rk45', 1000.0, run, nis_window=50,
+                               nis_alarm_duration=0.02), models['EKF3'])
+    z = run.z.copy()
+    z[700:900, 0] += 2e-3  # 2 mm length fault on actuator 1 for 0.2 s
+    res = est.run_offline(run.t, z, run.u)
+    assert res.events and all('NIS' in ev.reason for ev in res.events)
+    assert 700 <= res.events[0].index < 900
+    err = res.full - truth_on(res.t, run)
+    assert rms(err[res.t >= 1.9, 2]) < 0.05 * DEG  # converging again after the fault
+    assert np.all(np.isfinite(res.full))
+
+
+def test_kinematic_inversion_solves_3_with_14(run, models):
+    p = models['EKF2'].p
+    inv = KinematicInverter(p)
+    r_true = np.array([-0.011, 0.50])
+    z = inv.l_DE(r_true)
+    for solver in ('fsolve', 'least_squares'):
+        r, ok, res = KinematicInverter(p, solver).solve_r(z, r_true + [3e-4, 0.01])
+        assert ok and res < 1e-12
+        np.testing.assert_allclose(r, r_true, atol=1e-9)
+    out = inv.run(run.l_DE[::200], start='truth', q_truth=run.x[::200, :3])
+    assert out.success.all()
+    for k in range(out.q.shape[0]):
+        np.testing.assert_allclose(inv.l_DE(out.q[k, [0, 2]]), run.l_DE[200 * k], atol=1e-9)
+    prev = inv.run(run.l_DE[::200], start='previous', r_first=run.x[0, [0, 2]])
+    assert prev.q.shape == (out.q.shape[0], 3)
+    assert inv.full_state(np.array([np.nan, 0.04])) is None
+
+
+def test_ekf2_output_map_through_J_qr(run, models):
+    mdl = models['EKF2']
+    inv = KinematicInverter(mdl.p)
+    xi = np.array([-0.0115, 0.51, 0.02, 0.3])
+    P = np.diag([1e-8, 1e-6, 1e-4, 1e-2])
+    x6, P6 = mdl.to_full(xi, P)
+    np.testing.assert_allclose(x6[:3], inv.q_of_r(xi[:2]), rtol=1e-14)
+    eps = 1e-7  # q_dot = d q(r(t)) / dt along r_dot, by central difference
+    qd = (inv.q_of_r(xi[:2] + eps * xi[2:]) - inv.q_of_r(xi[:2] - eps * xi[2:])) / (2 * eps)
+    np.testing.assert_allclose(x6[3:], qd, rtol=1e-6)
+    np.testing.assert_array_equal(P6[[0, 2, 3, 5]][:, [0, 2, 3, 5]], P)
+    np.testing.assert_allclose(P6, P6.T, rtol=0, atol=1e-20)
+    assert np.linalg.eigvalsh(P6).min() > -1e-18
+
+
+def test_open_loop_baseline_follows_the_same_model(run, models):
+    cfg = config('EKF3', 'rk45', 1000.0, run, rk45_rtol=1e-8, rk45_atol_x=1e-12,
+                 rk45_max_substeps=2000)
+    res = run_open_loop(cfg, run.t, run.u, run.x[0], model=models['EKF3'])
+    assert np.all(res.flags[1:] & kn.FLAG_NO_MEASUREMENT)
+    err = res.full - run.x
+    assert np.abs(err[:, 2]).max() < 1e-3 * DEG
+    res2 = run_open_loop(config('EKF2', 'rk4', 1000.0, run), run.t, run.u,
+                         models['EKF2'].state_from_full(run.x[0]), model=models['EKF2'])
+    assert np.all(np.isfinite(res2.full))
+
+
+def test_switching_the_model_at_run_time_carries_the_state(run, models):
+    est = PoseEstimator(config('EKF2', 'rk4', 1000.0, run), models['EKF2'])
+    for k in range(300):
+        est.step(float(run.t[k]), run.z[k], run.u[k])
+    q_before = est.estimate().q
+    text = est.reconfigure(est.config.replace(model='EKF3', integrator='rk45'))
+    assert 'EKF2 -> EKF3' in text
+    assert est.model.name == 'EKF3' and est.x.shape == (6,)
+    np.testing.assert_allclose(est.x[:3], q_before, rtol=1e-12)
+    for k in range(300, 1200):
+        rep = est.step(float(run.t[k]), run.z[k], run.u[k])
+        assert rep.status is EstimatorStatus.OK
+    assert abs(est.x[2] - run.x[1199, 2]) < 0.1 * DEG
