@@ -1,0 +1,261 @@
+"""Offline evaluation of recorded experiments: the self-sensing chain and the baselines on each bag.
+
+For every bag: the chain of the live nodes (:class:`~.chain.SelfSensingChain`: RLS
+(18)-(19), length map (25), EKF3 and EKF2 at 1 kHz), the open-loop model (12) from
+the camera's first pose, and, for the calibration bag, the purely kinematic
+inversion of (3) with (14) started from the truth and from the previous estimate
+(Section V-C, Fig. 6). Errors are RMS against the camera at its exposure times
+(:func:`~.metrics.pose_rms_errors`), in Table I's units.
+
+No rclpy.
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tplatform_estimation.ekf.baselines import KinematicInverter, run_open_loop
+from tplatform_estimation.ekf.config import PoseEstimatorConfig
+from tplatform_estimation.ekf.models import platform_p
+from tplatform_estimation.evaluation.chain import (ActuatorTrace, EstimateTrace, SelfSensingChain,
+                                                   actuator_measurement)
+from tplatform_estimation.evaluation.inputs import EvaluationInputs
+from tplatform_estimation.evaluation.metrics import PoseErrors, align_to, pose_rms_errors
+from tplatform_estimation.evaluation.recording import Recording, load_recording
+from tplatform_estimation.rls import LengthMap, align_to_stamps, fit_length_map
+
+#: Label of the open-loop model in Table I.
+MODEL_LABEL = 'Model'
+CALIBRATION_SCENARIO = 'sine'
+
+
+@dataclass
+class KinematicTrace:
+    """Purely kinematic estimates at the camera frames (Fig. 6)."""
+
+    t: np.ndarray
+    from_truth: np.ndarray       # (F, 3) solves started at the true pose
+    from_previous: np.ndarray    # (F, 3) solves started at the previous solution
+    success_truth: np.ndarray    # (F,) bool
+    success_previous: np.ndarray
+
+
+@dataclass
+class BagEvaluation:
+    """Everything evaluated on one bag (the figures and tables are drawn from this)."""
+
+    recording: Recording
+    actuator: ActuatorTrace
+    estimates: dict[str, EstimateTrace]
+    open_loop_t: np.ndarray
+    open_loop_q: np.ndarray
+    errors: dict[str, PoseErrors]
+    configs: dict[str, PoseEstimatorConfig]
+    length_rms: np.ndarray                   # (2,) RLS length vs camera length [m]
+    kinematic: KinematicTrace | None = None
+    kinematic_errors: dict[str, PoseErrors] = field(default_factory=dict)
+    open_loop_compute_s: float = 0.0
+
+    def records(self) -> list[dict]:
+        """One JSON record per estimator with the RMS errors (Table I's units)."""
+        rec = self.recording
+        out = []
+        for label, err in list(self.errors.items()) + list(self.kinematic_errors.items()):
+            cfg = self.configs.get(label)
+            est = self.estimates.get(label)
+            compute = est.compute_s if est is not None else (
+                self.open_loop_compute_s if label == MODEL_LABEL else float('nan'))
+            row = {'bag': str(rec.path), 'scenario': rec.name, 'title': rec.title,
+                   'estimator': label, **err.as_dict(),
+                   'duration_s': rec.duration,
+                   'compute_s': compute, 'real_time_factor': compute / rec.duration}
+            if cfg is not None:
+                row.update(model=cfg.model, integrator=cfg.integrator,
+                           update_rate_hz=cfg.update_rate)
+            if est is not None:
+                row['recoveries'] = len(est.recoveries)
+                row['messages'] = int(est.stamp.shape[0])
+            out.append(row)
+        return out
+
+
+def _progress_bar(total: float, desc: str, enabled: bool):
+    if not enabled:
+        return None
+    from tqdm import tqdm  # noqa: PLC0415
+    return tqdm(total=total, desc=desc, unit='block', leave=False, dynamic_ncols=True)
+
+
+def fit_length_map_on(rec: Recording, inputs: EvaluationInputs, *,
+                      progress: bool = False) -> LengthMap:
+    """Eq. (25) fitted on ``rec`` (the calibration bag): the RLS of the node run over the
+    bag, its valid C and drive voltage interpolated to the camera frames, least squares
+    against the camera lengths. Used only when the calibration folder has no length map."""
+    chain = SelfSensingChain(inputs.rls, None, {})
+    bar = _progress_bar(rec.blocks, f'{rec.name}: RLS for the length map', progress)
+    chain.feed(rec, None if bar is None else bar.update)
+    if bar is not None:
+        bar.close()
+    act = chain.actuator_trace()
+    t = act.t
+    c, ok_c = align_to_stamps(t, act.capacitance.T, rec.truth_t, act.valid.T)
+    v, _ = align_to_stamps(t, act.drive_voltage.T, rec.truth_t, act.valid.T)
+    fit = fit_length_map(c, v, rec.truth_length.T, ok_c, source=str(rec.path))
+    return fit.length_map
+
+
+def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: LengthMap, *,
+                       kinematic: bool = False, kinematic_stride: int = 1,
+                       progress: bool = False,
+                       estimators: dict[str, PoseEstimatorConfig] | None = None,
+                       open_loop: bool = True) -> BagEvaluation:
+    """Run the chain and the baselines on one recording (see the module docstring)."""
+    configs = estimators if estimators is not None else inputs.table_estimators()
+    chain = SelfSensingChain(inputs.rls, length_map, configs)
+    bar = _progress_bar(rec.blocks, f'{rec.name}: RLS + EKF', progress)
+    chain.feed(rec, None if bar is None else bar.update)
+    if bar is not None:
+        bar.close()
+    act = chain.actuator_trace()
+    estimates = {label: chain.estimate_trace(label) for label in configs}
+    errors: dict[str, PoseErrors] = {}
+    all_configs = dict(configs)
+    ol_t = np.zeros(0)
+    ol_q = np.zeros((0, 3))
+    ol_compute = 0.0
+    if open_loop and act.stamp_ns.shape[0] >= 2:
+        ol_cfg = inputs.open_loop()
+        all_configs[MODEL_LABEL] = ol_cfg
+        t_act, u_act = _estimator_inputs(act)
+        x6 = np.concatenate([rec.truth_at(float(t_act[0])), np.zeros(3)])
+        t0 = time.perf_counter()
+        from tplatform_estimation.ekf.estimator import PoseEstimator  # noqa: PLC0415
+        model_x0 = PoseEstimator(ol_cfg).model.state_from_full(x6)
+        res = run_open_loop(ol_cfg, t_act, u_act, model_x0)
+        ol_compute = time.perf_counter() - t0
+        ol_t, ol_q = res.t, res.q
+        errors[MODEL_LABEL] = pose_rms_errors(rec.truth_t, rec.truth_q, ol_t, ol_q)
+    for label, est in estimates.items():
+        errors[label] = pose_rms_errors(rec.truth_t, rec.truth_q, est.stamp, est.q)
+    length_rms = _length_rms(act, rec)
+    ev = BagEvaluation(recording=rec, actuator=act, estimates=estimates, open_loop_t=ol_t,
+                       open_loop_q=ol_q, errors=errors, configs=all_configs,
+                       length_rms=length_rms, open_loop_compute_s=ol_compute)
+    if kinematic:
+        ev.kinematic = kinematic_inversion(rec, act, inputs, stride=kinematic_stride,
+                                           progress=progress)
+        k = ev.kinematic
+        ev.kinematic_errors = {
+            'Kinematic (from truth)': _frame_errors(rec, k.t, k.from_truth),
+            'Kinematic (from previous)': _frame_errors(rec, k.t, k.from_previous),
+        }
+    return ev
+
+
+def _estimator_inputs(act: ActuatorTrace) -> tuple[np.ndarray, np.ndarray]:
+    """(t [s], u [V^2]) exactly as the pose estimator receives them."""
+    t = np.empty(act.stamp_ns.shape[0])
+    u = np.empty((t.shape[0], 2))
+    for k in range(t.shape[0]):
+        t[k], _, u[k], _ = actuator_measurement(act.stamp_ns[k], act.length[k],
+                                                act.drive_voltage[k], act.valid[k])
+    return t, u
+
+
+def _length_rms(act: ActuatorTrace, rec: Recording) -> np.ndarray:
+    est, ok = align_to_stamps(act.t, act.length.T, rec.truth_t, act.valid.T)
+    out = np.full(2, np.nan)
+    for j in range(2):
+        e = est[j, ok[j]] - rec.truth_length[ok[j], j]
+        if e.size:
+            out[j] = float(np.sqrt(np.mean(e * e)))
+    return out
+
+
+def _frame_errors(rec: Recording, t: np.ndarray, q: np.ndarray) -> PoseErrors:
+    """RMS error of estimates given at (a subset of) the camera frames; failed solves (NaN)
+    count as left out, and the number of frames kept says how many."""
+    truth = align_to(t, rec.truth_t, rec.truth_q)
+    keep = np.all(np.isfinite(q), axis=1) & np.all(np.isfinite(truth), axis=1)
+    if not keep.any():
+        return PoseErrors(float('nan'), float('nan'), float('nan'), 0)
+    err = q[keep] - truth[keep]
+    rms = np.sqrt(np.mean(err ** 2, axis=0))
+    return PoseErrors(float(rms[0] * 1e3), float(rms[1] * 1e3), float(np.degrees(rms[2])),
+                      int(keep.sum()))
+
+
+def kinematic_inversion(rec: Recording, act: ActuatorTrace, inputs: EvaluationInputs, *,
+                        stride: int = 1, progress: bool = False) -> KinematicTrace:
+    """Solve (3) with (14) for q at every ``stride``-th camera frame from the RLS lengths
+    (interpolated to the frame), started from the true pose or from the previous solution."""
+    cfg = inputs.open_loop()
+    p = platform_p(cfg.platform_file, 'EKF2', cfg.ekf2_d_y)
+    inv = KinematicInverter(p, solver='fsolve')
+    frames = np.arange(0, rec.truth_t.shape[0], max(1, int(stride)))
+    t = rec.truth_t[frames]
+    z, ok = align_to_stamps(act.t, act.length.T, t, act.valid.T)
+    z = z.T
+    z[~ok.T] = np.nan
+    truth = rec.truth_q[frames]
+    bar = _progress_bar(2 * len(frames), f'{rec.name}: kinematic inversion', progress)
+    res_truth = inv.run(z, start='truth', q_truth=truth)
+    if bar is not None:
+        bar.update(len(frames))
+    res_prev = inv.run(z, start='previous', q_truth=truth)
+    if bar is not None:
+        bar.update(len(frames))
+        bar.close()
+    return KinematicTrace(t=t, from_truth=res_truth.q, from_previous=res_prev.q,
+                          success_truth=res_truth.success, success_previous=res_prev.success)
+
+
+@dataclass
+class EvaluationRun:
+    bags: list[BagEvaluation]
+    length_map: LengthMap
+    length_map_source: str
+    inputs: EvaluationInputs
+
+    def records(self) -> list[dict]:
+        return [r for b in self.bags for r in b.records()]
+
+
+def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
+                  progress: bool = False, max_duration: float | None = None,
+                  kinematic_stride: int = 1,
+                  log: Callable[[str], None] = print) -> EvaluationRun:
+    """Evaluate each bag; the length map comes from the calibration folder or, if it has
+    none, is fitted on the calibration bag (scenario 'sine') among ``paths``."""
+    recs = []
+    for path in paths:
+        t0 = time.perf_counter()
+        recs.append(load_recording(path, max_duration=max_duration))
+        log(f'read {path}: {recs[-1].blocks} blocks, {recs[-1].truth_t.shape[0]} camera frames '
+            f'({time.perf_counter() - t0:.1f} s)')
+    length_map = inputs.length_map
+    source = str(inputs.calibration_dir / 'length_map.yaml') if length_map is not None else ''
+    if length_map is None:
+        cal = next((r for r in recs if r.name == CALIBRATION_SCENARIO), None)
+        if cal is None:
+            raise ValueError('no length map in the calibration folder and no calibration bag '
+                             f"(scenario '{CALIBRATION_SCENARIO}') among the bags to fit one on")
+        length_map = fit_length_map_on(cal, inputs, progress=progress)
+        source = f'fitted on {cal.path} (no length_map.yaml in the calibration folder)'
+        log(f'length map {source}: residual RMS '
+            f'{length_map.residual_rms[0] * 1e6:.1f} / {length_map.residual_rms[1] * 1e6:.1f} um')
+    bags = []
+    for rec in recs:
+        t0 = time.perf_counter()
+        ev = evaluate_recording(rec, inputs, length_map, progress=progress,
+                                kinematic=rec.name == CALIBRATION_SCENARIO,
+                                kinematic_stride=kinematic_stride)
+        bags.append(ev)
+        summary = ', '.join(f'{k} alpha {e.alpha_deg:.2f} deg' for k, e in ev.errors.items())
+        log(f'evaluated {rec.name} ({time.perf_counter() - t0:.1f} s): {summary}')
+    return EvaluationRun(bags=bags, length_map=length_map, length_map_source=source,
+                         inputs=inputs)
