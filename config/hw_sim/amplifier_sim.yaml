@@ -17,9 +17,9 @@ amplifier_sim:
     # Platform parameter file the simulated robot plays; empty: config/platform/plant_default.yaml
     # default: ''; allowed: any str
     plant_file: ''
-    # Initial guess [q_x, q_y, alpha] for the rest equilibrium the run starts from (Newton on the full model, so only the side of the bistable platform matters) [m, m, rad]
-    # default: [0.0, 0.0, 0.35]; allowed: 3 numbers, each in [-1, 1]
-    initial_pose: [0.0, 0.0, 0.35]
+    # Initial guess [q_x, q_y, alpha] for the rest state the run starts from (descent of the static potential, then Newton, so only the side of the bistable platform matters): right-deflected, as the paper's calibration run starts (Section V-B) [m, m, rad]
+    # default: [0.004, 0.0, -0.14]; allowed: 3 numbers, each in [-1, 1]
+    initial_pose: [0.004, 0.0, -0.14]
     # T_s of the monitors: 10 kHz as the paper's real-time target (Section V-A) [s]
     # default: 0.0001; allowed: [2e-05, 0.001]
     sample_period: 0.0001
@@ -32,6 +32,12 @@ amplifier_sim:
     # Exponential Rosenbrock-Euler steps of the mechanical plant per sample (the Radau test bounds the error for 1)
     # default: 1; allowed: [1, 64]
     plant_substeps: 1
+    # Error indicator bound of one plant step (velocity rows; alpha_dot uses 100x this in rad/s): a step above it is redone in 2, 4, .. substeps. 1 um/s keeps the integration error far below the camera noise (test vs Radau) [m/s]
+    # default: 1.0e-06; allowed: [1e-12, 1]
+    plant_velocity_tolerance: 1.0e-06
+    # Most halvings of a plant step (2^4 = 16 substeps)
+    # default: 4; allowed: [0, 10]
+    plant_max_refinement: 4
     # Period of /diagnostics reports [s]
     # default: 1.0; allowed: [0.1, 60]
     diagnostics_period: 1.0

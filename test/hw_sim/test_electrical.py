@@ -31,7 +31,7 @@ def _params(**overrides):
     return values, p, electrical_params(values, p)
 
 
-@njit(cache=True)
+@njit
 def _run(state, e, l_de, v_applied, n_samples, n_sub, h, counters, out_i, out_v):
     """Per sample: the monitors at t_k (before the interval), then one interval."""
     for k in range(n_samples):

@@ -1,10 +1,11 @@
 """The simulator's plant integrator (exponential Rosenbrock-Euler at T_s = 100 us) against scipy's
 Radau at rtol 1e-10 on every built-in scenario, with the plant the simulator plays.
 
-Stated bound (asserted): over the first 20 s of each scenario, at every 10 kHz sample,
-|q_x error| and |q_y error| below 2 um and |alpha error| below 2e-4 rad (0.011 deg): a
-tenth of the camera's noise (20 um, 1.5 mrad), so integration error is invisible in the
-ground truth. Both integrators see the same input: the scenario's drive (with the
+Stated bound (asserted): over the first 20 s of each scenario (sine: both snap-throughs),
+at every 10 kHz sample, |q_x error| and |q_y error| below 20 nm and |alpha error| below
+1e-6 rad, more than 1000x below the camera noise (20 um, 1.5 mrad), so integration error
+is invisible in the ground truth. Measured: at most 4.3 nm and 1.4e-7 rad (manual_pushing).
+Both integrators see the same input: the scenario's drive (with the
 excitation bias) squared, held per sample at the sample midpoint for the simulator, and
 continuous for Radau, which makes the comparison second-order consistent.
 """
@@ -18,27 +19,31 @@ from numba import njit
 from scipy.integrate import solve_ivp
 
 from tplatform_estimation.model import full_A, full_f, load_platform
+from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS
 from tplatform_hw_sim.plant import plant_step, plant_work, rest_equilibrium
 from tplatform_hw_sim.scenarios import ScenarioShape, scenario_inputs
 
 ROOT = Path(__file__).resolve().parents[2]
-PLANT_FILE = ROOT / 'config' / 'platform' / 'paper_appendix.yaml'
+PLANT_FILE = ROOT / 'config' / 'platform' / 'plant_default.yaml'
 TS = 1e-4
 DURATION = 20.0
 BIAS = 120.0
-INITIAL_POSE = np.array([0.0, 0.0, 0.35])
-BOUND_Q = np.array([2e-6, 2e-6, 2e-4])        # m, m, rad
+INITIAL_POSE = np.array(AMPLIFIER_SIM_PARAMS['initial_pose'].default)
+BOUND_Q = np.array([2e-8, 2e-8, 1e-6])        # m, m, rad
 
 
-@njit(cache=True)
-def _integrate(x0, u, w, p, ts, n_sub, out):
+@njit
+def _integrate(x0, u, w, p, ts, n_sub, out, tol_v, max_level):
     work = np.zeros((10, 7, 7))
     piv = np.zeros(7, dtype=np.int64)
     x = x0.copy()
     out[0] = x
+    refined = 0
     for k in range(u.shape[0]):
-        plant_step(x, u[k], w[k], p, ts, n_sub, work, piv)
+        if plant_step(x, u[k], w[k], p, ts, n_sub, work, piv, tol_v, max_level) > 0:
+            refined += 1
         out[k + 1] = x
+    return refined
 
 
 def _inputs(name, t, shape):
@@ -59,7 +64,10 @@ def test_exponential_integrator_matches_radau(name, plant):
     n = int(round(DURATION / TS))
     u, w = _inputs(name, (np.arange(n) + 0.5) * TS, shape)
     ours = np.zeros((n + 1, 6))
-    _integrate(x0, u, w, p, TS, 1, ours)
+    values = AMPLIFIER_SIM_PARAMS.defaults()      # the simulator's settings
+    tol = values['plant_velocity_tolerance']
+    refined = _integrate(x0, u, w, p, TS, values['plant_substeps'], ours,
+                         np.array([tol, tol, 100 * tol]), values['plant_max_refinement'])
 
     f = np.zeros(6)
     a = np.zeros((6, 6))
@@ -79,6 +87,25 @@ def test_exponential_integrator_matches_radau(name, plant):
                     rtol=1e-10, atol=[1e-12, 1e-12, 1e-11, 1e-9, 1e-9, 1e-8])
     assert ref.success, ref.message
     err = np.abs(ours[:, :3] - ref.y[:3].T).max(axis=0)
+    print(f'{name}: max |error| q_x {err[0]:.2e} m, q_y {err[1]:.2e} m, alpha {err[2]:.2e} rad; '
+          f'{refined} of {n} steps refined')
     assert np.all(err < BOUND_Q), (name, err)
     # the run did move the platform (not a trivial comparison)
     assert np.ptp(ref.y[2]) > np.radians(1.0)
+
+
+@pytest.mark.parametrize('norm', [0.3, 1.5, 2.2, 4.0, 60.0])
+def test_matrix_exponential_matches_scipy(norm):
+    # each Pade branch (7, 9, 13 without and with squaring) on random 7x7 matrices
+    from scipy.linalg import expm
+    from tplatform_hw_sim.plant import expm_inplace
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        m = rng.standard_normal((7, 7))
+        m *= norm / np.abs(m).sum(axis=0).max()
+        ref = expm(m)
+        out = np.zeros((7, 7))
+        expm_inplace(m.copy(), np.zeros((6, 7, 7)), out, np.zeros(7, dtype=np.int64))
+        # unit roundoff without squaring; squarings amplify rounding (both ours and scipy's)
+        tol = 2e-15 if norm < 5.37 else 1e-12
+        assert np.abs(out - ref).max() < tol * max(1.0, np.abs(ref).max())

@@ -21,7 +21,7 @@ from numba import njit
 from tplatform_estimation.model import full_h
 from tplatform_hw_sim.electrical import (E_ADC_HALF, E_I_LSB, E_IMON_NOISE, E_IMON_OFF,
                                          E_V_LSB, E_VMON_NOISE, E_VMON_OFF,
-                                         K_DRIVE_RATE_LIMITED, S_DRIVE, S_IMON, S_VMON,
+                                         K_DRIVE_RATE_LIMITED, K_PLANT_REFINED, S_DRIVE, S_IMON, S_VMON,
                                          adc_read, channel_interval)
 from tplatform_hw_sim.plant import plant_step
 
@@ -32,7 +32,8 @@ def run_block(seq0: int, ts: float, n_sub: int, plant_sub: int, target: np.ndarr
               state: np.ndarray, x: np.ndarray, p: np.ndarray, plant_on: bool,
               l_frozen: np.ndarray, samples: np.ndarray, applied: np.ndarray,
               x_hist: np.ndarray, l_hist: np.ndarray, counters: np.ndarray,
-              work: np.ndarray, piv: np.ndarray, u: np.ndarray, l_now: np.ndarray) -> None:
+              work: np.ndarray, piv: np.ndarray, u: np.ndarray, l_now: np.ndarray,
+              tol_v: np.ndarray, max_level: int) -> None:
     """Simulate ``samples.shape[1]`` samples from sequence index ``seq0``; everything in place.
 
     Inputs: ``target`` (n, 2) drive targets [V] (already clamped), ``rate`` (n,) allowed
@@ -43,7 +44,8 @@ def run_block(seq0: int, ts: float, n_sub: int, plant_sub: int, target: np.ndarr
     State (updated): ``state`` (2, S_SIZE), ``x`` (6,), ``counters`` (K_SIZE,).
     Outputs: ``samples`` (4, n) rows v1 [V], i1 [A], v2, i2; ``applied`` (n, 2) low-frequency
     output [V]; ``x_hist`` (n + 1, 6) plant state at t_0 .. t_n; ``l_hist`` (n + 1, 2) l_DE [m].
-    Scratch: ``work``, ``piv`` (plant), ``u`` (2,), ``l_now`` (2,).
+    Scratch: ``work``, ``piv`` (plant), ``u`` (2,), ``l_now`` (2,). ``tol_v`` and ``max_level``
+    set the plant's step refinement (:func:`tplatform_hw_sim.plant.plant_step`).
     """
     n = samples.shape[1]
     h = ts / n_sub
@@ -87,7 +89,8 @@ def run_block(seq0: int, ts: float, n_sub: int, plant_sub: int, target: np.ndarr
                                     counters)
         # 4. plant
         if plant_on:
-            plant_step(x, u, w[k], p, ts, plant_sub, work, piv)
+            if plant_step(x, u, w[k], p, ts, plant_sub, work, piv, tol_v, max_level) > 0:
+                counters[K_PLANT_REFINED] += 1
     for i in range(6):
         x_hist[n, i] = x[i]
     if plant_on:

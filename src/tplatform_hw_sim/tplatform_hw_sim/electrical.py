@@ -114,7 +114,8 @@ K_SLEW_LIMITED = 1      # substeps in which the amplifier slew rate limited
 K_OUTPUT_CLIPPED = 2    # substeps whose reference was clipped to 0..rating
 K_DRIVE_RATE_LIMITED = 3  # samples whose drive set-point was rate limited
 K_ADC_SATURATED = 4     # samples at an ADC rail
-K_SIZE = 5
+K_PLANT_REFINED = 5     # samples whose plant step was refined (fast transient)
+K_SIZE = 6
 
 
 def electrical_params(values: Mapping[str, Any], p: np.ndarray) -> np.ndarray:

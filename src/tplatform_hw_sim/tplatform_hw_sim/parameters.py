@@ -41,9 +41,10 @@ AMPLIFIER_SIM_PARAMS = ParamTable(NODE_NAME, (
     ParamSpec('plant_file', '', '-',
               'Platform parameter file the simulated robot plays; empty: '
               'config/platform/plant_default.yaml', read_only=True),
-    ParamSpec('initial_pose', (0.0, 0.0, 0.35), 'm, m, rad',
-              'Initial guess [q_x, q_y, alpha] for the rest equilibrium the run starts from '
-              '(Newton on the full model, so only the side of the bistable platform matters)',
+    ParamSpec('initial_pose', (0.004, 0.0, -0.14), 'm, m, rad',
+              'Initial guess [q_x, q_y, alpha] for the rest state the run starts from (descent '
+              'of the static potential, then Newton, so only the side of the bistable platform '
+              'matters): right-deflected, as the paper\'s calibration run starts (Section V-B)',
               length=3, low=-1.0, high=1.0, read_only=True),
     ParamSpec('sample_period', 1.0e-4, 's',
               'T_s of the monitors: 10 kHz as the paper\'s real-time target (Section V-A)',
@@ -59,6 +60,14 @@ AMPLIFIER_SIM_PARAMS = ParamTable(NODE_NAME, (
     ParamSpec('plant_substeps', 1, '-',
               'Exponential Rosenbrock-Euler steps of the mechanical plant per sample (the '
               'Radau test bounds the error for 1)', low=1, high=64, read_only=True),
+    ParamSpec('plant_velocity_tolerance', 1.0e-6, 'm/s',
+              'Error indicator bound of one plant step (velocity rows; alpha_dot uses 100x this '
+              'in rad/s): a step above it is redone in 2, 4, .. substeps. 1 um/s keeps the '
+              'integration error far below the camera noise (test vs Radau)', low=1e-12,
+              high=1.0, read_only=True),
+    ParamSpec('plant_max_refinement', 4, '-',
+              'Most halvings of a plant step (2^4 = 16 substeps)', low=0, high=10,
+              read_only=True),
     ParamSpec('diagnostics_period', 1.0, 's', 'Period of /diagnostics reports', low=0.1,
               high=60.0),
     # -- driver safety (what a command may do) --------------------------------------------

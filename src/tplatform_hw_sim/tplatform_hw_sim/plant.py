@@ -9,7 +9,7 @@ eigenvalues about -4e3 +- 2.5e4 i s^-1 with the appendix values) is propagated
 with its true frequency and damping at h = T_s = 100 us, where explicit RK4 would
 need h < 90 us just to be stable and far less to be accurate (paper Section V-E:
 RK4 for EKF3 from 25.6 kHz on). phi_1 comes from one 7x7 matrix exponential of
-the augmented matrix [[h A, h f], [0, 0]] (Pade 13 with scaling and squaring,
+the augmented matrix [[h A, h f], [0, 0]] (Pade 7, 9 or 13 with scaling and squaring,
 Higham 2005), computed after scaling velocities by h so that the matrix is well
 balanced (||.|| ~ 10 instead of 1e4). ``u`` and ``w`` are held over a step.
 
@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from tplatform_estimation.model import full_A, full_f, full_h
+from tplatform_estimation.model.statics import minimum_from
 
 # Pade 13 coefficients and the scaling threshold theta_13 (Higham 2005, Table 2.3).
 _PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
@@ -33,6 +34,11 @@ _PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0
                     670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0,
                     16380.0, 182.0, 1.0])
 _THETA13 = 5.371920351148152
+_PADE9 = np.array([17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0,
+                   2162160.0, 110880.0, 3960.0, 90.0, 1.0])
+_THETA9 = 2.097847961257068
+_PADE7 = np.array([17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0])
+_THETA7 = 0.9504178996162932
 N_AUG = 7
 
 
@@ -82,9 +88,11 @@ def _solve_inplace(a: np.ndarray, b: np.ndarray, piv: np.ndarray) -> None:
 
 @njit(cache=True)
 def expm_inplace(m: np.ndarray, work: np.ndarray, out: np.ndarray, piv: np.ndarray) -> None:
-    """out = exp(m) for a small square matrix (Pade 13, scaling and squaring). ``m`` is destroyed.
+    """out = exp(m) for a small square matrix. ``m`` is destroyed.
 
-    ``work`` is a (6, n, n) scratch array, ``piv`` an int64 (n,) array.
+    Higham (2005): Pade degree 7 or 9 when the 1-norm is below theta_7 / theta_9 (no
+    scaling needed), else degree 13 with scaling and squaring; each is accurate to unit
+    roundoff in exact arithmetic. ``work`` is a (6, n, n) scratch array, ``piv`` int64 (n,).
     """
     n = m.shape[0]
     norm = 0.0
@@ -93,41 +101,67 @@ def expm_inplace(m: np.ndarray, work: np.ndarray, out: np.ndarray, piv: np.ndarr
         for i in range(n):
             col += abs(m[i, j])
         norm = max(norm, col)
-    s = 0
-    if norm > _THETA13:
-        s = int(math.ceil(math.log2(norm / _THETA13)))
-        scale = 0.5 ** s
-        for i in range(n):
-            for j in range(n):
-                m[i, j] *= scale
-    b = _PADE13
     m2 = work[0]
     m4 = work[1]
     m6 = work[2]
     t = work[3]
     u = work[4]
     v = work[5]
-    _matmul(m, m, m2)
-    _matmul(m2, m2, m4)
-    _matmul(m4, m2, m6)
-    for i in range(n):
-        for j in range(n):
-            t[i, j] = b[13] * m6[i, j] + b[11] * m4[i, j] + b[9] * m2[i, j]
-    _matmul(m6, t, u)
-    for i in range(n):
-        for j in range(n):
-            u[i, j] += b[7] * m6[i, j] + b[5] * m4[i, j] + b[3] * m2[i, j]
-        u[i, i] += b[1]
-    _matmul(m, u, t)           # t = U
-    for i in range(n):
-        for j in range(n):
-            u[i, j] = b[12] * m6[i, j] + b[10] * m4[i, j] + b[8] * m2[i, j]
-    _matmul(m6, u, v)
-    for i in range(n):
-        for j in range(n):
-            v[i, j] += b[6] * m6[i, j] + b[4] * m4[i, j] + b[2] * m2[i, j]
-        v[i, i] += b[0]
-    # (V - U) R = (V + U)
+    s = 0
+    if norm <= _THETA9:
+        b = _PADE9 if norm > _THETA7 else _PADE7
+        _matmul(m, m, m2)
+        _matmul(m2, m2, m4)
+        _matmul(m4, m2, m6)
+        if norm > _THETA7:
+            _matmul(m4, m4, v)                  # v = M^8 for the moment
+            for i in range(n):
+                for j in range(n):
+                    t[i, j] = (b[9] * v[i, j] + b[7] * m6[i, j] + b[5] * m4[i, j]
+                               + b[3] * m2[i, j])
+                    v[i, j] = (b[8] * v[i, j] + b[6] * m6[i, j] + b[4] * m4[i, j]
+                               + b[2] * m2[i, j])
+                t[i, i] += b[1]
+                v[i, i] += b[0]
+        else:
+            for i in range(n):
+                for j in range(n):
+                    t[i, j] = b[7] * m6[i, j] + b[5] * m4[i, j] + b[3] * m2[i, j]
+                    v[i, j] = b[6] * m6[i, j] + b[4] * m4[i, j] + b[2] * m2[i, j]
+                t[i, i] += b[1]
+                v[i, i] += b[0]
+        _matmul(m, t, u)       # u = U
+        for i in range(n):
+            for j in range(n):
+                t[i, j] = u[i, j]
+    else:
+        s = max(0, int(math.ceil(math.log2(norm / _THETA13))))
+        scale = 0.5 ** s
+        for i in range(n):
+            for j in range(n):
+                m[i, j] *= scale
+        b = _PADE13
+        _matmul(m, m, m2)
+        _matmul(m2, m2, m4)
+        _matmul(m4, m2, m6)
+        for i in range(n):
+            for j in range(n):
+                t[i, j] = b[13] * m6[i, j] + b[11] * m4[i, j] + b[9] * m2[i, j]
+        _matmul(m6, t, u)
+        for i in range(n):
+            for j in range(n):
+                u[i, j] += b[7] * m6[i, j] + b[5] * m4[i, j] + b[3] * m2[i, j]
+            u[i, i] += b[1]
+        _matmul(m, u, t)           # t = U
+        for i in range(n):
+            for j in range(n):
+                u[i, j] = b[12] * m6[i, j] + b[10] * m4[i, j] + b[8] * m2[i, j]
+        _matmul(m6, u, v)
+        for i in range(n):
+            for j in range(n):
+                v[i, j] += b[6] * m6[i, j] + b[4] * m4[i, j] + b[2] * m2[i, j]
+            v[i, i] += b[0]
+    # (V - U) R = (V + U), with t = U
     for i in range(n):
         for j in range(n):
             m2[i, j] = v[i, j] - t[i, j]
@@ -141,36 +175,82 @@ def expm_inplace(m: np.ndarray, work: np.ndarray, out: np.ndarray, piv: np.ndarr
 
 
 @njit(cache=True)
-def plant_step(x: np.ndarray, u: np.ndarray, w: np.ndarray, p: np.ndarray, h: float,
-               n_sub: int, work: np.ndarray, piv: np.ndarray) -> None:
-    """Advance the full-model state ``x`` [m, m, rad, m/s, m/s, rad/s] by ``h`` [s] in place.
+def _ere_step(x: np.ndarray, u: np.ndarray, w: np.ndarray, p: np.ndarray, dt: float,
+              work: np.ndarray, piv: np.ndarray, tol_v: np.ndarray) -> float:
+    """One exponential Rosenbrock-Euler step of ``dt`` [s] in place; returns the error indicator.
 
-    ``n_sub`` exponential Rosenbrock-Euler steps of h / n_sub with ``u`` [V^2] and ``w``
-    [N, N, N m] held. ``work`` and ``piv`` come from :func:`plant_work`.
+    Indicator: max_i 0.5 dt |D_i| / tol_v[i] over the velocity rows, with the nonlinear
+    defect D = f(x1) - f(x0) - A(x0)(x1 - x0): the term the exact-Jacobian step leaves out
+    (its local error is about dt phi_2(dt A) D, phi_2 <= 1/2). The position rows of f are
+    linear, so their defect is zero.
     """
     f = work[0, 0, :6]
+    x0 = work[0, 1, :6]
+    fe = work[0, 2, :6]
     a = work[1, :6, :6]
     aug = work[2]
     out = work[3]
     scratch = work[4:10]
+    for i in range(6):
+        x0[i] = x[i]
+    full_f(x, u, w, p, f)
+    full_A(x, u, w, p, a)
+    # augmented, velocity-scaled: B = T (dt A) T^-1 with T = diag(1, 1, 1, dt, dt, dt)
+    for i in range(N_AUG):
+        for j in range(N_AUG):
+            aug[i, j] = 0.0
+    for i in range(6):
+        ti = 1.0 if i < 3 else dt
+        for j in range(6):
+            tj = 1.0 if j < 3 else dt
+            aug[i, j] = ti * dt * a[i, j] / tj
+        aug[i, 6] = ti * dt * f[i]
+    expm_inplace(aug, scratch, out, piv)
+    for i in range(6):
+        ti = 1.0 if i < 3 else dt
+        x[i] += out[i, 6] / ti
+    full_f(x, u, w, p, fe)
+    worst = 0.0
+    for i in range(3, 6):
+        d = fe[i] - f[i]
+        for j in range(6):
+            d -= a[i, j] * (x[j] - x0[j])
+        worst = max(worst, 0.5 * dt * abs(d) / tol_v[i - 3])
+    return worst
+
+
+@njit(cache=True)
+def plant_step(x: np.ndarray, u: np.ndarray, w: np.ndarray, p: np.ndarray, h: float,
+               n_sub: int, work: np.ndarray, piv: np.ndarray, tol_v: np.ndarray,
+               max_level: int) -> int:
+    """Advance the full-model state ``x`` [m, m, rad, m/s, m/s, rad/s] by ``h`` [s] in place.
+
+    ``n_sub`` exponential Rosenbrock-Euler steps of h / n_sub with ``u`` [V^2] and ``w``
+    [N, N, N m] held. A step whose error indicator exceeds the velocity tolerance
+    ``tol_v`` [m/s, m/s, rad/s] is redone as 2, 4, ... 2^max_level substeps until every
+    substep passes (fast transients such as a snap-through pass the straight platform,
+    where the axial beam mode is stiffest). Returns the deepest level used.
+    ``work`` and ``piv`` come from :func:`plant_work`.
+    """
+    xs = work[0, 4, :6]
     dt = h / n_sub
+    deepest = 0
     for _ in range(n_sub):
-        full_f(x, u, w, p, f)
-        full_A(x, u, w, p, a)
-        # augmented, velocity-scaled: B = T (dt A) T^-1 with T = diag(1, 1, 1, dt, dt, dt)
-        for i in range(N_AUG):
-            for j in range(N_AUG):
-                aug[i, j] = 0.0
         for i in range(6):
-            ti = 1.0 if i < 3 else dt
-            for j in range(6):
-                tj = 1.0 if j < 3 else dt
-                aug[i, j] = ti * dt * a[i, j] / tj
-            aug[i, 6] = ti * dt * f[i]
-        expm_inplace(aug, scratch, out, piv)
-        for i in range(6):
-            ti = 1.0 if i < 3 else dt
-            x[i] += out[i, 6] / ti
+            xs[i] = x[i]
+        level = 0
+        while True:
+            m = 1 << level
+            worst = 0.0
+            for _k in range(m):
+                worst = max(worst, _ere_step(x, u, w, p, dt / m, work, piv, tol_v))
+            if worst <= 1.0 or level >= max_level:
+                break
+            for i in range(6):
+                x[i] = xs[i]
+            level += 1
+        deepest = max(deepest, level)
+    return deepest
 
 
 def plant_work() -> tuple[np.ndarray, np.ndarray]:
@@ -182,12 +262,16 @@ def rest_equilibrium(p: np.ndarray, u: np.ndarray, guess: np.ndarray, *, tol: fl
                      max_iter: int = 200) -> np.ndarray:
     """A stable rest state x = [q, 0] of (12) with input ``u`` [V^2], near ``guess`` q [m, m, rad].
 
-    Damped Newton on the acceleration M^-1(-dV/dq + J^T Gamma_e u) = 0 with the exact
-    Jacobian. Raises ValueError if it does not converge or the rest state is unstable
-    (an eigenvalue of A with non-negative real part).
+    First a monotone descent of the static potential W(q; u) (model.statics.minimum_from)
+    into the basin of ``guess``, then damped Newton on the acceleration
+    M^-1(-dV/dq + J^T Gamma_e u) = 0 with the exact Jacobian. Raises ValueError if it does
+    not converge or the rest state is unstable (an eigenvalue of A with real part >= 0).
     """
     x = np.zeros(6)
-    x[:3] = guess
+    try:
+        x[:3] = minimum_from(np.asarray(guess, dtype=np.float64), u, p)
+    except RuntimeError as exc:
+        raise ValueError(f'no rest equilibrium near q = {list(guess)}: {exc}') from None
     f = np.zeros(6)
     a = np.zeros((6, 6))
     w = np.zeros(3)

@@ -36,7 +36,8 @@ from tplatform_estimation.params import ParameterError, Value
 from tplatform_hw_sim.blocks import run_block
 from tplatform_hw_sim.camera import NS_PER_S, Camera, CameraFrame
 from tplatform_hw_sim.electrical import (K_ADC_SATURATED, K_CURRENT_LIMITED,
-                                         K_DRIVE_RATE_LIMITED, K_OUTPUT_CLIPPED, K_SIZE,
+                                         K_DRIVE_RATE_LIMITED, K_OUTPUT_CLIPPED,
+                                         K_PLANT_REFINED, K_SIZE,
                                          K_SLEW_LIMITED, S_DRIVE, S_SIZE, S_VA, S_VC,
                                          electrical_params, initial_channel_state)
 from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS, check_rating
@@ -136,7 +137,8 @@ class DriverCounters:
                 'substeps_slew_limited': int(e[K_SLEW_LIMITED]),
                 'substeps_output_clipped': int(e[K_OUTPUT_CLIPPED]),
                 'samples_drive_rate_limited': int(e[K_DRIVE_RATE_LIMITED]),
-                'samples_adc_saturated': int(e[K_ADC_SATURATED])}
+                'samples_adc_saturated': int(e[K_ADC_SATURATED]),
+                'samples_plant_refined': int(e[K_PLANT_REFINED])}
 
 
 class HardwareSimulator:
@@ -197,6 +199,9 @@ class HardwareSimulator:
         self._x_hist = np.zeros((n + 1, 6))
         self._l_hist = np.zeros((n + 1, 2))
         self._work, self._piv = plant_work()
+        tol = float(values['plant_velocity_tolerance'])
+        self._tol_v = np.array([tol, tol, 100.0 * tol])
+        self._max_level = int(values['plant_max_refinement'])
         self._u = np.zeros(2)
         self._l_now = np.zeros(2)
         self._chunk_seq0 = -1
@@ -319,7 +324,8 @@ class HardwareSimulator:
         run_block(self.sequence, self.ts, self.n_sub, self.plant_sub, self._target, self._rate,
                   self._bias, w, self._noise, self.e, self.state, self.x, self.p, self.plant_on,
                   self.l_frozen, self._samples, self._applied, self._x_hist, self._l_hist,
-                  self.counters.electrical, self._work, self._piv, self._u, self._l_now)
+                  self.counters.electrical, self._work, self._piv, self._u, self._l_now,
+                  self._tol_v, self._max_level)
         if not np.all(np.isfinite(self.x)):
             raise FloatingPointError(f'plant state diverged at sample {self.sequence}: {self.x}')
         stamp = self.start_ns + self.sequence * self.ts_ns
