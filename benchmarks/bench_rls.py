@@ -9,6 +9,9 @@
 3. live (--live, needs the built workspace): the installed capacitance_estimator node
    fed at 1 kHz over DDS from this process; its CPU share and processing time (from
    its /diagnostics) and the publish-to-receive latency of ActuatorState here.
+4. calibration (--calibration, needs tplatform_hw_sim): the simulator's calibration
+   scenario (sine); length map (25) fitted to the camera, reconstructed lengths against
+   the true ones, RMS per actuator; the plot of Fig. 5(c) goes to out/rls/fig5c.png.
 """
 from __future__ import annotations
 
@@ -156,17 +159,59 @@ def bench_live(rec, seconds: float) -> None:
               f'{float(kv["processing_time_max [s]"]) * 1e6:.0f} us')
 
 
+def bench_calibration(seconds: float, out: Path) -> None:
+    sys.path.insert(0, str(ROOT / 'src' / 'tplatform_hw_sim'))
+    from tplatform_hw_sim.parameters import load_values
+    from tplatform_hw_sim.simulator import HardwareSimulator, blocks_for
+
+    from tplatform_estimation.rls.offline import (calibrate_length_map, estimate_series,
+                                                  plot_length_calibration)
+    values = load_values(None, {'scenario': 'sine'})
+    sim = HardwareSimulator(values)
+    blocks, cam_t, cam_l, true_t, true_l = [], [], [], [], []
+    t0 = time.perf_counter()
+    for _ in range(blocks_for(seconds, values)):
+        o = sim.next_block()
+        blocks.append(o.electrical)
+        cam_t += [f.stamp_ns * 1e-9 for f in o.frames]
+        cam_l += [f.length for f in o.frames]
+        true_t.append(o.electrical.stamp_ns * 1e-9 + np.arange(o.electrical.voltage_1.size) * TS)
+        true_l.append(o.length[:-1])
+    t_sim = time.perf_counter() - t0
+    cam_t, cam_l = np.array(cam_t), np.array(cam_l).T
+    true_t, true_l = np.concatenate(true_t), np.concatenate(true_l).T
+    t0 = time.perf_counter()
+    series = estimate_series(blocks)
+    t_est = time.perf_counter() - t0
+    fit, _, ok = calibrate_length_map(series, cam_t, cam_l, source=f'hw_sim sine {seconds:g} s')
+    recon = fit.length_map.evaluate_both(series.capacitance, series.drive_voltage)
+    truth = np.stack([np.interp(series.t, true_t, true_l[j]) for j in range(2)])
+    use = series.valid & (series.t > 0.1)
+    rms = [np.sqrt(np.mean((recon[j, use[j]] - truth[j, use[j]]) ** 2)) for j in range(2)]
+    png = plot_length_calibration(series, fit, cam_t, cam_l, out / 'fig5c.png', true_t, true_l)
+    print(f'calibration scenario (sine, {seconds:g} s; simulated in {t_sim:.1f} s, {len(blocks)} '
+          f'blocks estimated in {t_est:.2f} s incl. Python per block): {int(ok.sum())} camera frames '
+          f'used; length RMS vs true at 1 kHz: {rms[0] * 1e3:.4f} mm (actuator 1), '
+          f'{rms[1] * 1e3:.4f} mm (actuator 2); fit residual vs camera: '
+          f'{fit.length_map.residual_rms[0] * 1e3:.4f} / {fit.length_map.residual_rms[1] * 1e3:.4f} mm; '
+          f'plot {png}')
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog='example:\n  python benchmarks/bench_rls.py --duration 20\n'
-               '  ./tplatform exec python benchmarks/bench_rls.py --live 10')
+               '  ./tplatform exec python benchmarks/bench_rls.py --live 10 --calibration 40')
     parser.add_argument('--duration', type=float, default=20.0,
                         help='seconds of synthetic 10 kHz data for the offline pass (default 20)')
     parser.add_argument('--repeats', type=int, default=5, help='offline repetitions (default 5)')
     parser.add_argument('--block', type=int, default=10, help='samples per block (default 10)')
     parser.add_argument('--live', type=float, default=0.0, metavar='SECONDS',
                         help='also run the installed node live for SECONDS (needs the workspace)')
+    parser.add_argument('--calibration', type=float, default=0.0, metavar='SECONDS',
+                        help='also run the simulator\'s calibration scenario for SECONDS (e.g. 40)')
+    parser.add_argument('--out', type=Path, default=ROOT / 'out' / 'rls',
+                        help='folder for the Fig. 5(c) plot (default out/rls)')
     parser.add_argument('--seed', type=int, default=0)
     args = parser.parse_args(argv)
     t0 = time.perf_counter()
@@ -178,6 +223,8 @@ def main(argv: list[str] | None = None) -> int:
     bench_blocks(rec, args.block)
     if args.live > 0:
         bench_live(rec, args.live)
+    if args.calibration > 0:
+        bench_calibration(args.calibration, args.out)
     return 0
 
 
