@@ -16,6 +16,8 @@ Kernels (numba, write into preallocated ``out``; see docs/ARCHITECTURE.md):
   ``full_energy``, ``reduced_energy``.
 
 All kernels are generated from the one symbolic derivation in ``codegen.py``.
+:class:`Platform` (``model.platform``) wraps them with a NumPy API for notebooks;
+``model.statics`` finds equilibria, their stability and quasi-static sweeps.
 """
 from tplatform_estimation.model._generated import (  # noqa: F401
     J_qr, actuation_jacobian, attachment_points, beam_vertical_force, damping_matrix,
@@ -26,3 +28,4 @@ from tplatform_estimation.model._generated import (  # noqa: F401
 from tplatform_estimation.model.platform_params import (  # noqa: F401
     P_INDEX, P_NAMES, P_SIZE, PlatformParams, PlatformParamsError, load_platform,
     params_from_mapping)
+from tplatform_estimation.model.platform import Platform  # noqa: F401,E402

@@ -270,7 +270,7 @@ def find_equilibria(u, p, *, alpha_min: float = math.radians(-75.0),
 
     Each zero of dW/dalpha along the energy profile is a stationary point of W in
     3-D (the profile is stationary in q_x, q_y by construction); the zeros are
-    located to machine precision with Brent's method.
+    bracketed with Brent's method and polished by Newton steps on grad W = 0.
     """
     u = _as_u(u)
     alphas = np.linspace(alpha_min, alpha_max, points)
@@ -303,8 +303,33 @@ def find_equilibria(u, p, *, alpha_min: float = math.radians(-75.0),
             qs = start.copy()
             qs[2] = alpha_star
             descend(qs, u, p, 2, 200, out)
-            found.append(equilibrium_at(out, u, p))
+            found.append(equilibrium_at(_polish(out, u, p), u, p))
     return found
+
+
+def _polish(q: np.ndarray, u: np.ndarray, p: np.ndarray, steps: int = 6) -> np.ndarray:
+    """A few full Newton steps on grad W = 0 (exact Hessian): quadratic convergence to
+    the stationary point to machine precision, kept only while the scaled gradient drops."""
+    g, H = np.empty(3), np.empty((3, 3))
+    best = q.copy()
+    static_grad(best, u, p, g)
+    static_hess(best, u, p, H)
+    scale = 1.0 / np.sqrt(np.maximum(np.abs(np.diag(H)), 1e-300))
+    best_norm = float(np.linalg.norm(g * scale))
+    trial = best.copy()
+    for _ in range(steps):
+        static_grad(trial, u, p, g)
+        static_hess(trial, u, p, H)
+        try:
+            trial = trial - np.linalg.solve(H, g)
+        except np.linalg.LinAlgError:
+            break
+        static_grad(trial, u, p, g)
+        norm = float(np.linalg.norm(g * scale))
+        if not norm < best_norm:
+            break
+        best, best_norm = trial.copy(), norm
+    return best
 
 
 def minimum_from(q0, u, p) -> np.ndarray:

@@ -1,0 +1,20 @@
+"""Shared fixtures of the model tests: the two committed parameter files."""
+from pathlib import Path
+
+import pytest
+
+from tplatform_estimation.model import load_platform
+
+REPO = Path(__file__).resolve().parents[2]
+APPENDIX = REPO / 'config' / 'platform' / 'paper_appendix.yaml'
+PLANT = REPO / 'config' / 'platform' / 'plant_default.yaml'
+
+
+@pytest.fixture(scope='session')
+def appendix():
+    return load_platform(APPENDIX)
+
+
+@pytest.fixture(scope='session')
+def plant():
+    return load_platform(PLANT)
