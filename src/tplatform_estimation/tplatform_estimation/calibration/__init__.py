@@ -1,0 +1,1 @@
+"""Calibration pipeline (paper Section V-B); see pipeline.py."""

@@ -1,0 +1,155 @@
+"""Step 4: tau_y so that the reduced model (17) matches the full model (12).
+
+The identified full model is simulated with the bag's input (as in step 3); the reduced
+model (17), which replaces the vertical beam dynamics by the constraint (14) with constant
+vertical force tau_y, is simulated with the same input from the same rest configuration;
+tau_y minimises the mean squared difference of q between the two (mm, mm, deg, sampled
+at the camera's frames).
+
+In (17) d_y acts through D_r = J_qr^T D J_qr, i.e. on the q_y velocity that the constraint
+(14) ties to r_dot; the appendix uses d_y = 0 for EKF2. As the paper's "fine tuning of the
+structural damping at this stage", the reduced model's own d_y (``pose_estimator.ekf2_d_y``)
+is fitted together with tau_y when ``fit_d_y`` is set (log-parametrised, bounded, bounded
+least squares from the full model's d_y); otherwise it is held at ``reduced_d_y``.
+tau_y alone is first located by a grid scan of the bounded interval around the static beam
+force dV_b/dq_y (13) at the rest state (the cost may be multimodal: a wrong tau_y moves the
+snap-through), then refined.
+
+No rclpy.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.optimize import least_squares, minimize_scalar
+
+from tplatform_estimation.calibration.dynamics import FAIL_RESIDUAL, RESIDUAL_SCALE
+from tplatform_estimation.calibration.simulate import (Sampler, input_grid, simulate_full,
+                                                       simulate_reduced)
+from tplatform_estimation.model import beam_vertical_force
+from tplatform_estimation.model.platform_params import P_INDEX, PlatformParams
+from tplatform_estimation.model.statics import minimum_from
+
+
+@dataclass(frozen=True)
+class ReducedFit:
+    """Result of step 4: tau_y [N], RMS difference reduced - full (mm, mm, deg) and the RMS
+    difference of each model to the camera."""
+
+    tau_y: float
+    tau_y_static: float
+    rms_to_full: np.ndarray
+    rms_to_full_start: np.ndarray     # at the static tau_y with d_y = reduced_d_y
+    rms_reduced_to_camera: np.ndarray
+    rms_full_to_camera: np.ndarray
+    reduced_d_y: float
+    simulations: int
+    seconds: float
+
+    def report(self) -> dict[str, Any]:
+        def d(r):
+            return {'q_x_mm': float(r[0]), 'q_y_mm': float(r[1]), 'alpha_deg': float(r[2])}
+        return {'tau_y': float(self.tau_y), 'tau_y_static_at_rest': float(self.tau_y_static),
+                'reduced_model_d_y': float(self.reduced_d_y),
+                'rms_reduced_minus_full': d(self.rms_to_full),
+                'rms_reduced_minus_full_at_static_tau_y_and_start_d_y': d(self.rms_to_full_start),
+                'rms_reduced_to_camera': d(self.rms_reduced_to_camera),
+                'rms_full_to_camera': d(self.rms_full_to_camera),
+                'simulations': self.simulations, 'seconds': round(self.seconds, 1)}
+
+
+def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.ndarray,
+              q_cam: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
+              half_width: float = 15.0, grid_points: int = 13, fit_d_y: bool = True,
+              max_nfev: int = 20) -> ReducedFit:
+    """Fit tau_y [N] (see the module docstring). ``params``: identified full model;
+    ``t_u``, ``u``: input [s], [V^2]; ``t_cam``, ``q_cam``: camera times and q (the full
+    model is compared at these times; the camera q only gives the starting rest state and
+    the reported model-to-camera errors); ``half_width`` [N] around the static force."""
+    t0 = time.perf_counter()
+    keep = np.all(np.isfinite(q_cam), axis=1)
+    t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
+    grid, U = input_grid(t_u, u, max(t_u[0], t_cam[0]), min(t_u[-1], t_cam[-1]), h)
+    inside = (t_cam >= grid[0]) & (t_cam <= grid[-1])
+    t_cam, q_cam = t_cam[inside], q_cam[inside]
+    sampler = Sampler(grid, t_cam)
+    p_full = params.to_array()
+    q0 = minimum_from(q_cam[0], U[0], p_full)
+    x0 = np.zeros(6)
+    x0[:3] = q0
+    qg = np.empty((grid.size, 3))
+    reached = simulate_full(x0, U, p_full, h, qg)
+    if reached < grid.size:
+        raise RuntimeError(f'step 4: the identified full model left the workspace at '
+                           f't = {grid[reached - 1]:.3f} s; step 3 did not give a usable model')
+    q_full = sampler(qg)
+    tau_static = float(beam_vertical_force(q0, p_full))
+    p_red = p_full.copy()
+    p_red[P_INDEX['d_y']] = reduced_d_y
+    xi0 = np.array([q0[0], q0[2], 0.0, 0.0])
+    qr = np.empty((grid.size, 3))
+    count = [0]
+
+    def diff(tau: float) -> np.ndarray:
+        count[0] += 1
+        p_red[P_INDEX['tau_y']] = tau
+        try:
+            n = simulate_reduced(xi0, U, p_red, h, qr)
+        except (ZeroDivisionError, FloatingPointError):
+            n = 0
+        q = sampler(qr)
+        q[sampler.index + 1 >= n] = np.nan
+        return q
+
+    def cost_with(tau: float, d_y: float) -> float:
+        keep_d = p_red[P_INDEX['d_y']]
+        p_red[P_INDEX['d_y']] = d_y
+        value = cost(tau)
+        p_red[P_INDEX['d_y']] = keep_d
+        return value
+
+    def cost(tau: float) -> float:
+        r = (diff(tau) - q_full) * RESIDUAL_SCALE
+        r[~np.isfinite(r)] = FAIL_RESIDUAL
+        return float(np.mean(r * r))
+
+    d_y_start = params.d_y if fit_d_y and params.d_y > 0 else reduced_d_y
+    p_red[P_INDEX['d_y']] = d_y_start
+    taus = np.linspace(tau_static - half_width, tau_static + half_width, grid_points)
+    costs = np.array([cost(t) for t in taus])
+    k = int(np.argmin(costs))
+    lo = taus[max(k - 1, 0)]
+    hi = taus[min(k + 1, taus.size - 1)]
+    sol = minimize_scalar(cost, bounds=(lo, hi), method='bounded',
+                          options={'xatol': 1e-4, 'maxiter': 40})
+    tau = float(sol.x) if sol.fun <= costs[k] else float(taus[k])
+    d_y = d_y_start
+    if fit_d_y and d_y_start > 0:
+        def res(z):
+            p_red[P_INDEX['d_y']] = d_y_start * math.exp(z[1])
+            r = (diff(z[0]) - q_full) * RESIDUAL_SCALE
+            r[~np.isfinite(r)] = FAIL_RESIDUAL
+            return r.ravel() / math.sqrt(r.shape[0])
+
+        ls = least_squares(res, [tau, 0.0], bounds=([tau_static - half_width, math.log(1e-3)],
+                                                    [tau_static + half_width, math.log(10.0)]),
+                           x_scale=[1.0, 1.0], diff_step=[1e-4, 1e-3], max_nfev=max_nfev)
+        if 2.0 * ls.cost <= cost_with(tau, d_y_start):
+            tau, d_y = float(ls.x[0]), d_y_start * math.exp(float(ls.x[1]))
+    p_red[P_INDEX['d_y']] = d_y
+
+    def rms(a, b):
+        r = (a - b) * RESIDUAL_SCALE
+        r[~np.isfinite(r)] = FAIL_RESIDUAL
+        return np.sqrt(np.mean(r * r, axis=0))
+
+    q_red = diff(tau)
+    p_red[P_INDEX['d_y']] = reduced_d_y
+    q_red_static = diff(tau_static)
+    return ReducedFit(tau, tau_static, rms(q_red, q_full), rms(q_red_static, q_full),
+                      rms(q_red, q_cam), rms(q_full, q_cam), d_y, count[0],
+                      time.perf_counter() - t0)
