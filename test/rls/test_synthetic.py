@@ -30,7 +30,7 @@ def test_current_matches_analytic_steady_state():
     i_exact = 100.0 / abs(z) * np.sin(w * t - np.angle(z))
     late = t > 1e-3    # the start-up transient (tau = 34 us) has died out
     err = np.max(np.abs(rec.current[0, late] - i_exact[late]))
-    assert err < 2e-4 * 100.0 / abs(z)     # first-order-hold sub-steps: ~6e-5 relative
+    assert err < 1e-9 * 100.0 / abs(z)     # exact sub-steps: rounding only
 
 
 def test_changing_capacitance_adds_v_dc_dt_current():
@@ -42,7 +42,9 @@ def test_changing_capacitance_adds_v_dc_dt_current():
     quiet = synthetic.MonitorSpec(0.0, 0.0, 0.0, 0.0)
     rec = synthetic.simulate(0.2, (ch, ch), monitor=quiet)
     expected = v0 * 0.1e-9 * 2 * math.pi * 5.0 * np.cos(2 * math.pi * 5.0 * rec.t)
-    np.testing.assert_allclose(rec.current[0, 10:], expected[10:], atol=2e-3 * expected.max())
+    # C is frozen per sub-step (h = 5 us against tau = 26 us): the v dC/dt current is a
+    # staircase response, within ~0.5 % of the continuous one (3e-8 A of a 1 mA excitation).
+    np.testing.assert_allclose(rec.current[0, 10:], expected[10:], atol=1e-2 * expected.max())
 
 
 def test_noise_and_quantisation_are_applied_and_seeded():

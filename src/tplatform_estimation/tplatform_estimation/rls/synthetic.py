@@ -3,11 +3,13 @@
 Each actuator is a series RC circuit (the model behind eq. (18)) with known, time-varying
 C(t) and R(t), driven by a low-frequency drive voltage plus the sensing excitation
 (f_e = 1 kHz, +-100 V, Section V-B). The charge q obeys dq/dt = (v(t) - q/C(t)) / R(t);
-it is integrated with the exact exponential step for an input that is linear over a
-sub-step (first-order hold) with R and C frozen over the sub-step, ``substeps`` per
-sample period (50 by default: current within ~1e-4 of the analytic
-response). The capacitor voltage is q/C, so a changing capacitance produces the
-physical current v dC/dt as well. The monitors add white noise and round to their ADC
+it is integrated exactly over each sub-step (``substeps`` per sample period) for R and C
+frozen over the sub-step, a drive linear over it and the excitation sinusoid itself
+(closed-form particular solutions), so with constant R and C the current is the analytic
+RC response to rounding. The capacitor voltage is q/C, so a changing capacitance produces
+the physical current v dC/dt as well (C frozen per sub-step: that part within ~0.5 % at
+20 sub-steps; it is ~1e-2 of the excitation current). The excitation switches (``excitation_on``) at
+sub-step boundaries. The monitors add white noise and round to their ADC
 step (quantisation).
 
 Typical values, from the paper's appendix geometry: a rolled DEA of outer radius
@@ -111,36 +113,45 @@ class SyntheticRecording:
 
 
 @njit(cache=True)
-def _integrate_rc(v_fine: np.ndarray, c_fine: np.ndarray, r_fine: np.ndarray, h: float,
-                  substeps: int, q0: float, i_out: np.ndarray) -> None:
-    """Exact FOH steps of dq/dt = (v - q/C)/R on the fine grid; current at every
-    ``substeps``-th point written to i_out [A]."""
-    q = q0
-    n_fine = v_fine.shape[0]
-    i_out[0] = (v_fine[0] - q / c_fine[0]) / r_fine[0]
+def _integrate_rc(drive: np.ndarray, amp: np.ndarray, sin_t: np.ndarray, cos_t: np.ndarray,
+                  c_fine: np.ndarray, r_fine: np.ndarray, h: float, omega: float,
+                  substeps: int, i_out: np.ndarray) -> None:
+    """Exact steps of dq/dt = (v - q/C)/R on the fine grid for
+    v(t) = drive(t) + amp * sin(omega t + phase), drive linear and amp, R, C constant over
+    each sub-step; the current at every ``substeps``-th point is written to i_out [A].
+    sin_t, cos_t: sin/cos(omega t + phase) at the grid points."""
+    n_fine = drive.shape[0]
+    v0 = drive[0] + amp[0] * sin_t[0]
+    q = c_fine[0] * v0          # starts without current (the RC transient dies in ~tau)
+    i_out[0] = 0.0
     for m in range(n_fine - 1):
         c = 0.5 * (c_fine[m] + c_fine[m + 1])
         r = 0.5 * (r_fine[m] + r_fine[m + 1])
         tau = r * c
-        slope = (v_fine[m + 1] - v_fine[m]) / h
+        wt = omega * tau
+        a = amp[m]
+        slope = (drive[m + 1] - drive[m]) / h
         decay = math.exp(-h / tau)
-        # q_p(t) = C (v0 + s t - s tau) is the particular solution for a linear input.
-        qp0 = c * (v_fine[m] - slope * tau)
-        qp1 = c * (v_fine[m + 1] - slope * tau)
+        # Particular solutions: C (d + s t - s tau) for the linear drive, and
+        # C a (sin - omega tau cos) / (1 + (omega tau)^2) for the sinusoid.
+        gain = c * a / (1.0 + wt * wt)
+        qp0 = c * (drive[m] - slope * tau) + gain * (sin_t[m] - wt * cos_t[m])
+        qp1 = c * (drive[m + 1] - slope * tau) + gain * (sin_t[m + 1] - wt * cos_t[m + 1])
         q = qp1 + (q - qp0) * decay
         if (m + 1) % substeps == 0:
             k = (m + 1) // substeps
-            i_out[k] = (v_fine[m + 1] - q / c_fine[m + 1]) / r_fine[m + 1]
+            v_end = drive[m + 1] + amp[m + 1] * sin_t[m + 1]
+            i_out[k] = (v_end - q / c_fine[m + 1]) / r_fine[m + 1]
 
 
 def simulate(duration: float, channels: tuple[ChannelSpec, ChannelSpec] | None = None, *,
              sample_period: float = 1.0e-4, excitation_frequency: float = 1000.0,
              excitation_amplitude: float = 100.0, monitor: MonitorSpec | None = None,
-             substeps: int = 50, seed: int = 0) -> SyntheticRecording:
+             substeps: int = 20, seed: int = 0) -> SyntheticRecording:
     """Simulate both actuators for ``duration`` [s] at ``sample_period`` [s].
 
-    The circuit starts in its periodic steady state approximately (q = C v at t = 0; the
-    RC transient dies within microseconds). Deterministic for a given ``seed``."""
+    The circuit starts with q = C v(0) (no current); the RC transient dies within a few
+    tau (tens of microseconds). Deterministic for a given ``seed``."""
     if channels is None:
         channels = (ChannelSpec(), ChannelSpec())
     monitor = monitor or MonitorSpec()
@@ -154,14 +165,17 @@ def simulate(duration: float, channels: tuple[ChannelSpec, ChannelSpec] | None =
                                               'drive', 'excitation_on', 'true_voltage',
                                               'true_current')}
     for j, ch in enumerate(channels):
-        exc_fine = ch.excitation_on(t_fine)
-        v_fine = ch.drive(t_fine) + excitation_amplitude * exc_fine * np.sin(
-            2.0 * math.pi * excitation_frequency * t_fine + ch.excitation_phase)
+        exc_fine = np.asarray(ch.excitation_on(t_fine), dtype=float)
+        theta = 2.0 * math.pi * excitation_frequency * t_fine + ch.excitation_phase
+        sin_t, cos_t = np.sin(theta), np.cos(theta)
+        drive_fine = np.asarray(ch.drive(t_fine), dtype=float)
+        amp_fine = excitation_amplitude * exc_fine
         c_fine = np.asarray(ch.capacitance(t_fine), dtype=float)
         r_fine = np.asarray(ch.resistance(t_fine), dtype=float)
         i_true = np.empty(n)
-        _integrate_rc(v_fine, c_fine, r_fine, h, substeps, c_fine[0] * v_fine[0], i_true)
-        v_true = v_fine[::substeps]
+        _integrate_rc(drive_fine, amp_fine, sin_t, cos_t, c_fine, r_fine, h,
+                      2.0 * math.pi * excitation_frequency, substeps, i_true)
+        v_true = (drive_fine + amp_fine * sin_t)[::substeps]
         v_meas = v_true + monitor.voltage_noise * rng.standard_normal(n)
         i_meas = i_true + monitor.current_noise * rng.standard_normal(n)
         if monitor.voltage_lsb > 0:
