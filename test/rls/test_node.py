@@ -160,6 +160,21 @@ def test_node_estimates_publishes_and_reports(rclpy_context, node_env):
         assert not r.successful and 'Nyquist' in r.reason
         r = set_param('forgetting_factor', 0.95)
         assert r.successful
+
+        # A missing length map is accepted but said: lengths NaN, diagnostics explain.
+        assert set_param('length_map_file', '/nonexistent/length_map.yaml').successful
+        diags.clear()
+        states.clear()
+        seq0 = rec.t.size + 60
+        for b in range(5):
+            msg = make_message(rec, 10 + b, first_sequence=seq0 + b * N)
+            pub.publish(msg)
+        assert spin_until(node, lambda: states and any(
+            'no length map' in st.message for arr in diags for st in arr.status), timeout=10.0)
+        assert all(math.isnan(x) for m in states for x in m.length)
+        inputs = [st for arr in diags for st in arr.status if 'input' in st.name]
+        kv = {v.key: v.value for v in inputs[-1].values}
+        assert 'not found' in kv['length_map']
     finally:
         node.destroy_node()
     out = proc.stop()
