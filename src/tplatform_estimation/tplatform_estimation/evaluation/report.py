@@ -95,21 +95,22 @@ def table_csv(records: Sequence[dict]) -> str:
     return buf.getvalue()
 
 
-def _jsonable(x):
+def jsonable(x):
+    """``x`` with NaN/inf as None and numpy scalars as Python numbers (strict JSON)."""
     if isinstance(x, float) and not math.isfinite(x):
         return None
     if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
+        return {k: jsonable(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
+        return [jsonable(v) for v in x]
     if hasattr(x, 'item'):
-        return _jsonable(x.item())
+        return jsonable(x.item())
     return x
 
 
 def records_json(records: Sequence[dict], meta: dict | None = None) -> str:
     """``{"meta": ..., "records": [...]}``: one record per bag and estimator (NaN -> null)."""
-    return json.dumps(_jsonable({'meta': meta or {}, 'records': list(records)}), indent=2) + '\n'
+    return json.dumps(jsonable({'meta': meta or {}, 'records': list(records)}), indent=2) + '\n'
 
 
 @dataclass(frozen=True)

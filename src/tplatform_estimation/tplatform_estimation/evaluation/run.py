@@ -244,6 +244,8 @@ def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
         if cal is None:
             raise ValueError('no length map in the calibration folder and no calibration bag '
                              f"(scenario '{CALIBRATION_SCENARIO}') among the bags to fit one on")
+        if max_duration is not None:  # the fit needs the whole run (both actuators driven)
+            cal = load_recording(cal.path)
         length_map = fit_length_map_on(cal, inputs, progress=progress)
         source = f'fitted on {cal.path} (no length_map.yaml in the calibration folder)'
         log(f'length map {source}: residual RMS '
