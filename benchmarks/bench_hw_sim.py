@@ -37,21 +37,27 @@ def bench_offline(args: argparse.Namespace) -> None:
     sim = HardwareSimulator(values)
     sim.next_block()                       # compile / load the numba cache
     n_blocks = blocks_for(args.seconds, values)
-    t0 = time.perf_counter()
+    # wall time depends on what else runs on the machine; CPU time of this process does less
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(n_blocks):
         sim.next_block()
-    core = time.perf_counter() - t0
+    core, core_cpu = time.perf_counter() - t0, time.process_time() - c0
     sim_s = n_blocks * sim.n * sim.ts
     print(f'offline core ({args.scenario}, {sim_s:.1f} s simulated, {sim.n_sub} electrical '
-          f'substeps, {sim.plant_sub} plant step per sample): {core:.3f} s wall = '
-          f'{sim_s / core:.1f}x real time ({core / (n_blocks * sim.n) * 1e6:.2f} us per sample)')
+          f'substeps, {sim.plant_sub} plant step per sample, '
+          f"{sim.counters.as_dict()['samples_plant_refined']} samples refined): "
+          f'{core:.3f} s wall = {sim_s / core:.1f}x real time; {core_cpu:.3f} s CPU = '
+          f'{sim_s / core_cpu:.1f}x ({core_cpu / (n_blocks * sim.n) * 1e6:.2f} us CPU per sample)')
     with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         summary = simulate_to_bag(values, Path(tmp) / 'bag', args.seconds)
-        full = time.perf_counter() - t0
+        full, full_cpu = time.perf_counter() - t0, time.process_time() - c0
         size = sum(f.stat().st_size for f in (Path(tmp) / 'bag').rglob('*') if f.is_file())
-    print(f'offline to bag (MCAP, zstd): {full:.3f} s wall = {sim_s / full:.1f}x real time, '
-          f'{summary.messages} messages, {size / 1e6:.2f} MB ({size / sim_s / 1e3:.0f} kB/s)')
+    print(f'offline to bag (MCAP, zstd): {full:.3f} s wall = {sim_s / full:.1f}x real time; '
+          f'{full_cpu:.3f} s CPU = {sim_s / full_cpu:.1f}x; {summary.messages} messages, '
+          f'{size / 1e6:.2f} MB ({size / sim_s / 1e3:.0f} kB/s)')
+    load = os.getloadavg()[0]
+    print(f'load average during the run: {load:.1f} on {os.cpu_count()} cores')
 
 
 def _cpu_seconds(pid: int) -> float:
