@@ -390,7 +390,7 @@ def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_
     step); stops early after a step whose flags intersect stop_mask.
     """
     span = t_new - t_prev
-    tol = 1e-9 * hgrid
+    tol = 1e-6 * hgrid  # stamps carry ~ns rounding
     steps = 0
     flags_all = 0
     t_last = np.nan

@@ -320,26 +320,38 @@ class PoseEstimator:
         self.ws.aux[kn.AUX_GRID_K] = 1.0
 
     def _clean_input(self, z, u, valid) -> tuple[bool, str]:
-        """Copy into _z_new/_u_new/_m_new; returns (u was bad, text)."""
+        """Copy into _z_new/_u_new/_m_new; returns (u was bad, text). Plain float code:
+        this runs once per measurement on the online path."""
         m = self.model.m
-        zz = np.asarray(z, dtype=np.float64).reshape(-1)
-        uu = np.asarray(u, dtype=np.float64).reshape(-1)
-        vv = np.ones(m, dtype=bool) if valid is None else np.asarray(valid, dtype=bool).reshape(-1)
         notes = []
+        lo, hi = self.model.z_low, self.model.z_high
+        try:
+            zz = [float(v) for v in z]
+        except (TypeError, ValueError):
+            zz = []
+        try:
+            vv = [bool(v) for v in valid] if valid is not None else [True] * m
+        except TypeError:
+            vv = []
         for r in range(m):
-            zr = zz[r] if r < zz.shape[0] else math.nan
-            ok = bool(vv[r]) if r < vv.shape[0] else False
-            if ok and not (math.isfinite(zr) and self.model.z_low < zr < self.model.z_high):
+            zr = zz[r] if r < len(zz) else math.nan
+            ok = vv[r] if r < len(vv) else False
+            if ok and not (lo < zr < hi):  # False for NaN too
                 notes.append(f'l_DE{r + 1} = {zr!r} not plausible')
                 ok = False
             self._z_new[r] = zr if math.isfinite(zr) else 0.0
             self._m_new[r] = 1.0 if ok else 0.0
-        bad_u = uu.shape[0] != 2 or not np.all(np.isfinite(uu)) or np.any(uu < 0.0)
+        try:
+            uu = [float(v) for v in u]
+        except (TypeError, ValueError):
+            uu = []
+        bad_u = len(uu) != 2 or not all(math.isfinite(v) and v >= 0.0 for v in uu)
         if bad_u:
-            notes.append(f'input u = {uu.tolist()!r} invalid, previous input held')
+            notes.append(f'input u = {uu!r} invalid, previous input held')
             self._u_new[:] = self._u_prev if self.initialised else 0.0
         else:
-            self._u_new[:] = uu
+            self._u_new[0] = uu[0]
+            self._u_new[1] = uu[1]
         return bad_u, '; '.join(notes)
 
     def _commit_measurement(self, t: float) -> None:

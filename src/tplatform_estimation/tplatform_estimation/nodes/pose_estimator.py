@@ -1,0 +1,349 @@
+"""pose_estimator: system-level self-sensing (Section IV-B), the EKF2/EKF3 of eqs. (20)-(24).
+
+Subscribes /tplatform/actuator_state (ActuatorState, sensor-data QoS): the lengths l_DE
+[m] and drive voltages v_DE [V] of both DEAs (u = v_DE^2), with their validity. For
+every update-grid step that a message completes it publishes the estimate of
+x = [q; q_dot], stamped at the (interpolated) measurement time:
+
+* /tplatform/state (PlatformState): q, q_dot, 6x6 covariance, innovation, NIS, validity;
+* /tplatform/pose (PoseWithCovarianceStamped, frame tplatform_base): position (q_x, q_y, 0),
+  orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z) with
+  the planar entries z, rot x, rot y fixed at zero variance;
+* /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
+
+/diagnostics: input rate, staleness, NIS consistency (window mean against its
+chi-square band), recoveries, processing time and CPU share; every
+diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
+~/set_state (tplatform_interfaces/SetState). Changing model, integrator, rate or
+platform file at run time re-initialises the filter cleanly. All numerics are in
+tplatform_estimation.ekf; this node only translates.
+
+Example:
+    ros2 run tplatform_estimation pose_estimator --ros-args \\
+        --params-file config/estimation/pose_estimator.yaml -p model:=EKF3 -p integrator:=rk45
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections import deque
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import qos_profile_sensor_data
+from std_srvs.srv import Trigger
+from tplatform_interfaces.msg import ActuatorState, PlatformState
+from tplatform_interfaces.srv import SetState
+
+from tplatform_estimation.bagio import (ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC,
+                                        TWIST_TOPIC)
+from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig,
+                                             resolve_platform_file)
+from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
+from tplatform_estimation.params import ParameterError, Value
+from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.parameters import DeclaredParameters
+
+NODE_NAME = 'pose_estimator'
+DIAGNOSTICS_TOPIC = '/diagnostics'
+# Events are reported on /diagnostics at most this often [s].
+EVENT_MIN_INTERVAL = 0.1
+# Entries of a ROS 6x6 pose/twist covariance (x, y, z, rot x, rot y, rot z) that hold
+# q_x, q_y, alpha (resp. their rates).
+ROS_INDEX = (0, 1, 5)
+MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
+
+
+def _plain(value):
+    return value.tolist() if hasattr(value, 'tolist') else value
+
+
+def _text(value) -> str:
+    if isinstance(value, (float, np.floating)):
+        return f'{float(value):.6g}'
+    return str(value)
+
+
+def _ros_covariance(block: np.ndarray) -> np.ndarray:
+    """3x3 covariance of (q_x, q_y, alpha) [or rates] -> ROS 6x6, row-major (36,)."""
+    out = np.zeros((6, 6))
+    out[np.ix_(ROS_INDEX, ROS_INDEX)] = block
+    return out.ravel()
+
+
+class PoseEstimatorNode(Node):
+    """Thin adapter: ActuatorState -> PoseEstimator.step -> PlatformState, pose, twist."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self._params = DeclaredParameters(self, POSE_ESTIMATOR_PARAMS, self._on_change)
+        self.add_on_set_parameters_callback(self._check_together)
+        config = PoseEstimatorConfig.from_values(self._params.values)
+        try:
+            resolve_platform_file(config.platform_file)
+        except FileNotFoundError as exc:
+            raise ParameterError(f'{NODE_NAME}: {exc}') from None
+        self._estimator = PoseEstimator(config)
+        self._warm_up()
+        self._origin_ns: int | None = None   # stamps enter the core relative to the first one
+
+        self._state_pub = self.create_publisher(PlatformState, STATE_TOPIC, 10)
+        self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
+        self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
+        self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
+        self._sub = self.create_subscription(ActuatorState, ACTUATOR_STATE_TOPIC,
+                                             self._on_actuator_state, qos_profile_sensor_data)
+        self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
+        self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
+
+        self._recent: deque[str] = deque(maxlen=5)
+        self._latency: list[float] = []
+        self._period_msgs = 0
+        self._totals = {'messages': 0, 'estimates_published': 0, 'dropped_timestamps': 0,
+                        'invalid_inputs': 0, 'recoveries': 0}
+        self._last_arrival = math.nan
+        self._last_event = 0.0
+        self._stale_reported = False
+        self._period_start = time.monotonic()
+        self._cpu_start = time.process_time()
+        self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
+                                             self._publish_diagnostics)
+        self._stale_timer = self.create_timer(0.05, self._check_staleness)
+        self.get_logger().info(
+            f'estimating [q; q_dot] with {config.model}, {config.integrator} at '
+            f'{config.update_rate:g} Hz from {ACTUATOR_STATE_TOPIC} '
+            f'(platform {config.platform_file})')
+
+    # ---------------------------------------------------------------------- set-up
+    def _warm_up(self) -> None:
+        """Load/compile the kernels before the first message, not during it."""
+        est = PoseEstimator(self._estimator.config.replace(initial_state='x0'),
+                            self._estimator.model)
+        z = np.zeros(est.model.m)
+        est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)
+        est.step(0.0, z, (0.0, 0.0))
+        est.step(1.0 / est.config.update_rate, z, (0.0, 0.0))
+        est.estimate()
+
+    def _check_together(self, params: list[Parameter]) -> SetParametersResult:
+        merged = dict(self._params.values)
+        try:
+            for p in params:
+                if p.name in POSE_ESTIMATOR_PARAMS:
+                    merged[p.name] = POSE_ESTIMATOR_PARAMS[p.name].validate(_plain(p.value))
+            resolve_platform_file(str(merged['platform_file']))
+        except (ParameterError, FileNotFoundError) as exc:
+            return SetParametersResult(successful=False, reason=str(exc))
+        return SetParametersResult(successful=True)
+
+    def _on_change(self, changed: dict[str, Value]) -> None:
+        if 'diagnostics_period' in changed:
+            self._diag_timer.cancel()
+            self.destroy_timer(self._diag_timer)
+            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
+                                                 self._publish_diagnostics)
+        new = self._estimator.config.replace(**changed)
+        try:
+            text = self._estimator.reconfigure(new)
+        except Exception as exc:  # noqa: BLE001 - a model that cannot be built: keep running
+            self.get_logger().error(f'reconfiguration failed ({exc}); filter reset')
+            self._estimator.reset()
+            return
+        if any(k in changed for k in MODEL_KEYS):
+            self._warm_up()
+        self.get_logger().info(f'{sorted(changed)}: {text}')
+        self._event(f'parameters {sorted(changed)} changed: {text}')
+
+    # ---------------------------------------------------------------------- streaming
+    def _on_actuator_state(self, msg: ActuatorState) -> None:
+        t_cb = time.perf_counter()
+        self._last_arrival = time.monotonic()
+        self._stale_reported = False
+        self._totals['messages'] += 1
+        self._period_msgs += 1
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if self._origin_ns is None:
+            self._origin_ns = stamp_ns
+        t = (stamp_ns - self._origin_ns) * 1e-9
+        v = np.asarray(msg.drive_voltage, dtype=np.float64)
+        rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), v * v,
+                                   [bool(b) for b in msg.valid])
+        if rep.status is EstimatorStatus.BAD_TIMESTAMP:
+            self._totals['dropped_timestamps'] += 1
+            self._event(rep.text)
+        elif rep.status is EstimatorStatus.RECOVERED:
+            self._totals['recoveries'] += 1
+            self._event(rep.text)
+        elif rep.status is EstimatorStatus.INVALID_INPUT:
+            self._totals['invalid_inputs'] += 1
+            self._event(rep.text)
+        if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
+                                           EstimatorStatus.RECOVERED):
+            self._publish_estimate(self._estimator.estimate())
+        self._latency.append(time.perf_counter() - t_cb)
+
+    def _stamp(self, t: float):
+        from builtin_interfaces.msg import Time  # noqa: PLC0415
+        ns = (self._origin_ns or 0) + int(round(t * 1e9))
+        sec, nanosec = divmod(ns, 1_000_000_000)
+        return Time(sec=sec, nanosec=nanosec)
+
+    def _publish_estimate(self, est: Estimate) -> None:
+        frame = self._estimator.config.frame_id
+        stamp = self._stamp(est.t)
+        st = PlatformState()
+        st.header.stamp = stamp
+        st.header.frame_id = frame
+        st.q = est.q            # numpy float64 arrays: no per-element checks
+        st.q_dot = est.q_dot
+        st.covariance = est.covariance.ravel()
+        st.model = est.model
+        st.innovation = est.innovation
+        st.nis = float(est.nis)
+        st.valid = bool(est.valid)
+        self._state_pub.publish(st)
+        pose = PoseWithCovarianceStamped()
+        pose.header = st.header
+        pose.pose.pose.position.x = float(est.q[0])
+        pose.pose.pose.position.y = float(est.q[1])
+        pose.pose.pose.orientation.z = math.sin(0.5 * est.q[2])
+        pose.pose.pose.orientation.w = math.cos(0.5 * est.q[2])
+        pose.pose.covariance = _ros_covariance(est.covariance[:3, :3])
+        self._pose_pub.publish(pose)
+        twist = TwistWithCovarianceStamped()
+        twist.header = st.header
+        twist.twist.twist.linear.x = float(est.q_dot[0])
+        twist.twist.twist.linear.y = float(est.q_dot[1])
+        twist.twist.twist.angular.z = float(est.q_dot[2])
+        twist.twist.covariance = _ros_covariance(est.covariance[3:, 3:])
+        self._twist_pub.publish(twist)
+        self._totals['estimates_published'] += 1
+
+    # ---------------------------------------------------------------------- services
+    def _on_reset(self, request: Trigger.Request, response: Trigger.Response):
+        self._estimator.reset()
+        response.success = True
+        response.message = 'filter reset: the next actuator measurement initialises it'
+        self._event(response.message)
+        return response
+
+    def _on_set_state(self, request: SetState.Request, response: SetState.Response):
+        ok, text = self._estimator.set_state(np.asarray(request.q), np.asarray(request.q_dot),
+                                             np.asarray(request.variance))
+        response.success = bool(ok)
+        response.message = text
+        if ok and self._estimator.initialised:
+            self._publish_estimate(self._estimator.estimate())
+        self._event(f'set_state: {text}')
+        return response
+
+    # ---------------------------------------------------------------------- diagnostics
+    def _event(self, text: str) -> None:
+        self._recent.append(text)
+        now = time.monotonic()
+        if now - self._last_event >= EVENT_MIN_INTERVAL:
+            self._last_event = now
+            self._publish_diagnostics(event=True)
+
+    def _check_staleness(self) -> None:
+        est = self._estimator
+        if not est.initialised or self._stale_reported:
+            return
+        age = time.monotonic() - self._last_arrival
+        if age > est.config.staleness_timeout:
+            self._stale_reported = True
+            self._event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age:.3f} s')
+
+    def _publish_diagnostics(self, event: bool = False) -> None:
+        now = time.monotonic()
+        elapsed = max(now - self._period_start, 1e-9)
+        cpu = time.process_time() - self._cpu_start
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        arr.status = [self._filter_status(now, elapsed, cpu)]
+        self._diag_pub.publish(arr)
+        if not event:
+            self._period_start = now
+            self._cpu_start = time.process_time()
+            self._period_msgs = 0
+            self._latency = []
+            self._recent.clear()
+
+    def _filter_status(self, now: float, elapsed: float, cpu: float) -> DiagnosticStatus:
+        est = self._estimator
+        cfg = est.config
+        st = DiagnosticStatus(name=f'{NODE_NAME}: filter', hardware_id='tplatform')
+        staleness = now - self._last_arrival if math.isfinite(self._last_arrival) else math.inf
+        lo, hi = est.nis_band
+        nis_mean = est.nis_mean
+        if not est.nis_window_filled:
+            consistency = 'window filling'
+        elif nis_mean > hi:
+            consistency = 'above band (S_h, S_f too small or model mismatch)'
+        elif nis_mean < lo:
+            consistency = 'below band (noise matrices conservative)'
+        else:
+            consistency = 'consistent'
+        if not est.initialised:
+            st.level, st.message = DiagnosticStatus.WARN, est.status_text
+        elif staleness > cfg.staleness_timeout:
+            st.level = DiagnosticStatus.WARN
+            st.message = f'input stale for {staleness:.3f} s'
+        elif est.status.valid:
+            st.level = DiagnosticStatus.OK
+            st.message = est.status.value
+        else:
+            st.level = DiagnosticStatus.WARN
+            st.message = f'{est.status.value}: {est.status_text}'
+        if self._recent:
+            st.message += ' | ' + ' | '.join(self._recent)
+        lat = np.array(self._latency) if self._latency else np.array([np.nan])
+        last = est.recoveries[-1] if est.recoveries else None
+        values = {
+            'status': est.status.value, 'model': est.model.name,
+            'integrator': cfg.integrator, 'update_rate [Hz]': cfg.update_rate,
+            'input_rate [1/s]': self._period_msgs / elapsed,
+            'staleness [s]': staleness,
+            'nis_window_mean': nis_mean, 'nis_band_low': lo, 'nis_band_high': hi,
+            'nis_consistency': consistency,
+            'recoveries_total': len(est.recoveries),
+            'last_recovery': f'{last.reason} -> {last.source}' if last else 'none',
+            'processing_time_p50 [s]': float(np.median(lat)),
+            'processing_time_p99 [s]': float(np.percentile(lat, 99)),
+            'cpu_share': cpu / elapsed,
+        }
+        for key, count in self._totals.items():
+            values[f'{key}_total'] = count
+        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        return st
+
+
+def main(argv: list[str] | None = None) -> int:
+    if print_help_if_asked(__doc__, argv):
+        return 0
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        node = PoseEstimatorNode()
+    except ParameterError as exc:
+        print(f'{NODE_NAME}: {exc}', file=sys.stderr, flush=True)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
