@@ -268,8 +268,8 @@ def reduced_jacobian_structured(s: Symbols, red: Reduced, xi: sp.Matrix):
     """A = d f_xi / d xi of (17), written as
     d(M_r^-1 F)/dz = M_r^-1 (dF/dz - dM_r/dz M_r^-1 F)
     with M_r^-1 and M_r^-1 F as prelude symbols: the same derivative as
-    ``reduced_rhs(...).jacobian(xi)`` (a test checks it) without differentiating the
-    inverse, which keeps the generated kernel about half as long."""
+    ``reduced_rhs(...).jacobian(xi)`` (the finite-difference tests check it) without
+    differentiating the inverse, so M_r^-1 F is computed once and reused."""
     t = reduced_terms(s, red)
     Mr = t['M_r']
     force = -t['C_r_rd'] - t['D_r'] * red.rd - t['grad_V_r'] + t['actuation']

@@ -148,7 +148,11 @@ def descend(q, u, p, n_free, max_iter, q_out):
             for i in range(n_free):
                 decrement += g[i] * step[i]
             if decrement < 1e-24 + 1e-15 * abs(energy):
-                return it
+                # W cannot resolve more; one last full Newton step (inside the quadratic
+                # convergence region) brings the gradient to round-off as well.
+                for i in range(n_free):
+                    q_out[i] -= step[i]
+                return it + 1
         accepted = False
         for _ in range(60):
             if _chol_solve3(H, lam, scale, g, n_free, step):
