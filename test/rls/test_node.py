@@ -125,16 +125,18 @@ def test_node_estimates_publishes_and_reports(rclpy_context, node_env):
 
         gap_text = f'sequence gap: expected {rec.t.size}, got {rec.t.size + 50}'
 
+        def input_values():
+            inputs = [st for arr in diags for st in arr.status if 'input' in st.name]
+            return {v.key: v.value for v in inputs[-1].values} if inputs else {}
+
         def reported():
-            for arr in diags:
-                for st in arr.status:
-                    if gap_text in st.message and 'duplicate block' in st.message:
-                        return st
-            return None
-        assert spin_until(node, lambda: reported() is not None, timeout=10.0), \
+            texts = [st.message for arr in diags for st in arr.status]
+            # (the duplicate's text may be folded into a later report: its counter is certain)
+            return (any(gap_text in t for t in texts)
+                    and input_values().get('fault_duplicate_block_total') == '1')
+        assert spin_until(node, reported, timeout=10.0), \
             [s.message for arr in diags for s in arr.status]
-        st = reported()
-        kv = {v.key: v.value for v in st.values}
+        kv = input_values()
         assert int(kv['fault_sequence_gap_total']) >= 1
         assert int(kv['fault_duplicate_block_total']) == 1
         assert int(kv['lost_samples_total']) >= 50
@@ -169,12 +171,9 @@ def test_node_estimates_publishes_and_reports(rclpy_context, node_env):
         for b in range(5):
             msg = make_message(rec, 10 + b, first_sequence=seq0 + b * N)
             pub.publish(msg)
-        assert spin_until(node, lambda: states and any(
-            'no length map' in st.message for arr in diags for st in arr.status), timeout=10.0)
+        assert spin_until(node, lambda: len(states) == 5 and 'not found' in input_values().get(
+            'length_map', ''), timeout=10.0)
         assert all(math.isnan(x) for m in states for x in m.length)
-        inputs = [st for arr in diags for st in arr.status if 'input' in st.name]
-        kv = {v.key: v.value for v in inputs[-1].values}
-        assert 'not found' in kv['length_map']
     finally:
         node.destroy_node()
     out = proc.stop()
