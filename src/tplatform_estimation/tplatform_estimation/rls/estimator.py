@@ -46,6 +46,17 @@ Drive voltage v_DE (needed by the length map (25)): the moving average of v over
 excitation period, which removes the excitation exactly when 1/(f_e T_s) is an integer; it
 is centred (window-1)/2 samples (0.45 ms at 10 kHz) before the block's last sample.
 
+Timing: a result is stamped at the block's last sample, but exponential forgetting makes
+it an average over the recent past, lagging the true capacitance by about
+lambda / (1 - lambda) T_s (1.15 ms at lambda = 0.92; 1.18 ms measured on a 5 Hz change,
+amplitude within 0.2 %); the drive voltage lags (window - 1) / 2 T_s. The length-map
+calibration uses the same outputs, so constant lags are absorbed there.
+
+Robust step: the a-priori error is clipped at ``residual_clip`` robust standard deviations
+(Huber), from a running median of |e|; an error beyond ``outlier_threshold`` restarts the
+settling count. This bounds the effect of transients that (18) does not model (the
+excitation switching on or off mid-period, a drive corner, an ADC glitch).
+
 Input checking and recovery are in :meth:`CapacitanceEstimator.process_block`.
 No rclpy here.
 """
