@@ -19,26 +19,35 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
-from tplatform_estimation.ekf.estimator import PoseEstimator, RecoveryEvent
+from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator, RecoveryEvent
 from tplatform_estimation.evaluation.recording import Recording
 from tplatform_estimation.rls import BlockResult, CapacitanceEstimator, EstimatorConfig, LengthMap
 
 NS = 1_000_000_000
 
 
-def measurement_time(stamp_ns: int) -> float:
-    """Seconds of a header stamp, as the pose node computes it: sec + nanosec * 1e-9 [s]."""
-    sec, nanosec = divmod(int(stamp_ns), NS)
-    return float(sec) + float(nanosec) * 1e-9
+def measurement_time(stamp_ns: int, origin_ns: int) -> float:
+    """Core time of a header stamp, as the pose node computes it: seconds since the first
+    actuator measurement's stamp ``origin_ns`` [s] (keeps full float resolution)."""
+    return (int(stamp_ns) - int(origin_ns)) * 1e-9
 
 
-def actuator_measurement(stamp_ns: int, length, drive_voltage, valid
-                         ) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
-    """ActuatorState fields -> the arguments of ``PoseEstimator.step``: (t [s], z = l_DE [m],
-    u = v_DE^2 [V^2] (eq. (8)), valid)."""
+def estimate_stamp_ns(t: float, origin_ns: int) -> int:
+    """Header stamp [ns] the pose node gives an estimate at core time ``t`` [s]."""
+    return int(origin_ns) + int(round(t * 1e9))
+
+
+def actuator_measurement(stamp_ns: int, origin_ns: int, length, drive_voltage, valid
+                         ) -> tuple[float, np.ndarray, np.ndarray, list[bool]]:
+    """ActuatorState fields -> the arguments of ``PoseEstimator.step`` as the pose node
+    builds them: (t [s] since ``origin_ns``, z = l_DE [m], u = v_DE^2 [V^2] (eq. (8)), valid)."""
     v = np.asarray(drive_voltage, dtype=np.float64)
-    return (measurement_time(stamp_ns), np.asarray(length, dtype=np.float64), v * v,
-            np.asarray(valid, dtype=bool))
+    return (measurement_time(stamp_ns, origin_ns), np.asarray(length, dtype=np.float64), v * v,
+            [bool(b) for b in valid])
+
+
+#: Step outcomes after which the pose node publishes although no grid step was taken.
+PUBLISH_WITHOUT_STEP = (EstimatorStatus.INITIALISED, EstimatorStatus.RECOVERED)
 
 
 @dataclass
@@ -55,7 +64,8 @@ class ActuatorTrace:
 
     @property
     def t(self) -> np.ndarray:
-        return np.array([measurement_time(s) for s in self.stamp_ns])
+        """Stamps [s] (absolute; for plots and alignment, not for the filter)."""
+        return self.stamp_ns.astype(np.float64) * 1e-9
 
 
 @dataclass
@@ -63,7 +73,8 @@ class EstimateTrace:
     """What ``pose_estimator`` publishes on /tplatform/state, one row per message."""
 
     model: str
-    stamp: np.ndarray           # (K,) estimate time [s]
+    stamp_ns: np.ndarray        # (K,) int64 header stamp of each message [ns]
+    stamp: np.ndarray           # (K,) the same in s
     q: np.ndarray               # (K, 3) [m, m, rad]
     q_dot: np.ndarray           # (K, 3) [m/s, m/s, rad/s]
     valid: np.ndarray           # (K,) bool
@@ -107,6 +118,8 @@ class SelfSensingChain:
         self._rejected = 0
         self._est = {label: (_Growing(7), _Growing(1, dtype=bool), []) for label in self.pose}
         self._compute = {label: 0.0 for label in self.pose}
+        self._stamp_ns = {label: _Growing(1, dtype=np.int64) for label in self.pose}
+        self.origin_ns: int | None = None
 
     # -- the capacitance_estimator node's callback -----------------------------------------
     def on_electrical(self, v1, i1, v2, i2, first_sequence: int, stamp_ns: int,
@@ -128,14 +141,17 @@ class SelfSensingChain:
     def on_actuator_state(self, stamp_ns: int, length, drive_voltage, valid) -> None:
         import time
 
-        t, z, u, ok = actuator_measurement(stamp_ns, length, drive_voltage, valid)
+        if self.origin_ns is None:
+            self.origin_ns = int(stamp_ns)
+        t, z, u, ok = actuator_measurement(stamp_ns, self.origin_ns, length, drive_voltage, valid)
         for label, est in self.pose.items():
             t0 = time.perf_counter()
             report = est.step(t, z, u, ok)
             self._compute[label] += time.perf_counter() - t0
-            if report.steps > 0:
+            if report.steps > 0 or report.status in PUBLISH_WITHOUT_STEP:
                 e = est.estimate()
                 rows, valids, status = self._est[label]
+                self._stamp_ns[label].append(estimate_stamp_ns(e.t, self.origin_ns))
                 rows.append((e.t, *e.q, *e.q_dot))
                 valids.append(e.valid)
                 status.append(report.status.value)
@@ -163,7 +179,9 @@ class SelfSensingChain:
     def estimate_trace(self, label: str) -> EstimateTrace:
         rows, valids, status = self._est[label]
         a = rows.array()
-        return EstimateTrace(model=self.pose[label].model.name, stamp=a[:, 0], q=a[:, 1:4],
+        stamp_ns = self._stamp_ns[label].array().reshape(-1)
+        return EstimateTrace(model=self.pose[label].model.name, stamp_ns=stamp_ns,
+                             stamp=stamp_ns.astype(np.float64) * 1e-9, q=a[:, 1:4],
                              q_dot=a[:, 4:7], valid=valids.array().reshape(-1),
                              status=list(status), recoveries=list(self.pose[label].recoveries),
                              compute_s=self._compute[label])

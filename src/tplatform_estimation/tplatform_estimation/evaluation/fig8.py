@@ -40,6 +40,8 @@ DIVERGED_ALPHA_DEG = 5.0
 #: Probe: seconds of the first bag run first, and the recoveries there that stop a configuration.
 PROBE_SECONDS = 1.0
 PROBE_MAX_RECOVERIES = 5
+#: Length of the calibration bag's most active window that tune_noise optimises on [s].
+TUNING_WINDOW_S = 8.0
 
 
 @dataclass
@@ -159,9 +161,12 @@ def tuned_config(inputs: EvaluationInputs, model: str, integrator: str, rate: fl
         return base, 'untuned'
     try:
         tuned = tune_noise(base, calibration.t, calibration.z, calibration.u, calibration.valid,
-                           calibration.truth_t, calibration.truth_q, max_evaluations=budget)
+                           calibration.truth_t, calibration.truth_q, max_evaluations=budget,
+                           window=TUNING_WINDOW_S)
     except Exception as exc:  # noqa: BLE001 - a failed tuning is reported, not fatal
         return base, f'untuned (tuning failed: {type(exc).__name__})'
+    if getattr(tuned, 'status', 'ok') == 'diverged':
+        return base, 'tuning: diverged'
     cfg = getattr(tuned, 'config', tuned)
     if not isinstance(cfg, PoseEstimatorConfig):
         return base, 'untuned (tune_noise returned no configuration)'

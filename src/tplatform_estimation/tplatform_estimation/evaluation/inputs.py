@@ -154,9 +154,10 @@ def tuned_noise(folder: Path) -> dict[str, dict[str, tuple[float, ...]]]:
 
     Two layouts are read: ROS parameter files ``pose_estimator_<key>.yaml`` whose
     ``pose_estimator`` section sets model, integrator, update_rate and the noise; and one
-    ``noise_tuning.yaml`` with a ``configurations`` list of mappings holding ``model``,
-    ``integrator``, ``update_rate`` and the noise keys (entries marked ``diverged: true``
-    are skipped).
+    ``noise_tuning.yaml`` with a ``configurations`` (or ``tunings``/``results``) list of
+    mappings holding ``model``, ``integrator``, ``update_rate`` and the noise keys, or ``S_f``
+    and ``S_h`` as ``calibration.tuning.NoiseTuning.to_dict`` writes them (entries with
+    ``diverged: true`` or ``status: diverged`` are skipped).
     """
     found: dict[str, dict[str, tuple[float, ...]]] = {}
     for path in sorted(folder.glob('pose_estimator*.yaml')):
@@ -174,14 +175,22 @@ def tuned_noise(folder: Path) -> dict[str, dict[str, tuple[float, ...]]]:
             doc = yaml.safe_load(summary.read_text()) or {}
         except yaml.YAMLError as exc:
             raise InputsError(f'{summary}: not YAML: {exc}') from None
-        entries = doc.get('configurations', []) if isinstance(doc, dict) else []
+        entries = []
+        if isinstance(doc, dict):
+            for list_key in ('configurations', 'tunings', 'results'):
+                if list_key in doc:
+                    entries = doc[list_key]
+                    break
         if not isinstance(entries, list):
-            raise InputsError(f"{summary}: 'configurations' must be a list")
+            raise InputsError(f"{summary}: the list of configurations must be a list")
         for n, e in enumerate(entries):
-            if not isinstance(e, dict) or e.get('diverged'):
+            if not isinstance(e, dict) or e.get('diverged') or e.get('status') == 'diverged':
                 continue
             try:
                 key = config_key(str(e['model']), str(e['integrator']), float(e['update_rate']))
+                e = dict(e)
+                if 'S_f' in e:   # calibration.tuning.NoiseTuning.to_dict layout
+                    e['S_f_ekf2' if e['model'] == 'EKF2' else 'S_f_ekf3'] = e.pop('S_f')
                 noise = {k: tuple(float(x) for x in e[k]) for k in NOISE_KEYS if k in e}
                 POSE_ESTIMATOR_PARAMS.validate(noise, partial=True)
             except (KeyError, TypeError, ValueError) as exc:

@@ -174,3 +174,30 @@ def _topics_of(path: Path) -> set[str]:
             return {c.topic for c in reader.connections}
     except Exception as exc:  # rosbags raises several unrelated types on bad files
         raise bagio.BagError(f'cannot read bag {path}: {type(exc).__name__}: {exc}') from exc
+
+
+def slice_bag(source: str | Path, dest: str | Path, duration: float, *,
+              topics: tuple[str, ...] | None = None) -> int:
+    """Copy the first ``duration`` [s] (by log time) of ``source`` to a new bag ``dest``, the
+    recorded bytes unchanged, only ``topics`` (default all); returns the messages written.
+    For replay tests and quick runs on a part of a committed recording."""
+    from rosbags.highlevel import AnyReader
+
+    source = Path(source)
+    count = 0
+    with AnyReader([source], default_typestore=bagio.typestore()) as reader, \
+            bagio.BagWriter(dest) as out:
+        conns = [c for c in reader.connections if topics is None or c.topic in topics]
+        for c in conns:
+            offered = getattr(c.ext, 'offered_qos_profiles', None) or []
+            sensor = bool(offered) and offered[0].reliability.name == 'BEST_EFFORT'
+            out.add_topic(c.topic, c.msgtype, sensor_data=sensor)
+        t_end = None
+        for conn, log_time, raw in reader.messages(connections=conns):
+            if t_end is None:
+                t_end = log_time + int(round(duration * 1e9))
+            if log_time >= t_end:
+                break
+            out.write_raw(conn.topic, bytes(raw), log_time)
+            count += 1
+    return count

@@ -157,12 +157,13 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
 
 
 def _estimator_inputs(act: ActuatorTrace) -> tuple[np.ndarray, np.ndarray]:
-    """(t [s], u [V^2]) exactly as the pose estimator receives them."""
-    t = np.empty(act.stamp_ns.shape[0])
+    """(t [s], u [V^2]) as the pose estimator receives them, but with t absolute (stamps)."""
+    t = act.t
     u = np.empty((t.shape[0], 2))
+    origin = int(act.stamp_ns[0])
     for k in range(t.shape[0]):
-        t[k], _, u[k], _ = actuator_measurement(act.stamp_ns[k], act.length[k],
-                                                act.drive_voltage[k], act.valid[k])
+        _, _, u[k], _ = actuator_measurement(act.stamp_ns[k], origin, act.length[k],
+                                             act.drive_voltage[k], act.valid[k])
     return t, u
 
 
