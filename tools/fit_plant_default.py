@@ -45,6 +45,7 @@ except ImportError:  # run from a source checkout without the workspace on the p
     sys.path.insert(0, str(REPO / 'src' / 'tplatform_estimation'))
     from tplatform_estimation.model.platform_params import PlatformParams, load_platform
 from tplatform_estimation.model import statics  # noqa: E402
+from tplatform_estimation.model._generated import beam_vertical_force  # noqa: E402
 
 # Targets of Section V-B (Fig. 5): (value, tolerance used as the misfit scale).
 TARGETS = {
@@ -73,6 +74,7 @@ class Response:
     q_x_range_mm: float
     q_y_range_mm: float
     snaps: list[tuple[float, float, float]]   # (time s, voltage of the driven DEA V, jump deg)
+    tau_range: tuple[float, float]            # dV_b/dq_y along the cycle [N], eq. (13)
 
     def text(self) -> str:
         snaps = '; '.join(f't = {t:.2f} s at {v:.0f} V: {j:+.1f} deg' for t, v, j in self.snaps)
@@ -97,8 +99,10 @@ def response(params: PlatformParams, points: int = SWEEP_POINTS) -> Response:
     q = sweep.q
     snaps = [(float(sweep.t[k]), float(sweep.voltages[k].max()), math.degrees(jump))
              for k, jump in sweep.jumps()]
+    tau = [beam_vertical_force(qk, p) for qk in q]
     return Response(len(stable), math.degrees(q[:, 2].min()), math.degrees(q[:, 2].max()),
-                    1e3 * float(np.ptp(q[:, 0])), 1e3 * float(np.ptp(q[:, 1])), snaps)
+                    1e3 * float(np.ptp(q[:, 0])), 1e3 * float(np.ptp(q[:, 1])), snaps,
+                    (float(min(tau)), float(max(tau))))
 
 
 def objective(x: np.ndarray, base: PlatformParams) -> float:
@@ -132,7 +136,11 @@ def provenance(base_path: Path, base: PlatformParams, fitted: PlatformParams, x:
         f'  C row of actuator 1 (C_11, C_21, C_31) scaled x{factors[3]:.4f}',
         f'  C row of actuator 2 (C_12, C_22, C_32) scaled x{factors[4]:.4f}',
         'Unchanged: everything else, including eta and d_x, d_y, d_alpha (they do not enter',
-        '  the equilibria that the targets constrain) and tau_y.',
+        '  the equilibria that the targets constrain) and tau_y of the reduced model: along the',
+        f'  calibration cycle this plant has dV_b/dq_y = {after.tau_range[0]:.2f} .. '
+        f'{after.tau_range[1]:.2f} N against tau_y = {fitted.tau_y:.2f} N,',
+        '  which moves q_y(r) of (14) by at most about 40 um (the reduced model is the EKF\'s',
+        '  approximation; the plant is the full model (12)).',
         'Why: with the appendix values as printed the model is not bistable:',
         f'  {before.text()}',
         'Targets (paper Section V-B, Fig. 5): bistable at 0 V, calibration cycle (alternating',
