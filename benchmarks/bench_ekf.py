@@ -70,6 +70,51 @@ def time_compiled(est: PoseEstimator, run, rate: float, repeats: int) -> tuple[f
     return best / (K - 1), subs, ok
 
 
+def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray) -> tuple[float, float]:
+    """Seconds per evaluation of f + A and of h + C of the bound model (compiled loop)."""
+    import importlib  # noqa: PLC0415
+
+    from numba import njit  # noqa: PLC0415
+    mod = importlib.import_module(kn.PLATFORM_KERNEL_MODULES[model])
+    f, A, h, C = mod.model_f, mod.model_A, mod.model_h, mod.model_C
+
+    @njit
+    def loop_fa(N, x, u, w, p, fo, Ao):
+        s = 0.0
+        for _ in range(N):
+            x[0] += 1e-15
+            f(x, u, w, p, fo)
+            A(x, u, w, p, Ao)
+            s += fo[-1] + Ao[-1, -1]
+        return s
+
+    @njit
+    def loop_hc(N, x, p, ho, Co):
+        s = 0.0
+        for _ in range(N):
+            x[0] += 1e-15
+            h(x, p, ho)
+            C(x, p, Co)
+            s += ho[0] + Co[0, 0]
+        return s
+
+    n = x.shape[0]
+    w = np.zeros(3)
+    fo, Ao, ho, Co = np.zeros(n), np.zeros((n, n)), np.zeros(2), np.zeros((2, n))
+    loop_fa(10, x.copy(), u, w, p, fo, Ao)
+    loop_hc(10, x.copy(), p, ho, Co)
+    N = 100000
+    best_fa = best_hc = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        loop_fa(N, x.copy(), u, w, p, fo, Ao)
+        best_fa = min(best_fa, (time.perf_counter() - t0) / N)
+        t0 = time.perf_counter()
+        loop_hc(N, x.copy(), p, ho, Co)
+        best_hc = min(best_hc, (time.perf_counter() - t0) / N)
+    return best_fa, best_hc
+
+
 def time_twin(est: PoseEstimator, run, rate: float, integrator: str, steps: int) -> float:
     """Seconds per step of the filterpy twin over the first ``steps`` grid steps."""
     h, Z, U = grid_inputs(est, run, rate)
@@ -82,10 +127,100 @@ def time_twin(est: PoseEstimator, run, rate: float, integrator: str, steps: int)
     return (time.perf_counter() - t0) / steps
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process [s] (Linux /proc)."""
+    import os  # noqa: PLC0415
+    fields = open(f'/proc/{pid}/stat').read().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def live_node(seconds: float, model: str, integrator: str, rate: float) -> None:
+    """Start the installed pose_estimator, feed it ActuatorState at 1 kHz for ``seconds``,
+    print the actuator_state -> pose latency (p50, p99) and the node's CPU share."""
+    import os  # noqa: PLC0415
+    import subprocess  # noqa: PLC0415
+    import threading  # noqa: PLC0415
+    from pathlib import Path  # noqa: PLC0415
+
+    import rclpy  # noqa: PLC0415
+    import rclpy.executors  # noqa: PLC0415
+    from geometry_msgs.msg import PoseWithCovarianceStamped  # noqa: PLC0415
+    from rclpy.qos import qos_profile_sensor_data  # noqa: PLC0415
+    from tplatform_interfaces.msg import ActuatorState  # noqa: PLC0415
+
+    root = Path(__file__).resolve().parent.parent
+    exe = root / 'install/tplatform_estimation/lib/tplatform_estimation/pose_estimator'
+    if not exe.exists():
+        raise SystemExit(f'{exe} missing: run through ./tplatform exec (it builds)')
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    run = synthetic_run(platform_p('paper_appendix.yaml', 'EKF3'), duration=seconds,
+                        frequency=1.0, noise_std=1e-5, seed=2)
+    proc = subprocess.Popen([str(exe), '--ros-args', '--params-file',
+                             str(root / 'config/estimation/pose_estimator.yaml'),
+                             '-p', f'model:={model}', '-p', f'integrator:={integrator}',
+                             '-p', f'update_rate:={rate}'],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rclpy.init()
+    node = rclpy.create_node('bench_pose_estimator')
+    arrivals: dict[int, float] = {}
+    try:
+        pub = node.create_publisher(ActuatorState, '/tplatform/actuator_state',
+                                    qos_profile_sensor_data)
+
+        def on_pose(msg):
+            arrivals[msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec] = \
+                time.perf_counter()
+        node.create_subscription(PoseWithCovarianceStamped, '/tplatform/pose', on_pose, 100)
+        deadline = time.monotonic() + 60.0
+        while pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        time.sleep(1.0)  # let the node finish its warm-up
+        executor = rclpy.executors.SingleThreadedExecutor()
+        executor.add_node(node)
+        spinner = threading.Thread(target=executor.spin, daemon=True)
+        spinner.start()
+        stamp0 = 1_765_000_000_000_000_000
+        sent: dict[int, float] = {}
+        cpu0, wall0 = _cpu_seconds(proc.pid), time.monotonic()
+        next_time = time.monotonic()
+        for k in range(run.t.shape[0]):
+            msg = ActuatorState()
+            ns = stamp0 + k * 1_000_000
+            msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(ns, 10**9)
+            msg.length = run.z[k]
+            msg.drive_voltage = np.sqrt(run.u[k])
+            msg.valid = [True, True]
+            sent[ns] = time.perf_counter()
+            pub.publish(msg)
+            next_time += 1e-3
+            time.sleep(max(0.0, next_time - time.monotonic()))
+        time.sleep(0.5)
+        cpu1, wall1 = _cpu_seconds(proc.pid), time.monotonic()
+        executor.shutdown()
+        spinner.join(timeout=5.0)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        proc.send_signal(subprocess.signal.SIGINT)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    lat = np.array([arrivals[s] - sent[s] for s in arrivals if s in sent])
+    print(f'live pose_estimator ({model}, {integrator}, {rate:g} Hz), {seconds:g} s of '
+          f'ActuatorState at 1 kHz: {lat.size} of {len(sent)} poses received')
+    if lat.size:
+        print(f'  latency actuator_state -> pose: p50 {np.median(lat) * 1e3:.3f} ms, '
+              f'p99 {np.percentile(lat, 99) * 1e3:.3f} ms, max {lat.max() * 1e3:.3f} ms')
+    print(f'  node CPU share: {(cpu1 - cpu0) / (wall1 - wall0) * 100:.1f} % of one core '
+          f'(load average now {os.getloadavg()[0]:.1f})')
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description='Per-step cost of the compiled EKF2/EKF3 and of the filterpy twin.',
-        epilog='example: ./tplatform exec python benchmarks/bench_ekf.py --duration 1',
+        epilog='examples:\n  ./tplatform exec python benchmarks/bench_ekf.py --duration 1\n'
+               '  ./tplatform exec python benchmarks/bench_ekf.py --live 5',
         formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--duration', type=float, default=1.0,
                         help='simulated run length [s] (default 1)')
@@ -93,18 +228,38 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--twin-steps', type=int, default=400,
                         help='grid steps timed for the filterpy twin (default 400)')
     parser.add_argument('--platform', default='paper_appendix.yaml', help='platform file')
+    parser.add_argument('--live', type=float, default=0.0, metavar='SECONDS',
+                        help='instead: stream SECONDS of 1 kHz ActuatorState to the installed '
+                             'node and print latency and CPU share (needs ./tplatform exec)')
+    parser.add_argument('--model', default='EKF2', help='--live: model (EKF2, EKF3)')
+    parser.add_argument('--integrator', default='rk4', help='--live: integrator')
+    parser.add_argument('--rate', type=float, default=1000.0, help='--live: update rate [Hz]')
     args = parser.parse_args(argv)
+    if args.live > 0.0:
+        live_node(args.live, args.model, args.integrator, args.rate)
+        return 0
 
     run = synthetic_run(platform_p(args.platform, 'EKF3'), duration=args.duration,
                         frequency=1.0, noise_std=1e-5, seed=1)
     print(f'synthetic run: {args.duration:g} s of the full model, l_DE noise 10 um; '
           f'times are the best of {args.repeats}')
-    header = (f"{'model':5} {'integ':5} {'rate [Hz]':>9} {'us/step':>9} {'RT factor':>10} "
-              f"{'substeps':>8} {'finite':>6} {'twin us':>9} {'speed-up':>8}")
+    floors = {}
+    for model in ('EKF2', 'EKF3'):
+        mdl = build_model(model, args.platform)
+        x = mdl.state_from_full(run.x[0])
+        fa, hc = model_costs(model, mdl.p, x, run.u[len(run.u) // 4])
+        floors[model] = (fa, hc)
+        print(f'{model}: one evaluation of f + A costs {fa * 1e6:.3f} us, of h + C '
+              f'{hc * 1e6:.3f} us (model kernels alone)')
+    print('floor = model evaluations per step x their cost (fwe 1, rk4 4, rk45 6 per attempt '
+          'after the first): what the filter cannot go below with these kernels')
+    header = (f"{'model':5} {'integ':5} {'rate [Hz]':>9} {'us/step':>9} {'floor us':>9} "
+              f"{'RT factor':>10} {'substeps':>8} {'finite':>6} {'twin us':>9} {'speed-up':>8}")
     print(header)
     print('-' * len(header))
     for model in ('EKF2', 'EKF3'):
         mdl = build_model(model, args.platform)
+        fa, hc = floors[model]
         for integ in INTEGRATORS:
             for rate in RATES:
                 cfg = PoseEstimatorConfig.from_values(
@@ -117,9 +272,11 @@ def main(argv: list[str] | None = None) -> int:
                     tw = time_twin(est, run, rate, integ, args.twin_steps)
                     twin_txt = f'{tw * 1e6:9.1f}'
                     ratio_txt = f'{tw / per_step:7.0f}x'
+                evals = {'fwe': 1.0, 'rk4': 4.0}.get(integ, 6.0 * subs + 1.0)
+                floor = evals * fa + hc
                 print(f'{model:5} {integ:5} {rate:9.0f} {per_step * 1e6:9.3f} '
-                      f'{per_step * rate:10.4f} {subs:8.2f} {str(ok):>6} {twin_txt:>9} '
-                      f'{ratio_txt:>8}')
+                      f'{floor * 1e6:9.3f} {per_step * rate:10.4f} {subs:8.2f} {str(ok):>6} '
+                      f'{twin_txt:>9} {ratio_txt:>8}')
     return 0
 
 
