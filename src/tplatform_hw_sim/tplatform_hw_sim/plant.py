@@ -44,7 +44,8 @@ N_AUG = 7
 
 @njit(cache=True)
 def _matmul(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
-    n = a.shape[0]
+    # fixed size N_AUG (a compile-time constant): numba unrolls, twice as fast as shape[0]
+    n = N_AUG
     for i in range(n):
         for j in range(n):
             acc = 0.0
@@ -55,8 +56,8 @@ def _matmul(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
 
 @njit(cache=True)
 def _solve_inplace(a: np.ndarray, b: np.ndarray, piv: np.ndarray) -> None:
-    """Solve a X = b for square X, overwriting b with X and a with its LU (partial pivoting)."""
-    n = a.shape[0]
+    """Solve a X = b for N_AUG x N_AUG X, overwriting b with X and a with its LU (partial pivoting)."""
+    n = N_AUG
     for k in range(n):
         p = k
         big = abs(a[k, k])
@@ -88,13 +89,13 @@ def _solve_inplace(a: np.ndarray, b: np.ndarray, piv: np.ndarray) -> None:
 
 @njit(cache=True)
 def expm_inplace(m: np.ndarray, work: np.ndarray, out: np.ndarray, piv: np.ndarray) -> None:
-    """out = exp(m) for a small square matrix. ``m`` is destroyed.
+    """out = exp(m) for an N_AUG x N_AUG (7 x 7) matrix. ``m`` is destroyed.
 
     Higham (2005): Pade degree 7 or 9 when the 1-norm is below theta_7 / theta_9 (no
     scaling needed), else degree 13 with scaling and squaring; each is accurate to unit
-    roundoff in exact arithmetic. ``work`` is a (6, n, n) scratch array, ``piv`` int64 (n,).
+    roundoff in exact arithmetic. ``work`` is a (6, 7, 7) scratch array, ``piv`` int64 (7,).
     """
-    n = m.shape[0]
+    n = N_AUG
     norm = 0.0
     for j in range(n):
         col = 0.0

@@ -287,18 +287,19 @@ class HardwareSimulator:
                 + self._chunk_drive.shape[0]):
             count = max(_CHUNK_SAMPLES, self.n)
             t = (rel_seq + np.arange(count)) * self.ts
-            self._chunk_drive, self._chunk_w = scenario_inputs(
+            drive, self._chunk_w = scenario_inputs(
                 str(self.values['scenario']), t, self._shape,
                 repeat=bool(self.values['scenario_repeat']))
+            # clamped once per chunk, not per block
+            self._chunk_drive = np.clip(drive, 0.0, float(self.values['drive_voltage_limit']))
             self._chunk_seq0 = rel_seq
         i = rel_seq - self._chunk_seq0
         return self._chunk_drive[i:i + self.n], self._chunk_w[i:i + self.n]
 
     def _fill_targets(self, drive: np.ndarray) -> None:
         v = self.values
-        limit = float(v['drive_voltage_limit'])
         if v['scenario'] != 'external':
-            np.clip(drive, 0.0, limit, out=self._target)
+            self._target[:] = drive              # already clamped to [0, limit]
             self._rate.fill(float(v['drive_slew_limit']))
             return
         if self._command_ns is None:      # no command yet: hold 0 V
@@ -326,12 +327,12 @@ class HardwareSimulator:
                   self.l_frozen, self._samples, self._applied, self._x_hist, self._l_hist,
                   self.counters.electrical, self._work, self._piv, self._u, self._l_now,
                   self._tol_v, self._max_level)
-        if not np.all(np.isfinite(self.x)):
+        if not math.isfinite(self.x.sum()):
             raise FloatingPointError(f'plant state diverged at sample {self.sequence}: {self.x}')
         stamp = self.start_ns + self.sequence * self.ts_ns
-        s = self._samples
-        block = ElectricalBlock(stamp, self.ts, self.sequence, s[0].copy(), s[1].copy(),
-                                s[2].copy(), s[3].copy(), stamp + self.n * self.ts_ns)
+        s = self._samples.copy()
+        block = ElectricalBlock(stamp, self.ts, self.sequence, s[0], s[1], s[2], s[3],
+                                stamp + self.n * self.ts_ns)
         applied = AppliedVoltage(stamp, self._applied[0].copy())
         frames = self.camera.frames(stamp, self.ts_ns, self._x_hist, self._l_hist)
         self.sequence += self.n
