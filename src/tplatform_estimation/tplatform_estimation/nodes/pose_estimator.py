@@ -38,6 +38,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos_overriding_options import QoSOverridingOptions
 from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
 from tplatform_interfaces.srv import SetState
@@ -94,12 +95,17 @@ class PoseEstimatorNode(Node):
         self._warm_up()
         self._origin_ns: int | None = None   # stamps enter the core relative to the first one
 
-        self._state_pub = self.create_publisher(PlatformState, STATE_TOPIC, 10)
+        self._state_pub = self.create_publisher(
+            PlatformState, STATE_TOPIC, 10,
+            qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
         self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
         self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
-        self._sub = self.create_subscription(ActuatorState, ACTUATOR_STATE_TOPIC,
-                                             self._on_actuator_state, qos_profile_sensor_data)
+        # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
+        # so that a bag replay can run lossless (reliable, deep queue)
+        self._sub = self.create_subscription(
+            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state, qos_profile_sensor_data,
+            qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
 
