@@ -8,6 +8,15 @@ resistance of both DEAs, the drive voltage and the length from the calibrated ma
 counters, rate, processing time, CPU share), every diagnostics_period and when a fault
 occurs. All numerics are in tplatform_estimation.rls; this node only translates.
 
+Staleness: when no block arrives for STALE_BLOCK_PERIODS block periods (block_length x
+sample_period, 3 ms at the defaults) a timer re-armed by every block fires, and every
+status on /diagnostics goes to STALE with the silence, published at once (unless another
+event went out less than EVENT_MIN_INTERVAL ago: a flapping stream must not flood
+/diagnostics); the first block after it reports 'resumed' with the length of the silence. The input queue
+holds INPUT_QUEUE_DEPTH blocks (best effort), so that a pause of the node of up to
+100 ms loses no samples; depth and reliability can be overridden by parameters
+(qos_overrides./tplatform/electrical.subscription.*).
+
 Example:
     ros2 run tplatform_estimation capacitance_estimator --ros-args \\
         --params-file config/estimation/capacitance_estimator.yaml \\
@@ -15,6 +24,7 @@ Example:
 """
 from __future__ import annotations
 
+import math
 import sys
 import time
 from collections import deque
@@ -26,7 +36,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from rcl_interfaces.msg import SetParametersResult
 from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
@@ -44,6 +54,11 @@ DIAGNOSTICS_TOPIC = '/diagnostics'
 PACKAGE = 'tplatform_estimation'
 # A burst of bad blocks is reported at most this often on /diagnostics [s].
 EVENT_MIN_INTERVAL = 0.1
+# The input is stale after this many block periods without a block (issue 9).
+STALE_BLOCK_PERIODS = 3
+# Blocks the input queue holds: 100 ms at 1 kHz. sensor-data QoS keeps 5, and a 5 ms
+# pause of this process (GC, a busy CPU) then loses samples and restarts the regression.
+INPUT_QUEUE_DEPTH = 100
 
 
 def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
@@ -92,8 +107,10 @@ class CapacitanceEstimatorNode(Node):
             ActuatorState, ACTUATOR_STATE_TOPIC, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
-        self._sub = self.create_subscription(ElectricalSamples, ELECTRICAL_TOPIC,
-                                             self._on_samples, qos_profile_sensor_data)
+        self._sub = self.create_subscription(
+            ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
+            QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
+            qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._last: BlockResult | None = None
         self._recent_messages: deque[str] = deque(maxlen=5)
         self._period_blocks = 0
@@ -105,6 +122,13 @@ class CapacitanceEstimatorNode(Node):
         self._cpu_start = time.process_time()
         self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
                                              self._publish_diagnostics)
+        self._stale = False
+        self._stale_events = 0
+        self._stale_note = ''
+        self._resume_note = ''
+        self._last_arrival = math.nan
+        self._stale_timer = self.create_timer(self._stale_timeout(), self._on_stale)
+        self._stale_timer.cancel()        # armed by the first block
         self.get_logger().info(
             f'estimating C, R of both DEAs from {ELECTRICAL_TOPIC}; '
             f'f_e = {config.excitation_frequency:g} Hz, T_s = {config.sample_period:g} s, '
@@ -150,8 +174,42 @@ class CapacitanceEstimatorNode(Node):
             self.get_logger().warning(f'{why}: lengths are published as NaN')
 
     # ------------------------------------------------------------------------ streaming
+    def _stale_timeout(self, block_length: int = 0) -> float:
+        """STALE_BLOCK_PERIODS block periods [s] (the configured block length, else the last one's)."""
+        n = int(self._params['block_length']) or block_length or 1
+        return STALE_BLOCK_PERIODS * n * float(self._params['sample_period'])
+
+    def _on_stale(self) -> None:
+        """No block for _stale_timeout(): every status to STALE, at once unless an event was
+        reported less than EVENT_MIN_INTERVAL ago (a flapping stream would flood
+        /diagnostics; the flag and the count still show in the next report)."""
+        self._stale_timer.cancel()        # the next block re-arms it
+        if self._stale or self._last is None:
+            return
+        self._stale = True
+        self._stale_events += 1
+        self._stale_note = (f'input stale: no block for '
+                            f'{(time.monotonic() - self._last_arrival) * 1e3:.1f} ms '
+                            f'(timeout {self._stale_timeout() * 1e3:g} ms)')
+        now = time.monotonic()
+        if now - self._last_event >= EVENT_MIN_INTERVAL:
+            self._last_event = now
+            self._publish_diagnostics(event=True)
+
     def _on_samples(self, msg: ElectricalSamples) -> None:
         t0 = time.perf_counter()
+        now = time.monotonic()
+        resumed = self._stale
+        if resumed:
+            self._stale = False
+            self._resume_note = f'input resumed after {(now - self._last_arrival) * 1e3:.1f} ms of silence'
+        self._last_arrival = now
+        timeout = self._stale_timeout(len(msg.voltage_1))
+        if abs(self._stale_timer.timer_period_ns - timeout * 1e9) > 1.0:
+            self.destroy_timer(self._stale_timer)
+            self._stale_timer = self.create_timer(timeout, self._on_stale)
+        else:
+            self._stale_timer.reset()
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         res = self._estimator.process_block(
             np.asarray(msg.voltage_1, dtype=np.float64), np.asarray(msg.current_1, dtype=np.float64),
@@ -166,6 +224,7 @@ class CapacitanceEstimatorNode(Node):
         if res.messages:
             self._period_faulty += 1
             self._recent_messages.extend(res.messages)
+        if res.messages or resumed:       # a fault, or the end of a silence
             now = time.monotonic()
             if now - self._last_event >= EVENT_MIN_INTERVAL:
                 self._last_event = now
@@ -200,6 +259,7 @@ class CapacitanceEstimatorNode(Node):
             self._period_blocks = 0
             self._period_faulty = 0
             self._period_latency = []
+            self._resume_note = ''
 
     def _actuator_status(self, j: int) -> DiagnosticStatus:
         st = DiagnosticStatus(name=f'{NODE_NAME}: actuator {j + 1}', hardware_id=f'tplatform/dea{j + 1}')
@@ -208,7 +268,11 @@ class CapacitanceEstimatorNode(Node):
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
             return st
         status = res.channel_status[j]
-        if res.valid[j]:
+        if self._stale:
+            st.level = DiagnosticStatus.STALE
+            st.message = (f'stale: no input for {(time.monotonic() - self._last_arrival) * 1e3:.1f} ms; '
+                          'last estimate held, nothing published')
+        elif res.valid[j]:
             st.level, st.message = DiagnosticStatus.OK, 'valid'
         elif ChannelStatus.OUT_OF_RANGE in status:
             st.level = DiagnosticStatus.ERROR
@@ -235,11 +299,18 @@ class CapacitanceEstimatorNode(Node):
         st = DiagnosticStatus(name=f'{NODE_NAME}: input {ELECTRICAL_TOPIC}', hardware_id='tplatform')
         if self._last is None:
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
+        elif self._stale:
+            st.level, st.message = DiagnosticStatus.STALE, self._stale_note
+            if self._period_faulty:       # faults before the silence are still reported
+                st.message += (f'; before it, {self._period_faulty} faulty blocks: '
+                               + ' | '.join(self._recent_messages))
         elif self._period_faulty:
             st.level = DiagnosticStatus.WARN
             st.message = f'{self._period_faulty} faulty blocks: ' + ' | '.join(self._recent_messages)
         else:
             st.level, st.message = DiagnosticStatus.OK, 'ok'
+        if self._resume_note and not self._stale:
+            st.message += '; ' + self._resume_note
         lat = np.array(self._period_latency) if self._period_latency else np.array([np.nan])
         values = {
             'block_rate [1/s]': self._period_blocks / elapsed,
@@ -250,6 +321,10 @@ class CapacitanceEstimatorNode(Node):
             'processing_time_p50 [s]': float(np.median(lat)),
             'processing_time_max [s]': float(np.max(lat)),
             'cpu_share': cpu / elapsed,
+            'stale': self._stale,
+            'stale_timeout [s]': self._stale_timeout(),
+            'input_age [s]': time.monotonic() - self._last_arrival,
+            'stale_events_total': self._stale_events,
             'length_map': str(self._map_path) if self._map_path else self._map_status,
         }
         for name, count in sorted(c.by_fault.items()):
