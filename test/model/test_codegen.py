@@ -6,6 +6,8 @@ from tplatform_estimation.model import codegen
 def test_generated_module_is_up_to_date():
     committed = codegen.GENERATED.read_text()
     regenerated = codegen.generate()
+    assert regenerated.splitlines()[0] == committed.splitlines()[0], (
+        'model/_generated.py was generated with another sympy version; regenerate it')
     assert regenerated == committed, (
         'model/_generated.py differs from the derivation in model/codegen.py; run '
         '`python -m tplatform_estimation.model.codegen` and commit the result')
