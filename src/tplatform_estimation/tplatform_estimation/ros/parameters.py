@@ -66,6 +66,15 @@ class DeclaredParameters:
             except ParameterError as exc:
                 # A bad start-up value is a configuration error: refuse to start.
                 raise ParameterError(f'{node.get_name()}: {exc}') from None
+        # rclpy ignores parameters it was given (params file, -p) that nobody declares:
+        # a misspelt key would silently fall back to its default. Refuse it instead.
+        given = getattr(node, '_parameter_overrides', {}) or {}
+        unknown = sorted(name for name in given if name not in table and not _ros_own(name))
+        if unknown:
+            raise ParameterError(
+                f"{node.get_name()}: unknown parameter{'s' if len(unknown) > 1 else ''} "
+                + ', '.join(f"'{n}'" for n in unknown)
+                + f" in the parameter file or arguments (known: {', '.join(table.names())})")
         node.add_on_set_parameters_callback(self._validate)
         node.add_post_set_parameters_callback(self._apply)
 
@@ -75,7 +84,7 @@ class DeclaredParameters:
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
         try:
             for p in params:
-                if p.name.startswith('qos_overrides.') or p.name == 'use_sim_time':
+                if _ros_own(p.name):
                     continue
                 self._table[p.name].validate(_plain(p.value))
         except ParameterError as exc:
@@ -88,6 +97,11 @@ class DeclaredParameters:
         self.values.update(changed)
         if changed and self._on_change is not None:
             self._on_change(changed)
+
+
+def _ros_own(name: str) -> bool:
+    """Parameters that rclpy itself declares or reads (not in any table)."""
+    return name == 'use_sim_time' or name.startswith('qos_overrides.')
 
 
 def _plain(value):
