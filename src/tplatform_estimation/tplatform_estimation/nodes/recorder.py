@@ -20,9 +20,10 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosbags.rosbag2 import WriterError
 
 from tplatform_estimation import bagio
-from tplatform_estimation.params import ParamSpec, ParamTable
+from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
 from tplatform_estimation.ros.cli import print_help_if_asked
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
@@ -93,7 +94,13 @@ def main(argv: list[str] | None = None) -> int:
     if print_help_if_asked(__doc__, argv):
         return 0
     rclpy.init(args=argv if argv is not None else sys.argv)
-    node = Recorder()
+    try:
+        node = Recorder()
+    except (ParameterError, bagio.BagError, OSError, WriterError) as exc:
+        # a bad parameter or an unwritable/existing bag: say so, no traceback
+        print(f'recorder: cannot start: {exc}', file=sys.stderr, flush=True)
+        rclpy.try_shutdown()
+        return 2
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
