@@ -406,7 +406,18 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    args = parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    # Arguments after these subcommands belong to the program they start (pytest, the
+    # demo, the executable), options included; argparse's REMAINDER drops leading options.
+    passthrough = {'test': 'pytest_args', 'demo': 'demo_args', 'exec': 'command'}
+    if argv and argv[0] in passthrough and not {'-h', '--help'} & set(argv[1:2]):
+        args = parser().parse_args(argv[:1])
+        setattr(args, passthrough[argv[0]], argv[1:])
+    elif len(argv) >= 3 and argv[0] == 'run' and not argv[1].startswith('-'):
+        args = parser().parse_args(argv[:3])
+        args.args = argv[3:]
+    else:
+        args = parser().parse_args(argv)
     try:
         return args.func(args)
     except StepError as exc:
