@@ -308,7 +308,8 @@ def plot(results: Sequence[ConfigResult], path) -> None:
         for a in ax[:, col]:
             a.set_xscale('log')
             a.grid(alpha=0.3, which='both')
-            a.legend(fontsize=7)
+            if a.get_legend_handles_labels()[0]:
+                a.legend(fontsize=7)
     fig.suptitle('Fig. 8 (simulated runs): accuracy and real-time factor per integrator')
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -38,7 +38,9 @@ TABLE_ESTIMATORS: dict[str, dict[str, Any]] = {
 OPEN_LOOP = {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0}
 
 PLATFORM_CANDIDATES = ('platform.yaml', 'platform_identified.yaml', 'identified_platform.yaml')
-NOISE_KEYS = ('S_f_ekf2', 'S_f_ekf3', 'S_h')
+#: What a calibration sets per configuration: the noise (step 5) and the reduced model's d_y
+#: (step 4, used by EKF2).
+NOISE_KEYS = ('S_f_ekf2', 'S_f_ekf3', 'S_h', 'ekf2_d_y')
 
 
 class InputsError(ValueError):
@@ -76,7 +78,7 @@ class EvaluationInputs:
     platform_file: str | None = None
     notes: list[str] = field(default_factory=list)
     #: tuned noise per config_key (values: dict with S_f_ekf2/S_f_ekf3/S_h)
-    noise: dict[str, dict[str, tuple[float, ...]]] = field(default_factory=dict)
+    noise: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def estimator(self, model: str, integrator: str, rate: float,
                   extra: Mapping[str, Any] | None = None) -> PoseEstimatorConfig:
@@ -191,7 +193,8 @@ def tuned_noise(folder: Path) -> dict[str, dict[str, tuple[float, ...]]]:
                 e = dict(e)
                 if 'S_f' in e:   # calibration.tuning.NoiseTuning.to_dict layout
                     e['S_f_ekf2' if e['model'] == 'EKF2' else 'S_f_ekf3'] = e.pop('S_f')
-                noise = {k: tuple(float(x) for x in e[k]) for k in NOISE_KEYS if k in e}
+                noise = {k: (float(e[k]) if k == 'ekf2_d_y' else tuple(float(x) for x in e[k]))
+                         for k in NOISE_KEYS if k in e}
                 POSE_ESTIMATOR_PARAMS.validate(noise, partial=True)
             except (KeyError, TypeError, ValueError) as exc:
                 raise InputsError(f'{summary}: configurations[{n}]: {exc}') from None
