@@ -78,28 +78,33 @@ def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray) -> tupl
     mod = importlib.import_module(kn.PLATFORM_KERNEL_MODULES[model])
     f, A, h, C = mod.model_f, mod.model_A, mod.model_h, mod.model_C
 
+    # two copies of p, alternated, and a varying x keep the compiler from hoisting
+    # parameter-only subexpressions out of the loop (the filter cannot either)
     @njit
-    def loop_fa(N, x, u, w, p, fo, Ao):
+    def loop_fa(N, x, u, w, p2, fo, Ao):
         s = 0.0
-        for _ in range(N):
-            x[0] += 1e-15
-            f(x, u, w, p, fo)
-            A(x, u, w, p, Ao)
+        for i in range(N):
+            for j in range(x.shape[0]):
+                x[j] += 1e-15 * (1 - 2 * (i & 1))
+            f(x, u, w, p2[i & 1], fo)
+            A(x, u, w, p2[i & 1], Ao)
             s += fo[-1] + Ao[-1, -1]
         return s
 
     @njit
-    def loop_hc(N, x, p, ho, Co):
+    def loop_hc(N, x, p2, ho, Co):
         s = 0.0
-        for _ in range(N):
-            x[0] += 1e-15
-            h(x, p, ho)
-            C(x, p, Co)
+        for i in range(N):
+            for j in range(x.shape[0]):
+                x[j] += 1e-15 * (1 - 2 * (i & 1))
+            h(x, p2[i & 1], ho)
+            C(x, p2[i & 1], Co)
             s += ho[0] + Co[0, 0]
         return s
 
     n = x.shape[0]
     w = np.zeros(3)
+    p = np.ascontiguousarray(np.stack([p, p]))
     fo, Ao, ho, Co = np.zeros(n), np.zeros((n, n)), np.zeros(2), np.zeros((2, n))
     loop_fa(10, x.copy(), u, w, p, fo, Ao)
     loop_hc(10, x.copy(), p, ho, Co)

@@ -20,7 +20,8 @@ from tplatform_estimation.ekf.constants import (
     FLAG_NO_MEASUREMENT, FLAG_NONFINITE, FLAG_NIS_ALARM, FLAG_P_NOT_PD,
     FLAG_PARTIAL_MEASUREMENT, FLAG_RK45_LIMIT, FLAG_S_NOT_PD, INFO_FLAGS, INFO_NIS,
     INFO_NIS_MEAN, INFO_ROWS, INFO_SUBSTEPS, METHOD_FWE, METHOD_RK45)
-from tplatform_estimation.ekf.linalg import all_finite, cholesky_lower, cholesky_solve_inplace
+from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky_lower,
+                                             cholesky_solve_inplace)
 
 # BINDING (EKF3): full model (12), x = [q; q_dot], outputs l_DE (3)
 from tplatform_estimation.model import full_A as model_A  # noqa: E402
@@ -311,7 +312,7 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
             s = 0.5 * (P[i, j] + P[j, i])
             P[i, j] = s
             P[j, i] = s
-    if not (all_finite(x) and all_finite(P)):
+    if not (all_finite(x) and all_finite_2d(P)):
         flags |= FLAG_NONFINITE
         info[INFO_FLAGS] = flags
         info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
@@ -326,7 +327,7 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
             flags |= monitor(nis, rows, cfg, ring, aux)
     else:
         flags |= FLAG_NO_MEASUREMENT
-    if not (all_finite(x) and all_finite(P)):
+    if not (all_finite(x) and all_finite_2d(P)):
         flags |= FLAG_NONFINITE
     elif not cholesky_lower(P, n, mats[3]):
         flags |= FLAG_P_NOT_PD

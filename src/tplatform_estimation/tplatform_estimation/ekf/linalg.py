@@ -71,8 +71,18 @@ def symmetrise_inplace(a: np.ndarray) -> None:
 
 @njit(cache=True)
 def all_finite(a: np.ndarray) -> bool:
-    """True when no entry of the (contiguous) array is NaN or infinite."""
-    for v in a.ravel():
-        if not math.isfinite(v):
-            return False
-    return True
+    """True when no entry of the 1-D array is NaN or infinite."""
+    acc = 0.0
+    for i in range(a.shape[0]):
+        acc += a[i] - a[i]  # 0 for finite entries, NaN otherwise
+    return acc == 0.0
+
+
+@njit(cache=True)
+def all_finite_2d(a: np.ndarray) -> bool:
+    """True when no entry of the 2-D array is NaN or infinite."""
+    acc = 0.0
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            acc += a[i, j] - a[i, j]
+    return acc == 0.0
