@@ -121,11 +121,14 @@ def bench_live(args: argparse.Namespace) -> None:
     seqs.clear()
     recv_lag.clear()
     diag.clear()
+    # spin() in a thread keeps up with a few thousand messages/s; spin_once in a loop does not
+    import threading
+    spinner = threading.Thread(target=ex.spin, daemon=True)
     cpu0, wall0 = _cpu_seconds(proc.pid), time.monotonic()
-    end = wall0 + args.seconds
-    while time.monotonic() < end:
-        ex.spin_once(timeout_sec=0.05)
+    spinner.start()
+    time.sleep(args.seconds)
     cpu1, wall1 = _cpu_seconds(proc.pid), time.monotonic()
+    ex.shutdown(timeout_sec=1.0)
     proc.send_signal(subprocess.signal.SIGINT)
     try:
         proc.wait(10)
@@ -153,7 +156,7 @@ def bench_live(args: argparse.Namespace) -> None:
               f'max since start {float(diag[-1]["lag_max_ms_since_start"]):.3f}; blocks published '
               f'{diag[-1]["blocks_published"]}')
     print(f'  node CPU share: {(cpu1 - cpu0) / wall * 100:.1f} % of one core '
-          f'({os.cpu_count()} cores on this machine)')
+          f'({os.cpu_count()} cores on this machine, load average {os.getloadavg()[0]:.1f})')
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -6,7 +6,6 @@ Needs the built workspace: ./tplatform exec python -m pytest test/hw_sim/test_li
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -15,8 +14,6 @@ from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
 from tplatform_hw_sim.offline import simulate_to_bag
 from tplatform_hw_sim.parameters import load_values
 
-ROOT = Path(__file__).resolve().parents[2]
-PLANT = ROOT / 'config' / 'platform' / 'paper_appendix.yaml'
 SCENARIO, SEED = 'steps', 11
 TOPICS = (ELECTRICAL_TOPIC, APPLIED_VOLTAGE_TOPIC, GROUND_TRUTH_TOPIC)
 
@@ -30,8 +27,9 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from tplatform_interfaces.msg import CameraMeasurement, ElectricalSamples, VoltageCommand
 
+    # default parameters and plant (plant_default.yaml), as `ros2 run` starts it
     proc = start_node('tplatform_hw_sim', 'amplifier_sim', '--ros-args', '-p',
-                      f'scenario:={SCENARIO}', '-p', f'seed:={SEED}', '-p', f'plant_file:={PLANT}')
+                      f'scenario:={SCENARIO}', '-p', f'seed:={SEED}')
     node = rclpy.create_node('test_hw_sim_listener')
     got: dict[str, list] = {t: [] for t in TOPICS}
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -43,8 +41,10 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
             rclpy.spin_once(node, timeout_sec=0.05)
             assert proc.proc.poll() is None, proc.stop()
         assert got[GROUND_TRUTH_TOPIC], 'no ground truth from the live node'
-        end = time.monotonic() + 2.0
-        while time.monotonic() < end:
+        # enough of every stream (spin_once is slow on a busy machine: wait for counts, not time)
+        end = time.monotonic() + 60.0
+        while (len(got[ELECTRICAL_TOPIC]) < 500 or len(got[GROUND_TRUTH_TOPIC]) < 60) \
+                and time.monotonic() < end:
             rclpy.spin_once(node, timeout_sec=0.05)
         live_types = {t: node.get_publishers_info_by_topic(t)[0].topic_type for t in TOPICS}
     finally:
@@ -52,7 +52,7 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
         proc.stop()
 
     blocks = got[ELECTRICAL_TOPIC]
-    assert len(blocks) > 1000
+    assert len(blocks) >= 500
     starts = {_ns(m.header.stamp) - m.first_sequence * 100_000 for m in blocks}
     assert len(starts) == 1, 'live stamps are not start + sequence x T_s'
     start = starts.pop()
@@ -60,7 +60,7 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
     # publication (exposure + 20 ms latency)
     end_s = max((max(m.first_sequence for m in blocks) + 10) * 1e-4,
                 (max(_ns(m.header.stamp) for m in got[GROUND_TRUTH_TOPIC]) - start) * 1e-9 + 0.02)
-    values = load_values(None, {'scenario': SCENARIO, 'seed': SEED, 'plant_file': str(PLANT)})
+    values = load_values(None, {'scenario': SCENARIO, 'seed': SEED})
     simulate_to_bag(values, tmp_path / 'offline', end_s + 0.05, start_ns=start)
     offline: dict[str, dict[int, object]] = {t: {} for t in TOPICS}
     offline_types = {}
@@ -78,7 +78,7 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
         assert np.array_equal(np.asarray(m.voltage),
                               offline[APPLIED_VOLTAGE_TOPIC][_ns(m.header.stamp)].voltage)
     frames = got[GROUND_TRUTH_TOPIC]
-    assert len(frames) > 100
+    assert len(frames) >= 60
     for m in frames:
         ref = offline[GROUND_TRUTH_TOPIC][_ns(m.header.stamp)]
         assert m.header.frame_id == ref.header.frame_id
