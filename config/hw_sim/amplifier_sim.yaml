@@ -38,7 +38,7 @@ amplifier_sim:
     # Most halvings of a plant step (2^4 = 16 substeps)
     # default: 4; allowed: [0, 10]
     plant_max_refinement: 4
-    # Period of /diagnostics reports [s]
+    # Period of /diagnostics reports (1 Hz as docs/ARCHITECTURE.md; events report at once) [s]
     # default: 1.0; allowed: [0.1, 60]
     diagnostics_period: 1.0
     # Output rating of the amplifier (Hivolt HA3B3-S, 0..+3 kV); outputs are clamped to it [V]

@@ -68,8 +68,9 @@ AMPLIFIER_SIM_PARAMS = ParamTable(NODE_NAME, (
     ParamSpec('plant_max_refinement', 4, '-',
               'Most halvings of a plant step (2^4 = 16 substeps)', low=0, high=10,
               read_only=True),
-    ParamSpec('diagnostics_period', 1.0, 's', 'Period of /diagnostics reports', low=0.1,
-              high=60.0),
+    ParamSpec('diagnostics_period', 1.0, 's',
+              'Period of /diagnostics reports (1 Hz as docs/ARCHITECTURE.md; events report at once)',
+              low=0.1, high=60.0),
     # -- driver safety (what a command may do) --------------------------------------------
     ParamSpec('amplifier_rating', RATING_V, 'V',
               'Output rating of the amplifier (Hivolt HA3B3-S, 0..+3 kV); outputs are clamped to it',
