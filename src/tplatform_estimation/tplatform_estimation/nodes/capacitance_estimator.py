@@ -112,6 +112,7 @@ class CapacitanceEstimatorNode(Node):
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._last: BlockResult | None = None
+        self._state_msg = ActuatorState()
         self._recent_messages: deque[str] = deque(maxlen=5)
         self._period_blocks = 0
         self._period_faulty = 0
@@ -216,7 +217,7 @@ class CapacitanceEstimatorNode(Node):
             np.asarray(msg.voltage_2, dtype=np.float64), np.asarray(msg.current_2, dtype=np.float64),
             msg.first_sequence, stamp_ns, msg.sample_period)
         if res.accepted:
-            self._pub.publish(self._to_message(res))
+            self._pub.publish(self._to_message(res, self._state_msg))
             self._published += 1
         self._period_latency.append(time.perf_counter() - t0)
         self._period_blocks += 1
@@ -231,8 +232,10 @@ class CapacitanceEstimatorNode(Node):
                 self._publish_diagnostics(event=True)
 
     @staticmethod
-    def _to_message(res: BlockResult) -> ActuatorState:
-        out = ActuatorState()
+    def _to_message(res: BlockResult, out: ActuatorState | None = None) -> ActuatorState:
+        """Fill ``out`` (reused: publish serialises at once, and building a message costs
+        ~4x filling one) or a new ActuatorState from ``res``."""
+        out = ActuatorState() if out is None else out
         out.header.stamp.sec, out.header.stamp.nanosec = divmod(res.stamp_ns, 1_000_000_000)
         out.last_sequence = max(0, res.last_sequence)
         out.capacitance = res.capacitance
@@ -240,7 +243,7 @@ class CapacitanceEstimatorNode(Node):
         out.length = res.length
         out.drive_voltage = res.drive_voltage
         out.excitation_amplitude = res.excitation_amplitude
-        out.valid = [bool(x) for x in res.valid]
+        out.valid = [bool(res.valid[0]), bool(res.valid[1])]
         return out
 
     # ---------------------------------------------------------------------- diagnostics
