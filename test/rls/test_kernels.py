@@ -79,3 +79,11 @@ def test_block_size_does_not_change_the_result():
     np.testing.assert_array_equal(ra.resistance, rb.resistance)
     np.testing.assert_array_equal(ra.drive_voltage, rb.drive_voltage)
     np.testing.assert_array_equal(a.covariance, b.covariance)
+
+
+def test_kernel_status_bits_match_channel_status():
+    from tplatform_estimation.rls.status import INFORMATIONAL_STATUS, ChannelStatus
+    for name in ('NO_EXCITATION', 'SETTLING', 'OUT_OF_RANGE', 'NO_DATA', 'COVARIANCE_BOUNDED',
+                 'NUMERIC'):
+        assert getattr(kernels, 'ST_' + name) == int(ChannelStatus[name]), name
+    assert kernels.ST_INFORMATIONAL == int(INFORMATIONAL_STATUS)
