@@ -23,7 +23,7 @@ from pathlib import Path
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from tplatform_estimation.model.platform_params import P_INDEX, P_NAMES
+from tplatform_estimation.model.platform_params import P_NAMES
 
 GENERATED = Path(__file__).with_name('_generated.py')
 
