@@ -87,14 +87,17 @@ def test_online_path_equals_offline_on_the_platform(run, models):
                                atol=1e-12)
 
 
-@pytest.mark.parametrize('model, rate, steps', [('EKF2', 1000.0, 1000), ('EKF3', 25600.0, 800)])
-def test_filterpy_twin_agrees_step_by_step(run, models, model, rate, steps):
+@pytest.mark.parametrize('model, rate, steps, prediction', [
+    ('EKF2', 1000.0, 1000, 'numpy'), ('EKF3', 25600.0, 800, 'numpy'),
+    ('EKF2', 1000.0, 1000, 'compiled')])
+def test_filterpy_twin_agrees_step_by_step(run, models, model, rate, steps, prediction):
     est = PoseEstimator(config(model, 'rk4', rate, run), models[model])
     h = 1.0 / rate
     grid = run.t[0] + h * np.arange(steps + 1)
     Z = np.stack([np.interp(grid, run.t, run.z[:, r]) for r in range(2)], 1)
     U = np.stack([np.interp(grid, run.t, run.u[:, r]) for r in range(2)], 1)
-    twin = FilterpyTwin(est.model, est.Sf, est.Sh, est.x0, est.P0, integrator='rk4')
+    twin = FilterpyTwin(est.model, est.Sf, est.Sh, est.x0, est.P0, integrator='rk4',
+                        prediction=prediction)
     x, P = est.x0.copy(), est.P0.copy()
     ws = kn.FilterWorkspace.allocate(est.model.n, 2, 10)
     ones, w = np.ones(2), np.zeros(3)

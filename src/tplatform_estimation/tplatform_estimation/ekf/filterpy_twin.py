@@ -17,12 +17,17 @@ from tplatform_estimation.ekf.models import EstimatorModel
 
 
 class FilterpyTwin:
-    """EKF on filterpy with a numpy prediction (integrator 'fwe' or 'rk4')."""
+    """EKF on filterpy. ``prediction='numpy'``: the independent numpy prediction
+    (integrator 'fwe' or 'rk4'); ``prediction='compiled'``: our compiled prediction
+    (any integrator) is supplied and filterpy does only the update."""
 
     def __init__(self, model: EstimatorModel, Sf, Sh, x0, P0, *, integrator: str = 'rk4',
-                 substeps: int = 1) -> None:
-        if integrator not in ('fwe', 'rk4'):
-            raise ValueError(f"twin integrator {integrator!r}: only 'fwe' and 'rk4'")
+                 substeps: int = 1, prediction: str = 'numpy') -> None:
+        if prediction not in ('numpy', 'compiled'):
+            raise ValueError(f"twin prediction {prediction!r}: 'numpy' or 'compiled'")
+        if prediction == 'numpy' and integrator not in ('fwe', 'rk4'):
+            raise ValueError(f"twin integrator {integrator!r}: only 'fwe' and 'rk4' in numpy")
+        self.prediction = prediction
         if not model.raw:
             raise ValueError(f'model {model.name} carries no raw kernels for the twin')
         self.model = model
@@ -38,6 +43,11 @@ class FilterpyTwin:
         self.kf.x = np.array(x0, dtype=np.float64)
         self.kf.P = np.array(P0, dtype=np.float64)
         self.kf.R = self.R.copy()
+        if prediction == 'compiled':
+            from tplatform_estimation.ekf.kernels import FilterWorkspace, make_cfg  # noqa: PLC0415
+            self._ws = FilterWorkspace.allocate(self.n, self.m, 1)
+            self._cfg = make_cfg(integrator, substeps=substeps)
+            self._sf_diag = np.asarray(Sf, dtype=np.float64).copy()
 
     @property
     def x(self) -> np.ndarray:
@@ -67,6 +77,16 @@ class FilterpyTwin:
 
     def predict(self, h: float, u0, u1) -> None:
         """Integrate (21a)-(21b) over h [s] with u linear from u0 to u1 [V^2]."""
+        if self.prediction == 'compiled':
+            x = np.array(self.kf.x, dtype=np.float64)
+            P = np.array(self.kf.P, dtype=np.float64)
+            ws = self._ws
+            self.model.kernels.predict(x, P, h, np.asarray(u0, dtype=np.float64),
+                                       np.asarray(u1, dtype=np.float64), self.w, self._sf_diag,
+                                       self.p, self._cfg, ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+            self.kf.x = x
+            self.kf.P = 0.5 * (P + P.T)
+            return
         x = np.array(self.kf.x, dtype=np.float64)
         P = np.array(self.kf.P, dtype=np.float64)
         u0 = np.asarray(u0, dtype=np.float64)
