@@ -93,16 +93,17 @@ class AmplifierSim(Node):
         self._last_event_s = 0.0
         self._events: list[str] = []
         self._was_timed_out = False
+        self._failure = ''
         self._diag_timer = self.create_timer(float(values['diagnostics_period']),
                                              self._publish_diagnostics)
         self._running = True
         self._thread = threading.Thread(target=self._pace, name='amplifier_sim_pacing',
                                         daemon=True)
         self._thread.start()
+        plant = values['plant_file'] or 'config/platform/plant_default.yaml'
         self.get_logger().info(
             f"simulating scenario {values['scenario']!r}, {1 / self.sim.ts:.0f} Hz in blocks of "
-            f'{self.sim.n}, plant {self.sim.platform.provenance.splitlines()[0] if self.sim.platform.provenance else "loaded"}; '
-            f'rest state q = {np.round(self.sim.x0[:3], 5).tolist()}')
+            f'{self.sim.n}, plant {plant}; rest state q = {np.round(self.sim.x0[:3], 5).tolist()}')
 
     # -- parameters ----------------------------------------------------------------------------
     def _check_rating(self, params: list[Parameter]) -> SetParametersResult:
@@ -152,8 +153,11 @@ class AmplifierSim(Node):
                     out = self.sim.next_block()
                     timed_out = self.sim.timed_out
             except FloatingPointError as exc:
-                self.get_logger().fatal(f'simulation failed: {exc}')
+                # no more data: say so on /diagnostics (ERROR) rather than go quiet
+                self.get_logger().fatal(f'simulation failed, publishing stopped: {exc}')
+                self._failure = str(exc)
                 self._running = False
+                self._publish_diagnostics()
                 break
             try:
                 self._publish_block(out)
@@ -231,6 +235,9 @@ class AmplifierSim(Node):
         if events:
             level = max(level, DiagnosticStatus.WARN)
             message = events[-1] + '; ' + message
+        if self._failure:
+            level = DiagnosticStatus.ERROR
+            message = f'simulation failed, not publishing: {self._failure}'
         status.level = level
         status.message = message
         values = {'scenario': scenario, 'blocks_published': self._blocks,
