@@ -136,6 +136,17 @@ def test_exception_in_a_model_kernel_is_a_divergence(fragile_model):
     assert res.events and res.events[0].index == 1
     assert np.all(np.isfinite(res.x[2:]))
     assert abs(res.x[-1, 0] - theta[-1]) < 0.01
+    # mid-run: no valid lengths and a huge torque drive the open-loop state past 3 rad
+    valid = np.ones((t.shape[0], 2), bool)
+    valid[300:400] = False
+    u = np.zeros((t.shape[0], 2))
+    u[300:400, 0] = 5000.0
+    res = est.run_offline(t, z, u, valid)
+    assert res.events and 300 < res.events[0].index < 400
+    assert res.events[0].reason == 'state or covariance not finite'
+    assert res.events[0].source in ('last_good', 'x0')  # no valid length to invert
+    assert np.all(np.isfinite(res.x[res.events[-1].index:]))
+    assert abs(res.x[-1, 0] - theta[-1]) < 0.01
 
 
 def test_sustained_nis_alarm_reinitialises(pend_model):

@@ -23,7 +23,8 @@ from tplatform_estimation.ekf.constants import (
 from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky_lower,
                                              cholesky_solve_inplace)
 
-# BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot], outputs l_DE(q(r))
+# BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot],
+# outputs l_DE(q(r))
 from tplatform_estimation.model import reduced_A, reduced_f  # noqa: E402
 from tplatform_estimation.model import reduced_C as model_C  # noqa: E402
 from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
@@ -373,6 +374,7 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
             info_out[k, i] = info[i]
         for r in range(m):
             innov_out[k, r] = innov[r]
+        aux[AUX_PROGRESS] = k
         if (flags & stop_mask) != 0:
             return k
     return N

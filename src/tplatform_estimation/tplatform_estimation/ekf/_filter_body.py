@@ -365,6 +365,7 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
             info_out[k, i] = info[i]
         for r in range(m):
             innov_out[k, r] = innov[r]
+        aux[AUX_PROGRESS] = k
         if (flags & stop_mask) != 0:
             return k
     return N
