@@ -190,6 +190,35 @@ def foh_weights(x: float) -> tuple[float, float]:
 
 
 @njit(cache=True)
+def rc_coefficients(h: float, c: float, rs: float, rp: float
+                    ) -> tuple[float, float, float, float, float, float]:
+    """Constants of the exact DEA-branch step over ``h`` [s] (C [F], R_s, R_p [Ohm] held).
+
+    Returns (e^{-a h}, b h phi_0/h, b h phi_1/h, a, b, g) for dv_c/dt = -a v_c + b v_a with
+    a = (1/R_s + 1/R_p)/C, b = 1/(R_s C); g = d(mean series current)/d(dv) [A/V].
+    """
+    a = (1.0 / rs + 1.0 / rp) / c
+    b = 1.0 / (rs * c)
+    x = a * h
+    w0, w1 = foh_weights(x)
+    g = (0.5 * h - (0.5 * b * h - b * h * w1) / a) / (rs * h)
+    return math.exp(-x), b * h * w0, b * h * w1, a, b, g
+
+
+@njit(cache=True)
+def rc_step(vc0: float, v0: float, dv: float, h: float, rs: float, em: float, k0: float,
+            k1: float, a: float, b: float) -> tuple[float, float]:
+    """Exact step of the DEA branch for v_a linear from ``v0`` to ``v0 + dv`` [V] over ``h`` [s],
+    with the constants of :func:`rc_coefficients`. Returns (v_c at the end [V], mean series
+    current over the step [A])."""
+    vc1 = em * vc0 + k0 * v0 + k1 * dv
+    # int v_c dt from the ODE: a int v_c = b int v_a - (v_c1 - v_c0)
+    int_va = h * (v0 + 0.5 * dv)
+    int_vc = (b * int_va - (vc1 - vc0)) / a
+    return vc1, (int_va - int_vc) / (rs * h)
+
+
+@njit(cache=True)
 def rc_substep(vc0: float, v0: float, dv: float, h: float, c: float, rs: float, rp: float
                ) -> tuple[float, float, float]:
     """Exact step of the DEA branch over ``h`` [s] for v_a linear from ``v0`` to ``v0 + dv`` [V].
@@ -197,18 +226,8 @@ def rc_substep(vc0: float, v0: float, dv: float, h: float, c: float, rs: float, 
     Returns (v_c at the end [V], mean series current over the step [A], d(mean current)/d(dv)
     [A/V]). Branch: R_s [Ohm] in series with C [F] parallel R_p [Ohm].
     """
-    a = (1.0 / rs + 1.0 / rp) / c
-    b = 1.0 / (rs * c)
-    x = a * h
-    w0, w1 = foh_weights(x)
-    em = math.exp(-x)
-    vc1 = em * vc0 + b * h * (v0 * w0 + dv * w1)
-    # int v_c dt from the ODE: a int v_c = b int v_a - (v_c1 - v_c0)
-    int_va = h * (v0 + 0.5 * dv)
-    int_vc = (b * int_va - (vc1 - vc0)) / a
-    i_mean = (int_va - int_vc) / (rs * h)
-    # the same with dv -> dv + 1 gives the (constant) sensitivity
-    g = (0.5 * h - (0.5 * b * h - b * h * w1) / a) / (rs * h)
+    em, k0, k1, a, b, g = rc_coefficients(h, c, rs, rp)
+    vc1, i_mean = rc_step(vc0, v0, dv, h, rs, em, k0, k1, a, b)
     return vc1, i_mean, g
 
 
@@ -233,6 +252,7 @@ def channel_interval(state: np.ndarray, e: np.ndarray, l_de: float, v_applied: f
     c = dea_capacitance(l_de, v_applied, e)
     rs = dea_resistance(l_de, e)
     rp = e[E_TAU_P] / c
+    em, k0, k1, a, b, g_rc = rc_coefficients(h, c, rs, rp)   # constant over the interval
     c_cab = e[E_C_CAB]
     rating = e[E_RATING]
     i_max = e[E_I_MAX]
@@ -260,13 +280,13 @@ def channel_interval(state: np.ndarray, e: np.ndarray, l_de: float, v_applied: f
         elif dv < -slew_step:
             dv = -slew_step
             counters[K_SLEW_LIMITED] += 1
-        vc1, i_rc, g_rc = rc_substep(vc, va, dv, h, c, rs, rp)
+        vc1, i_rc = rc_step(vc, va, dv, h, rs, em, k0, k1, a, b)
         i_out = i_rc + c_cab * dv / h
         if i_out > i_max or i_out < -i_max:
             # mean output current is linear in dv: i(dv') = i(dv) + (g_rc + C_cab/h)(dv' - dv)
             target = i_max if i_out > 0.0 else -i_max
             dv += (target - i_out) / (g_rc + c_cab / h)
-            vc1, i_rc, g_rc = rc_substep(vc, va, dv, h, c, rs, rp)
+            vc1, i_rc = rc_step(vc, va, dv, h, rs, em, k0, k1, a, b)
             i_out = i_rc + c_cab * dv / h
             counters[K_CURRENT_LIMITED] += 1
         va_mean = va + 0.5 * dv
