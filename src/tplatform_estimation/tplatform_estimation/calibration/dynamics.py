@@ -291,14 +291,13 @@ def fit_dynamics(problem: ResponseProblem, *, screen: int = 24, starts: int = 3,
 
     candidates = [z_start]
     if screen > 0 and starts > 1:
-        sampler = qmc.Sobol(d=idx.size, scramble=True, seed=seed)
+        sampler = qmc.Halton(d=idx.size, scramble=True, seed=seed)
         pts = sampler.random(screen)
-        centre = 0.5 * (lo[idx] + hi[idx]) * 0.0
         half = 0.5 * (hi[idx] - lo[idx]) * screen_fraction
         scored = []
         for pt in pts:
             z = z_start.copy()
-            z[idx] = np.clip(centre + (2.0 * pt - 1.0) * half, lo[idx], hi[idx])
+            z[idx] = np.clip(z_start[idx] + (2.0 * pt - 1.0) * half, lo[idx], hi[idx])
             f = problem.residuals(z)
             scored.append((float(f @ f), z))
         scored.sort(key=lambda s: s[0])

@@ -172,4 +172,6 @@ class KinematicsOfLcr:
         """(2, 4) kinematic parameters for the given l_cr [m] and b_top [m]."""
         th = np.stack([self._splines[j](float(np.clip(l_cr[j], self.grid[0], self.grid[-1])))
                        for j in range(2)])
+        # the spline may overshoot a bound the fits respected (a, w >= 0)
+        th = np.clip(th, BOUNDS_LOW, BOUNDS_HIGH)
         return shift_for_b_top(th, self.b_top, b_top)

@@ -65,17 +65,23 @@ class ReducedFit:
 def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.ndarray,
               q_cam: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
               half_width: float = 15.0, grid_points: int = 13, fit_d_y: bool = True,
-              max_nfev: int = 20) -> ReducedFit:
+              max_nfev: int = 20, q_target: np.ndarray | None = None) -> ReducedFit:
     """Fit tau_y [N] (see the module docstring). ``params``: identified full model;
     ``t_u``, ``u``: input [s], [V^2]; ``t_cam``, ``q_cam``: camera times and q (the full
     model is compared at these times; the camera q only gives the starting rest state and
-    the reported model-to-camera errors); ``half_width`` [N] around the static force."""
+    the reported model-to-camera errors); ``half_width`` [N] around the static force.
+    ``q_target`` (F, 3) at ``t_cam``: fit the reduced model to this trajectory instead of the
+    full model's simulation (for tests with a known answer)."""
     t0 = time.perf_counter()
     keep = np.all(np.isfinite(q_cam), axis=1)
     t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
+    if q_target is not None:
+        q_target = np.asarray(q_target, dtype=np.float64)[keep]
     grid, U = input_grid(t_u, u, max(t_u[0], t_cam[0]), min(t_u[-1], t_cam[-1]), h)
     inside = (t_cam >= grid[0]) & (t_cam <= grid[-1])
     t_cam, q_cam = t_cam[inside], q_cam[inside]
+    if q_target is not None:
+        q_target = q_target[inside]
     sampler = Sampler(grid, t_cam)
     p_full = params.to_array()
     q0 = minimum_from(q_cam[0], U[0], p_full)
@@ -86,7 +92,7 @@ def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.
     if reached < grid.size:
         raise RuntimeError(f'step 4: the identified full model left the workspace at '
                            f't = {grid[reached - 1]:.3f} s; step 3 did not give a usable model')
-    q_full = sampler(qg)
+    q_full = sampler(qg) if q_target is None else q_target
     tau_static = float(beam_vertical_force(q0, p_full))
     p_red = p_full.copy()
     p_red[P_INDEX['d_y']] = reduced_d_y

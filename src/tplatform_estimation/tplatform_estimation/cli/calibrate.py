@@ -1,0 +1,101 @@
+"""calibrate: from one calibration bag to every file the estimators need (paper Section V-B).
+
+Runs the five steps of :mod:`tplatform_estimation.calibration.pipeline` (length map,
+kinematics, dynamics, tau_y, estimator noise) and writes their records and the files the
+nodes read into ``--out`` (default ``config/calibration``).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+EPILOG = """examples:
+  calibrate bags/sine                         # all steps, standard set, into config/calibration
+  calibrate bags/sine --resume                # skip steps whose output matches this bag
+  calibrate bags/sine --steps 5 --models EKF2 --rates 1000 --out /tmp/cal
+  calibrate bags/sine --params config/calibration/calibrate.yaml
+
+steps: 1 length_map, 2 kinematics, 3 dynamics, 4 reduced (tau_y), 5 noise (S_f, S_h).
+Standard set of step 5: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz.
+Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
+length_map.yaml, platform_identified.yaml, noise_tuning.yaml, pose_estimator_<config>.yaml.
+"""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog='calibrate', description=__doc__.split('\n')[0], epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument('bag', help='calibration bag (rosbag2 folder: electrical, applied '
+                                    'voltage and camera topics)')
+    parser.add_argument('--out', default='config/calibration', metavar='DIR',
+                        help='output folder (default config/calibration)')
+    parser.add_argument('--steps', nargs='+', metavar='STEP', default=None,
+                        help='steps to compute (numbers or names; default all); the others '
+                             'are loaded from their records in --out')
+    parser.add_argument('--resume', action='store_true',
+                        help='skip steps whose record exists and matches this bag, settings '
+                             'and upstream steps')
+    parser.add_argument('--params', metavar='FILE', default=None,
+                        help='settings file (ROS 2 parameter format, section calibrate)')
+    parser.add_argument('--rls-params', metavar='FILE', default=None,
+                        help='capacitance_estimator parameter file for step 1 (default '
+                             'config/estimation/capacitance_estimator.yaml if present)')
+    parser.add_argument('--models', nargs='+', choices=('EKF2', 'EKF3'), default=None,
+                        help='step 5: models (default both)')
+    parser.add_argument('--integrators', nargs='+', choices=('fwe', 'rk4', 'rk45'),
+                        default=None, help='step 5: integrators (default all)')
+    parser.add_argument('--rates', nargs='+', type=float, default=None, metavar='HZ',
+                        help='step 5: update rates [Hz] (default 400 1000 3200 25600)')
+    parser.add_argument('--quiet', action='store_true', help='no progress bars')
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    from tplatform_estimation.calibration.bagdata import BadBagError  # noqa: PLC0415
+    from tplatform_estimation.calibration.pipeline import (CALIBRATE_PARAMS,  # noqa: PLC0415
+                                                           CalibrationError, run_pipeline)
+    from tplatform_estimation.calibration.tuning import STANDARD_RATES  # noqa: PLC0415
+    from tplatform_estimation.model.platform_params import PlatformParamsError  # noqa: PLC0415
+    from tplatform_estimation.params import ParameterError  # noqa: PLC0415
+    from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS  # noqa: PLC0415
+    t0 = time.perf_counter()
+    try:
+        values = CALIBRATE_PARAMS.load_yaml(args.params)
+        rls_file = args.rls_params
+        if rls_file is None:
+            default = Path('config/estimation/capacitance_estimator.yaml')
+            rls_file = default if default.is_file() else None
+        rls_values = CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(rls_file) if rls_file else {}
+        models = args.models or ['EKF2', 'EKF3']
+        integrators = args.integrators or ['fwe', 'rk4', 'rk45']
+        rates = args.rates or list(STANDARD_RATES)
+        configs = [(m, i, r) for m in models for i in integrators for r in rates]
+        if args.quiet:
+            def log(msg: str) -> None:
+                print(msg, flush=True)
+        else:
+            from tqdm import tqdm  # noqa: PLC0415
+
+            def log(msg: str) -> None:
+                tqdm.write(msg)
+        result = run_pipeline(args.bag, args.out, steps=args.steps, resume=args.resume,
+                              values=values, rls_values=rls_values, configs=configs, log=log,
+                              progress=not args.quiet)
+    except (BadBagError, CalibrationError, ParameterError, PlatformParamsError,
+            FileNotFoundError) as exc:
+        print(f'calibrate: {exc}', file=sys.stderr)
+        return 1
+    for s in result.steps:
+        print(f'  step {s.name:10s} {"computed" if s.computed else "loaded  "} '
+              f'{s.seconds:7.1f} s  {s.record}')
+    print(f'calibrate: {len(result.files)} files in {result.out_dir}; wall time '
+          f'{time.perf_counter() - t0:.0f} s')
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
