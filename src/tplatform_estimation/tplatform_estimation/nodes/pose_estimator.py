@@ -37,7 +37,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import qos_profile_sensor_data
+from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
@@ -56,6 +56,13 @@ NODE_NAME = 'pose_estimator'
 DIAGNOSTICS_TOPIC = '/diagnostics'
 # Events are reported on /diagnostics at most this often [s].
 EVENT_MIN_INTERVAL = 0.1
+# The input is stale after this many input periods without a message (issue 9); the input
+# period is learnt from the message stamps. staleness_timeout (re-initialise on a longer
+# gap) is a separate, longer limit.
+STALE_INPUT_PERIODS = 3
+# Messages the input queue holds (best effort): 100 ms at 1 kHz; sensor-data QoS keeps 5,
+# and a 5 ms pause of this process then loses measurements.
+INPUT_QUEUE_DEPTH = 100
 # Entries of a ROS 6x6 pose/twist covariance (x, y, z, rot x, rot y, rot z) that hold
 # q_x, q_y, alpha (resp. their rates).
 ROS_INDEX = (0, 1, 5)
@@ -104,7 +111,8 @@ class PoseEstimatorNode(Node):
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
         self._sub = self.create_subscription(
-            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state, qos_profile_sensor_data,
+            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
+            QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
@@ -113,7 +121,8 @@ class PoseEstimatorNode(Node):
         self._latency: list[float] = []
         self._period_msgs = 0
         self._totals = {'messages': 0, 'estimates_published': 0, 'dropped_timestamps': 0,
-                        'invalid_inputs': 0, 'recoveries': 0}
+                        'invalid_inputs': 0, 'partial_inputs': 0, 'no_valid_inputs': 0,
+                        'recoveries': 0, 'stale_events': 0}
         self._last_arrival = math.nan
         self._last_event = 0.0
         self._stale_reported = False
@@ -122,6 +131,11 @@ class PoseEstimatorNode(Node):
         self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
                                              self._publish_diagnostics)
         self._stale_timer = self.create_timer(0.05, self._check_staleness)
+        self._last_stamp_ns: int | None = None
+        self._input_period = 1.0 / config.update_rate     # learnt from the stamps [s]
+        self._fast_stale_timer = self.create_timer(STALE_INPUT_PERIODS * self._input_period,
+                                                   self._on_fast_stale)
+        self._fast_stale_timer.cancel()                    # armed by the first message
         self.get_logger().info(
             f'estimating [q; q_dot] with {config.model}, {config.integrator} at '
             f'{config.update_rate:g} Hz from {ACTUATOR_STATE_TOPIC} '
@@ -175,6 +189,7 @@ class PoseEstimatorNode(Node):
         self._totals['messages'] += 1
         self._period_msgs += 1
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        self._rearm_stale_timer(stamp_ns)
         if self._origin_ns is None:
             self._origin_ns = stamp_ns
         t = (stamp_ns - self._origin_ns) * 1e-9
@@ -189,6 +204,12 @@ class PoseEstimatorNode(Node):
             self._event(rep.text)
         elif rep.status is EstimatorStatus.INVALID_INPUT:
             self._totals['invalid_inputs'] += 1
+            self._event(rep.text)
+        elif rep.status is EstimatorStatus.PARTIAL_INPUT:
+            self._totals['partial_inputs'] += 1
+            self._event(rep.text)
+        elif rep.status is EstimatorStatus.NO_VALID_INPUT:
+            self._totals['no_valid_inputs'] += 1
             self._event(rep.text)
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):
@@ -258,6 +279,31 @@ class PoseEstimatorNode(Node):
             self._last_event = now
             self._publish_diagnostics(event=True)
 
+    def _rearm_stale_timer(self, stamp_ns: int) -> None:
+        """Learn the input period from the stamps and re-arm the STALE_INPUT_PERIODS timer."""
+        last, self._last_stamp_ns = self._last_stamp_ns, stamp_ns
+        if last is not None and stamp_ns > last:
+            dt = (stamp_ns - last) * 1e-9
+            if dt < 5.0 * self._input_period:              # a gap is not a period
+                self._input_period += 0.05 * (dt - self._input_period)
+        period = STALE_INPUT_PERIODS * self._input_period
+        if abs(self._fast_stale_timer.timer_period_ns - period * 1e9) > 0.2 * period * 1e9:
+            self.destroy_timer(self._fast_stale_timer)
+            self._fast_stale_timer = self.create_timer(period, self._on_fast_stale)
+        else:
+            self._fast_stale_timer.reset()
+
+    def _on_fast_stale(self) -> None:
+        """No input for STALE_INPUT_PERIODS periods: mark the output stale on /diagnostics."""
+        self._fast_stale_timer.cancel()                    # the next message re-arms it
+        if not self._estimator.initialised or self._stale_reported:
+            return
+        self._stale_reported = True
+        self._totals['stale_events'] += 1
+        age = time.monotonic() - self._last_arrival
+        self._event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age * 1e3:.1f} ms '
+                    f'({STALE_INPUT_PERIODS} input periods of {self._input_period * 1e3:.2f} ms)')
+
     def _check_staleness(self) -> None:
         est = self._estimator
         if not est.initialised or self._stale_reported:
@@ -299,9 +345,9 @@ class PoseEstimatorNode(Node):
             consistency = 'consistent'
         if not est.initialised:
             st.level, st.message = DiagnosticStatus.WARN, est.status_text
-        elif staleness > cfg.staleness_timeout:
-            st.level = DiagnosticStatus.WARN
-            st.message = f'input stale for {staleness:.3f} s'
+        elif staleness > cfg.staleness_timeout or self._stale_reported:
+            st.level = DiagnosticStatus.STALE
+            st.message = f'input stale for {staleness:.3f} s; estimate held, nothing published'
         elif est.status.valid:
             st.level = DiagnosticStatus.OK
             st.message = est.status.value
@@ -317,6 +363,8 @@ class PoseEstimatorNode(Node):
             'integrator': cfg.integrator, 'update_rate [Hz]': cfg.update_rate,
             'input_rate [1/s]': self._period_msgs / elapsed,
             'staleness [s]': staleness,
+            'stale': self._stale_reported,
+            'stale_timeout [s]': STALE_INPUT_PERIODS * self._input_period,
             'nis_window_mean': nis_mean, 'nis_band_low': lo, 'nis_band_high': hi,
             'nis_consistency': consistency,
             'recoveries_total': len(est.recoveries),
