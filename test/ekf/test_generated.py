@@ -33,3 +33,23 @@ def test_unknown_platform_model_is_refused():
     import pytest
     with pytest.raises(ValueError, match='EKF4'):
         kn.platform_kernels('EKF4')
+
+
+def test_platform_models_are_second_order_as_the_kernels_assume():
+    """SECOND_ORDER = True in the generated modules: A's upper half must be [0 I]."""
+    import importlib
+    from tplatform_estimation.ekf.models import platform_p
+    rng = np.random.default_rng(0)
+    for model, n in (('EKF2', 4), ('EKF3', 6)):
+        mod = importlib.import_module(kn.PLATFORM_KERNEL_MODULES[model])
+        assert mod.SECOND_ORDER
+        p = platform_p('paper_appendix.yaml', model)
+        half = n // 2
+        for _ in range(5):
+            q = np.array([-0.012, -0.003, 0.5]) + rng.normal(0, [1e-3, 1e-4, 0.05])
+            x6 = np.concatenate([q, rng.normal(0, 0.05, 3)])
+            x = x6 if n == 6 else x6[[0, 2, 3, 5]]
+            A = np.full((n, n), np.nan)
+            mod.model_A(np.ascontiguousarray(x), np.array([4e6, 1e6]), np.zeros(3), p, A)
+            np.testing.assert_array_equal(A[:half], np.hstack([np.zeros((half, half)),
+                                                               np.eye(half)]))

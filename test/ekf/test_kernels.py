@@ -25,6 +25,12 @@ def osc():
 
 
 @pytest.fixture(scope='module')
+def osc2():
+    # the same model declared second order: (21b) uses the [0 I] upper half of A
+    return kn.build_filter_kernels(osc_f, osc_A, osc_h, osc_C, 4, 2, second_order=True)
+
+
+@pytest.fixture(scope='module')
 def pend():
     return kn.build_filter_kernels(pend_f, pend_A, pend_h, pend_C, 2, 2)
 
@@ -70,7 +76,10 @@ def call_step(k, x, P, h, u0, u1, z, mask, cfg, ws, sf=SF, sh=SH, p=OSC_P):
     ('rk45', dict(rtol=1e-12, atol_x=1e-14, atol_P=1e-16, max_substeps=2000), 1e-12),
     ('rk4', dict(substeps=50), 1e-11),
 ])
-def test_step_matches_exact_linear_kalman_filter(osc, method, options, tol):
+@pytest.mark.parametrize('second_order', [False, True])
+def test_step_matches_exact_linear_kalman_filter(osc, osc2, method, options, tol,
+                                                 second_order):
+    osc = osc2 if second_order else osc
     x, P = start_state()
     xe, Pe = x.copy(), P.copy()
     ws = kn.FilterWorkspace.allocate(4, 2, 10)
@@ -353,3 +362,8 @@ def test_advance_decimates_below_the_measurement_rate(osc):
         counts.append(steps)
     assert sum(counts) == 8  # grid 2.5, 5, ..., 20 ms
     assert max(counts) == 1
+
+
+def test_second_order_needs_an_even_state():
+    with pytest.raises(ValueError, match='even'):
+        kn.build_filter_kernels(osc_f, osc_A, osc_h, osc_C, 3, 2, second_order=True)

@@ -32,6 +32,7 @@ from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
 CACHE = True
 n = 4
 m = 2
+SECOND_ORDER = True  # f = [r_dot; M_r^-1 (...)] (17)
 
 
 @njit(cache=True)
@@ -55,14 +56,33 @@ def deriv(x, P, u, w, Sf, p, Abuf, fx, Pd):
     # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22)
     model_f(x, u, w, p, fx)
     model_A(x, u, w, p, Abuf)
+    if SECOND_ORDER:
+        # x = [q; q_dot]: the upper half of A is [0 I], so (A P)[i] = P[half + i]
+        half = n // 2
+        for i in range(half):
+            for j in range(n):
+                Pd[i, j] = P[half + i, j]
+        for i in range(half, n):
+            for j in range(n):
+                s = 0.0
+                for k in range(n):
+                    s += Abuf[i, k] * P[k, j]
+                Pd[i, j] = s
+    else:
+        for i in range(n):
+            for j in range(n):
+                s = 0.0
+                for k in range(n):
+                    s += Abuf[i, k] * P[k, j]
+                Pd[i, j] = s
+    # Pd = A P + (A P)^T + S_f, symmetric by construction
     for i in range(n):
-        for j in range(i, n):
-            s = 0.0
-            for k in range(n):
-                s += Abuf[i, k] * P[k, j] + P[i, k] * Abuf[j, k]
+        for j in range(i + 1, n):
+            s = Pd[i, j] + Pd[j, i]
             Pd[i, j] = s
             Pd[j, i] = s
-        Pd[i, i] += Sf[i]
+        Pd[i, i] = 2.0 * Pd[i, i] + Sf[i]
+
 
 @njit(cache=CACHE, error_model='numpy')
 def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf):

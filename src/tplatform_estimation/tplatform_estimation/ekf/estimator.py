@@ -226,7 +226,8 @@ class PoseEstimator:
                 (old.integrator, old.update_rate, old.substeps):
             self.ws.reset_monitor()
             if self.initialised:
-                self._anchor_grid(self._t_prev)
+                # the new grid starts at the time of the current estimate
+                self._anchor_grid(self.t if math.isfinite(self.t) else self._t_prev)
             return (f're-initialised integrator {config.integrator} at '
                     f'{config.update_rate:g} Hz, state kept')
         return 'parameters updated'

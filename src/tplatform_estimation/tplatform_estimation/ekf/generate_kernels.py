@@ -28,6 +28,7 @@ from tplatform_estimation.model import full_h as model_h  # noqa: E402
 CACHE = True
 n = 6
 m = 2
+SECOND_ORDER = True  # f = [q_dot; M^-1 (...)] (12)
 ''',
     '_compiled_ekf2.py': '''# BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot],
 # outputs l_DE(q(r))
@@ -38,6 +39,7 @@ from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
 CACHE = True
 n = 4
 m = 2
+SECOND_ORDER = True  # f = [r_dot; M_r^-1 (...)] (17)
 
 
 @njit(cache=True)

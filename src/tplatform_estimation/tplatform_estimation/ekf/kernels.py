@@ -115,15 +115,19 @@ def _collect(namespace: dict, n: int, m: int) -> FilterKernels:
 
 
 def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
-                         n: int, m: int) -> FilterKernels:
+                         n: int, m: int, *, second_order: bool = False) -> FilterKernels:
     """Compile the EKF body for the njit model kernels ``f, A, h, C`` (n states, m outputs).
 
-    Requires m <= n. Compiled at first call in each process (not cached).
+    ``second_order``: the state is [q; q_dot] with f = [q_dot; ...], so the upper
+    half of A is [0 I] and (21b) is evaluated with half the products. Requires
+    m <= n. Compiled at first call in each process (not cached).
     """
     if not (1 <= int(m) <= int(n)):
         raise ValueError(f'need 1 <= m <= n (got n={n}, m={m})')
+    if second_order and int(n) % 2:
+        raise ValueError(f'second_order needs an even number of states (got n={n})')
     namespace = {'__name__': f'tplatform_estimation.ekf._dynamic_{id(f):x}',
-                 'CACHE': False, 'n': int(n), 'm': int(m),
+                 'CACHE': False, 'n': int(n), 'm': int(m), 'SECOND_ORDER': bool(second_order),
                  'model_f': f, 'model_A': A, 'model_h': h, 'model_C': C}
     binding = '# model bound at run time by build_filter_kernels\n'
     code = compile(body_source(binding), f'<ekf kernels for {getattr(f, "__name__", f)}>',
