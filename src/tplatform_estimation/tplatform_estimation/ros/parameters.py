@@ -2,8 +2,9 @@
 
 Every parameter gets a descriptor with its doc, unit and range; every change is
 validated by the table before it is accepted, so a rejected update leaves the
-node running with its old values. Numeric parameters are declared with dynamic
-typing because YAML writes ``1`` for a float that happens to be whole; the
+node running with its old values. Parameters are declared with dynamic typing
+(YAML writes ``1`` for a float that happens to be whole, and a wrong type must be
+refused by the table, whose message names the key and the allowed values); the
 table converts the value to its declared type.
 """
 from __future__ import annotations
@@ -25,7 +26,9 @@ def _descriptor(spec: ParamSpec) -> ParameterDescriptor:
         description=spec.doc + unit,
         additional_constraints='allowed: ' + spec.range_text(),
         read_only=spec.read_only,
-        dynamic_typing=spec.kind in (int, float) or (spec.kind is tuple and spec.item is float),
+        # Dynamic typing for every kind: rclpy's own type check refuses a wrong type with a
+        # reason that names neither the key nor the allowed values; the table's does both.
+        dynamic_typing=True,
     )
     if spec.kind is float and spec.low is not None and spec.high is not None:
         desc.floating_point_range = [FloatingPointRange(
