@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -61,8 +62,20 @@ class DeclaredParameters:
         self._table = table
         self._on_change = on_change
         self.values: dict[str, Value] = {}
+        given = getattr(node, '_parameter_overrides', {}) or {}
         for spec in table.specs:
-            param = node.declare_parameter(spec.name, _ros_value(spec, spec.default), _descriptor(spec))
+            try:
+                param = node.declare_parameter(spec.name, _ros_value(spec, spec.default),
+                                               _descriptor(spec))
+            except (InvalidParameterValueException, InvalidParameterTypeException) as exc:
+                # rclpy's range check of the given value: say it like the table does
+                override = given.get(spec.name)
+                value = _plain(override.value) if override is not None else None
+                try:
+                    spec.validate(value)
+                except ParameterError as bad:
+                    raise ParameterError(f'{node.get_name()}: {bad}') from None
+                raise ParameterError(f"{node.get_name()}: parameter '{spec.name}': {exc}") from None
             try:
                 value = _plain(param.value)
                 self.values[spec.name] = spec.validate(spec.default if value is None else value)
@@ -71,7 +84,6 @@ class DeclaredParameters:
                 raise ParameterError(f'{node.get_name()}: {exc}') from None
         # rclpy ignores parameters it was given (params file, -p) that nobody declares:
         # a misspelt key would silently fall back to its default. Refuse it instead.
-        given = getattr(node, '_parameter_overrides', {}) or {}
         unknown = sorted(name for name in given if name not in table and not _ros_own(name))
         if unknown:
             raise ParameterError(
