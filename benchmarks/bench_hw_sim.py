@@ -155,6 +155,7 @@ def bench_live(args: argparse.Namespace) -> None:
               f'{np.median(p50):.3f}, p99 median {np.median(p99):.3f}, p99 worst {p99.max():.3f}, '
               f'max since start {float(diag[-1]["lag_max_ms_since_start"]):.3f}; blocks published '
               f'{diag[-1]["blocks_published"]}')
+        print('  per-report p99 [ms]: ' + ' '.join(f'{x:.1f}' for x in p99))
     print(f'  node CPU share: {(cpu1 - cpu0) / wall * 100:.1f} % of one core '
           f'({os.cpu_count()} cores on this machine, load average {os.getloadavg()[0]:.1f})')
 
