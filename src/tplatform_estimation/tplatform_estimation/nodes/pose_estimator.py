@@ -283,9 +283,13 @@ class PoseEstimatorNode(Node):
         """Learn the input period from the stamps and re-arm the STALE_INPUT_PERIODS timer."""
         last, self._last_stamp_ns = self._last_stamp_ns, stamp_ns
         if last is not None and stamp_ns > last:
+            # the lower envelope of the stamp steps: a lost message (2 periods) or a gap is
+            # not a period, and the envelope creeps up slowly if the rate really drops
             dt = (stamp_ns - last) * 1e-9
-            if dt < 5.0 * self._input_period:              # a gap is not a period
-                self._input_period += 0.05 * (dt - self._input_period)
+            if dt < self._input_period:
+                self._input_period = max(dt, 1e-5)
+            elif dt < 5.0 * self._input_period:
+                self._input_period += 1e-3 * (dt - self._input_period)
         period = STALE_INPUT_PERIODS * self._input_period
         if abs(self._fast_stale_timer.timer_period_ns - period * 1e9) > 0.2 * period * 1e9:
             self.destroy_timer(self._fast_stale_timer)
