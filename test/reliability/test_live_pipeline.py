@@ -1,0 +1,260 @@
+"""Faults and parameter updates on the running pipeline (driver, RLS, EKF, recorder: separate
+processes, one start shared by the module):
+
+* every parameter of every node: an out-of-range, wrong-typed or wrong-length value through
+  the node's set_parameters service is rejected with a reason naming the key (and the range
+  where there is one), the node keeps running and keeps its old values;
+* the RLS node killed (SIGKILL) and restarted: the EKF marks its output stale, and after the
+  RLS is back the EKF re-acquires a correct pose (against /tplatform/ground_truth) within
+  REACQUIRE_BOUND_S;
+* the EKF node killed and restarted: it re-acquires a correct pose within REACQUIRE_BOUND_S;
+* the electrical stream stops (driver frozen by SIGSTOP for 1.5 s, then SIGCONT): the RLS
+  and the EKF mark their outputs STALE on /diagnostics, their stale timeouts are three input
+  periods, and both resume cleanly (RLS valid again, EKF correct again).
+
+Each fault test prints one row of the fault table (detection, recovery time, data lost).
+Timings are printed; only the stated recovery bound is asserted (generous: shared machines).
+"""
+from __future__ import annotations
+
+import math
+import os
+import re
+import signal
+import time
+
+import pytest
+
+from reliability_support import (DIAG_STALE, EKF_PARAMS, REACQUIRE_BOUND_S, bad_values,
+                                 get_parameters, param_client, pose_check, set_parameter, statuses)
+from soak import Monitor, Pipeline
+
+NODE_TABLES = {}
+
+
+def _tables():
+    from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS
+    from tplatform_estimation.nodes.recorder import RECORDER_PARAMS
+    from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS
+    from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS
+    return {'amplifier_sim': AMPLIFIER_SIM_PARAMS, 'capacitance_estimator': CAPACITANCE_ESTIMATOR_PARAMS,
+            'pose_estimator': POSE_ESTIMATOR_PARAMS, 'recorder': RECORDER_PARAMS}
+
+
+@pytest.fixture(scope='module')
+def live(rclpy_context, length_map_file, tmp_path_factory):
+    work = tmp_path_factory.mktemp('live_pipeline')
+    pipe = Pipeline(work, length_map_file, params=EKF_PARAMS, ekf=True)
+    monitor = Monitor(topics=('actuator', 'state', 'ground_truth', 'diagnostics'))
+    pipe.start()
+    try:
+        up = monitor.wait_for(lambda: len(monitor.all.state) > 500 and len(monitor.all.ground_truth) > 100,
+                              timeout=180.0)
+        assert up, f'pipeline did not come up; dead: {pipe.dead()}\n' + '\n'.join(
+            r.log()[-2000:] for r in pipe.nodes.values())
+        yield pipe, monitor
+    finally:
+        pipe.stop()
+        monitor.close()
+
+
+def _alive(pipe, names=None):
+    dead = [n for n in (names or pipe.nodes) if not pipe.nodes[n].alive()]
+    assert not dead, f'{dead} died:\n' + '\n'.join(pipe.nodes[n].log()[-3000:] for n in dead)
+
+
+def _now_ns() -> int:
+    return time.time_ns()
+
+
+def _stamp_of_first_after(rows, t_recv_ns: int, stamp_index: int = 1):
+    for r in rows:
+        if r[0] >= t_recv_ns:
+            return r[stamp_index], r[0]
+    return None, None
+
+
+def _wait_reacquired(monitor, after_stamp_ns: int, bound_s: float):
+    deadline = time.monotonic() + bound_s + 15.0        # + the driver's lag behind the wall clock
+    check = None
+    while time.monotonic() < deadline:
+        snap = monitor.snapshot()
+        check = pose_check(snap.state, snap.ground_truth)
+        t = check.reacquired_at(after_stamp_ns)
+        if t is not None:
+            return (t - after_stamp_ns) * 1e-9, check
+        time.sleep(0.5)
+    return None, check
+
+
+def _row(fault, detection, recovery, lost):
+    print(f'\nFAULT | {fault} | {detection} | {recovery} | {lost}')
+
+
+# --------------------------------------------------------------------------- parameters
+
+@pytest.mark.parametrize('node_name', ['amplifier_sim', 'capacitance_estimator', 'pose_estimator',
+                                       'recorder'])
+def test_rejected_parameter_updates_name_the_key_and_leave_the_node_unchanged(live, node_name):
+    pipe, monitor = live
+    table = _tables()[node_name]
+    set_cli, get_cli = param_client(monitor.node, node_name)
+    assert set_cli.wait_for_service(timeout_sec=20.0) and get_cli.wait_for_service(timeout_sec=20.0)
+    before = get_parameters(get_cli, table.names())
+    cases = 0
+    for spec in table.specs:
+        for value in bad_values(spec):
+            result = set_parameter(set_cli, spec.name, value)
+            cases += 1
+            assert not result.successful, f'{node_name}: {spec.name} = {value!r} was accepted'
+            assert spec.name in result.reason, (spec.name, value, result.reason)
+            # the allowed range is named (rclpy's own type check names the type instead)
+            if 'type' not in result.reason.lower() and not spec.read_only:
+                assert spec.range_text() in result.reason or 'Min:' in result.reason \
+                    or 'rating' in result.reason, (spec.name, value, result.reason)
+    after = get_parameters(get_cli, table.names())
+    assert after == before
+    _alive(pipe, [node_name])
+    print(f'{node_name}: {cases} bad updates rejected, values unchanged')
+
+
+def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_file, tmp_path):
+    """One bad value per node on the command line (the params files are checked key by key
+    in test_parameter_files.py): the process exits with code 2 and names key and range."""
+    import subprocess
+
+    from soak import CONFIG, installed_executable, workspace_env
+    cases = {
+        ('tplatform_hw_sim', 'amplifier_sim', CONFIG / 'hw_sim' / 'amplifier_sim.yaml'):
+            ('drive_voltage_limit', '3500.0', '[0, 3000]'),
+        ('tplatform_estimation', 'capacitance_estimator',
+         CONFIG / 'estimation' / 'capacitance_estimator.yaml'): ('forgetting_factor', '1.5', '[0.5, 1]'),
+        ('tplatform_estimation', 'pose_estimator', CONFIG / 'estimation' / 'pose_estimator.yaml'):
+            ('update_rate', '-5.0', 'allowed'),
+        ('tplatform_estimation', 'recorder', None): ('discovery_period', '100.0', '[0.05, 10]'),
+    }
+    procs = []
+    env = workspace_env()
+    env['ROS_DOMAIN_ID'] = str((int(env.get('ROS_DOMAIN_ID', '0')) + 1) % 100)   # not the live one
+    for (pkg, exe, params_file), (key, value, range_text) in cases.items():
+        argv = [str(installed_executable(pkg, exe)), '--ros-args']
+        if params_file is not None:
+            argv += ['--params-file', str(params_file)]
+        argv += ['-p', f'{key}:={value}', '-p', f'output:={tmp_path / "bag"}'] if exe == 'recorder' \
+            else ['-p', f'{key}:={value}']
+        procs.append((exe, key, range_text, subprocess.Popen(argv, stdout=subprocess.PIPE,
+                                                             stderr=subprocess.STDOUT, text=True,
+                                                             env=env)))
+    for exe, key, range_text, proc in procs:
+        out, _ = proc.communicate(timeout=120)
+        assert proc.returncode in (1, 2), (exe, proc.returncode, out[-2000:])
+        assert key in out and range_text in out, (exe, out[-2000:])
+        assert 'Traceback' not in out, out
+
+
+# --------------------------------------------------------------------------- faults
+
+def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
+    pipe, monitor = live
+    rls = pipe.nodes['capacitance_estimator']
+    t_kill = _now_ns()
+    last_state = monitor.snapshot().actuator[-1]
+    rls.kill()
+    time.sleep(1.0)
+    snap = monitor.snapshot()
+    stale = [d for d in statuses(snap.diagnostics, 'pose_estimator: filter', t_kill)
+             if d[2] == DIAG_STALE]
+    assert stale, 'the EKF did not mark its output stale while its input was gone'
+    detect_ms = (stale[0][0] - last_state[0]) * 1e-6
+    t_restart = _now_ns()
+    rls.start()
+    assert monitor.wait_for(lambda: monitor.all.actuator and monitor.all.actuator[-1][0] > t_restart,
+                            timeout=120.0), 'the restarted RLS publishes nothing:\n' + rls.log()[-3000:]
+    snap = monitor.snapshot()
+    back_stamp, back_recv = _stamp_of_first_after(snap.actuator, t_restart)
+    reacq_s, check = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
+    _alive(pipe)
+    lost_blocks = (back_stamp - last_state[1]) / 1e6 - 1
+    _row('RLS node SIGKILL, restarted 1 s later',
+         f'EKF /diagnostics STALE {detect_ms:.0f} ms after its last input',
+         f'RLS publishing {(back_recv - t_restart) * 1e-9:.1f} s after restart (process start); '
+         f'EKF correct {reacq_s if reacq_s is None else round(reacq_s, 2)} s (stamp time) after '
+         'its input returned',
+         f'{lost_blocks:.0f} actuator states (the outage); electrical stream and bag unaffected')
+    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S, \
+        f'EKF not correct within {REACQUIRE_BOUND_S} s after its input returned'
+
+
+def test_ekf_killed_and_restarted_reacquires(live):
+    pipe, monitor = live
+    ekf = pipe.nodes['pose_estimator']
+    last_pose = monitor.snapshot().state[-1]
+    ekf.kill()
+    time.sleep(0.5)
+    t_restart = _now_ns()
+    ekf.start()
+    assert monitor.wait_for(lambda: monitor.all.state and monitor.all.state[-1][0] > t_restart,
+                            timeout=120.0), 'the restarted EKF publishes nothing:\n' + ekf.log()[-3000:]
+    snap = monitor.snapshot()
+    first_stamp, first_recv = _stamp_of_first_after(snap.state, t_restart)
+    reacq_s, _ = _wait_reacquired(monitor, first_stamp, REACQUIRE_BOUND_S)
+    _alive(pipe)
+    _row('EKF node SIGKILL, restarted 0.5 s later',
+         'no /tplatform/state (a supervisor sees the process exit)',
+         f'EKF publishing {(first_recv - t_restart) * 1e-9:.1f} s after restart; correct '
+         f'{reacq_s if reacq_s is None else round(reacq_s, 2)} s (stamp time) after its first estimate',
+         f'{(first_stamp - last_pose[1]) / 1e6:.0f} ms of estimates (the outage); RLS unaffected')
+    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
+
+
+def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
+    pipe, monitor = live
+    sim = pipe.nodes['amplifier_sim']
+    last_rls = monitor.snapshot().actuator[-1]
+    t_stop = _now_ns()
+    os.kill(sim.pid, signal.SIGSTOP)
+    try:
+        time.sleep(1.5)
+    finally:
+        os.kill(sim.pid, signal.SIGCONT)
+    t_cont = _now_ns()
+    snap = monitor.snapshot()
+    rls_stale = [d for d in statuses(snap.diagnostics, 'capacitance_estimator: input', t_stop)
+                 if d[2] == DIAG_STALE and d[0] <= t_cont + 100_000_000]
+    ekf_stale = [d for d in statuses(snap.diagnostics, 'pose_estimator: filter', t_stop)
+                 if d[2] == DIAG_STALE and d[0] <= t_cont + 100_000_000]
+    assert rls_stale, 'RLS did not mark its output stale'
+    assert ekf_stale, 'EKF did not mark its output stale'
+    rls_values, ekf_values = rls_stale[0][4], ekf_stale[0][4]
+    # the stale timeouts are three input periods (1 ms blocks / 1 kHz actuator states)
+    assert float(rls_values['stale_timeout [s]']) == pytest.approx(3e-3)
+    assert float(ekf_values['stale_timeout [s]']) == pytest.approx(3e-3, rel=0.2)
+    last_ekf = [s for s in snap.state if s[0] < t_stop][-1]
+    rls_detect_ms = (rls_stale[0][0] - last_rls[0]) * 1e-6
+    ekf_detect_ms = (ekf_stale[0][0] - last_ekf[0]) * 1e-6
+    # resume: RLS valid again and 'resumed' reported; EKF correct again
+    assert monitor.wait_for(lambda: any(a[0] > t_cont and a[3] and a[4] for a in monitor.all.actuator),
+                            timeout=30.0), 'RLS estimates not valid again'
+    snap = monitor.snapshot()
+    resumed = [d for d in statuses(snap.diagnostics, 'capacitance_estimator: input', t_cont)
+               if 'resumed' in d[3]]
+    back_stamp, back_recv = _stamp_of_first_after(snap.actuator, t_cont)
+    valid_stamp = next(a[1] for a in snap.actuator if a[0] > t_cont and a[3] and a[4])
+    reacq_s, _ = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
+    rls_lost = [d[4].get('lost_samples_total') for d in statuses(snap.diagnostics,
+                                                                 'capacitance_estimator: input')]
+    _alive(pipe)
+    own = [re.search(r'no block for ([0-9.]+) ms', rls_stale[0][3]),
+           re.search(r'for ([0-9.]+) ms \(3 input', ' '.join(d[3] for d in ekf_stale))]
+    own_text = ', '.join(f'{who} {m.group(1)} ms' for who, m in zip(('RLS', 'EKF'), own) if m)
+    _row('electrical stream stops 1.5 s (driver SIGSTOP/SIGCONT)',
+         f'STALE on /diagnostics: RLS {rls_detect_ms:.0f} ms, EKF {ekf_detect_ms:.0f} ms after '
+         f'their last input as received here; silence measured by the nodes: {own_text} '
+         '(timeouts 3 input periods = 3 ms)',
+         f'RLS valid {(valid_stamp - back_stamp) * 1e-6:.0f} ms after the stream returned, '
+         f'EKF correct {reacq_s if reacq_s is None else round(reacq_s, 2)} s after',
+         f'none while stopped (the driver resumes where it stopped); RLS lost_samples_total '
+         f'{rls_lost[-1] if rls_lost else "?"} (catch-up burst past the queue)')
+    assert resumed, 'the RLS did not report that its input resumed'
+    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
+    assert not math.isnan(float(rls_values['input_age [s]']))
