@@ -46,6 +46,12 @@ def build_parser() -> argparse.ArgumentParser:
                     help='evaluate only the first S seconds of each bag')
     ap.add_argument('--kinematic-stride', type=int, default=1, metavar='K',
                     help='kinematic inversion at every K-th camera frame (default 1)')
+    ap.add_argument('--no-widening', action='store_true',
+                    help='use the calibration noise as tuned (no robust widening of the '
+                         'velocity process noise, see evaluation/noise.py)')
+    ap.add_argument('--tune-budget', type=int, default=30, metavar='N',
+                    help='filter passes for tune_noise where the calibration has no usable '
+                         'noise for a Table I estimator (default 30; 0: node parameters)')
     ap.add_argument('--no-figures', action='store_true', help='tables and JSON only')
     ap.add_argument('--check', action='store_true', help='exit 3 if a target of issue 8 is missed')
     ap.add_argument('--quiet', action='store_true', help='no progress bars')
@@ -73,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         run = evaluate_bags(args.bags, inputs, progress=not args.quiet,
                             max_duration=args.max_duration,
                             kinematic_stride=args.kinematic_stride,
+                            robust=not args.no_widening, tune_budget=args.tune_budget,
                             log=lambda s: print(f'evaluate: {s}', flush=True))
     except (InputsError, RecordingError, BagError, LengthMapError, ValueError,
             FileNotFoundError) as exc:
@@ -83,6 +90,11 @@ def main(argv: list[str] | None = None) -> int:
             'bags': [str(b) for b in args.bags], 'length_map': run.length_map_source,
             'calibration': str(inputs.calibration_dir) if inputs.calibration_dir else None,
             'notes': inputs.notes, 'simulated': True,
+            'estimators': {label: {'noise': c.describe(), 'S_f': list(c.config.S_f),
+                                   'S_h': list(c.config.S_h), 'source': c.source,
+                                   'velocity_noise_factors': list(c.factors),
+                                   'config': c.config.as_dict()}
+                           for label, c in run.noise.items()},
             'max_duration_s': args.max_duration}
     paths = write_tables(records, args.out, meta)
     if not args.no_figures:

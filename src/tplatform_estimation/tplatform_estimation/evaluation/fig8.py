@@ -23,12 +23,9 @@ import numpy as np
 
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
-from tplatform_estimation.evaluation.chain import ActuatorTrace, SelfSensingChain
 from tplatform_estimation.evaluation.inputs import EvaluationInputs
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
-from tplatform_estimation.evaluation.recording import Recording
-from tplatform_estimation.evaluation.run import _estimator_inputs
-from tplatform_estimation.rls import LengthMap
+from tplatform_estimation.evaluation.signals import BagSignals, bag_signals  # noqa: F401
 
 RATES = (400.0, 800.0, 1600.0, 3200.0, 6400.0, 12800.0, 25600.0)
 DEFAULT_RATES = (400.0, 1600.0, 6400.0, 25600.0)
@@ -42,33 +39,6 @@ PROBE_SECONDS = 1.0
 PROBE_MAX_RECOVERIES = 5
 #: Length of the calibration bag's most active window that tune_noise optimises on [s].
 TUNING_WINDOW_S = 8.0
-
-
-@dataclass
-class BagSignals:
-    """A bag reduced to what the pose estimator sees, plus the camera for scoring."""
-
-    name: str
-    t: np.ndarray          # (K,) [s]
-    z: np.ndarray          # (K, 2) l_DE [m]
-    u: np.ndarray          # (K, 2) [V^2]
-    valid: np.ndarray      # (K, 2)
-    truth_t: np.ndarray
-    truth_q: np.ndarray
-
-    @property
-    def duration(self) -> float:
-        return float(self.t[-1] - self.t[0])
-
-
-def bag_signals(rec: Recording, inputs: EvaluationInputs, length_map: LengthMap) -> BagSignals:
-    """The node chain's RLS output for ``rec`` (no pose estimator)."""
-    chain = SelfSensingChain(inputs.rls, length_map, {})
-    chain.feed(rec)
-    act: ActuatorTrace = chain.actuator_trace()
-    t, u = _estimator_inputs(act)
-    return BagSignals(rec.name, t, act.length.copy(), u, act.valid.copy(), rec.truth_t,
-                      rec.truth_q)
 
 
 @dataclass

@@ -31,11 +31,17 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, EstimatorCon
 #: stiff full model (12): at 1 kHz only the adaptive RK45 is stable (Section V-E); EKF2 runs
 #: RK4, the paper's real-time choice. The open-loop "Model" column is the full model (12)
 #: integrated by the same adaptive RK45 without the measurement update.
+#: EKF3's RK45 may take up to 1000 substeps per 1 ms step: with the node default of 64 the
+#: bound is hit in the stiff transients of the identified plant, the rest of the step is
+#: taken in one go and the covariance loses positive definiteness (measured: 41 recoveries
+#: on the calibration run with 64, none with 1000; mean substeps stay about 10).
 TABLE_ESTIMATORS: dict[str, dict[str, Any]] = {
-    'EKF3': {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0},
+    'EKF3': {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0,
+             'rk45_max_substeps': 1000},
     'EKF2': {'model': 'EKF2', 'integrator': 'rk4', 'update_rate': 1000.0},
 }
-OPEN_LOOP = {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0}
+OPEN_LOOP = {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0,
+             'rk45_max_substeps': 1000}
 
 PLATFORM_CANDIDATES = ('platform.yaml', 'platform_identified.yaml', 'identified_platform.yaml')
 #: What a calibration sets per configuration: the noise (step 5) and the reduced model's d_y
@@ -96,11 +102,16 @@ class EvaluationInputs:
         return config_key(model, integrator, rate) in self.noise
 
     def table_estimators(self) -> dict[str, PoseEstimatorConfig]:
-        return {label: self.estimator(v['model'], v['integrator'], v['update_rate'])
-                for label, v in TABLE_ESTIMATORS.items()}
+        """Table I's EKF3 and EKF2 with the calibration's noise as it is (no fallback tuning,
+        no widening: see :mod:`tplatform_estimation.evaluation.noise` for those)."""
+        return {label: self._spec(v) for label, v in TABLE_ESTIMATORS.items()}
 
     def open_loop(self) -> PoseEstimatorConfig:
-        return self.estimator(OPEN_LOOP['model'], OPEN_LOOP['integrator'], OPEN_LOOP['update_rate'])
+        return self._spec(OPEN_LOOP)
+
+    def _spec(self, spec: Mapping[str, Any]) -> PoseEstimatorConfig:
+        extra = {k: v for k, v in spec.items() if k not in ('model', 'integrator', 'update_rate')}
+        return self.estimator(spec['model'], spec['integrator'], spec['update_rate'], extra)
 
 
 def load_inputs(calibration_dir: str | Path | None = None, *,

@@ -21,11 +21,11 @@ import numpy as np
 from tplatform_estimation.ekf.baselines import KinematicInverter, run_open_loop
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.models import platform_p
-from tplatform_estimation.evaluation.chain import (ActuatorTrace, EstimateTrace, SelfSensingChain,
-                                                   actuator_measurement)
+from tplatform_estimation.evaluation.chain import ActuatorTrace, EstimateTrace, SelfSensingChain
 from tplatform_estimation.evaluation.inputs import EvaluationInputs
 from tplatform_estimation.evaluation.metrics import PoseErrors, align_to, pose_rms_errors
 from tplatform_estimation.evaluation.recording import Recording, load_recording
+from tplatform_estimation.evaluation.signals import estimator_inputs
 from tplatform_estimation.rls import LengthMap, align_to_stamps, fit_length_map
 
 #: Label of the open-loop model in Table I.
@@ -130,7 +130,7 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
     if open_loop and act.stamp_ns.shape[0] >= 2:
         ol_cfg = inputs.open_loop()
         all_configs[MODEL_LABEL] = ol_cfg
-        t_act, u_act = _estimator_inputs(act)
+        t_act, u_act = estimator_inputs(act)
         x6 = np.concatenate([rec.truth_at(float(t_act[0])), np.zeros(3)])
         t0 = time.perf_counter()
         from tplatform_estimation.ekf.estimator import PoseEstimator  # noqa: PLC0415
@@ -154,17 +154,6 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
             'Kinematic (from previous)': _frame_errors(rec, k.t, k.from_previous),
         }
     return ev
-
-
-def _estimator_inputs(act: ActuatorTrace) -> tuple[np.ndarray, np.ndarray]:
-    """(t [s], u [V^2]) as the pose estimator receives them, but with t absolute (stamps)."""
-    t = act.t
-    u = np.empty((t.shape[0], 2))
-    origin = int(act.stamp_ns[0])
-    for k in range(t.shape[0]):
-        _, _, u[k], _ = actuator_measurement(act.stamp_ns[k], origin, act.length[k],
-                                             act.drive_voltage[k], act.valid[k])
-    return t, u
 
 
 def _length_rms(act: ActuatorTrace, rec: Recording) -> np.ndarray:
@@ -221,44 +210,72 @@ class EvaluationRun:
     length_map: LengthMap
     length_map_source: str
     inputs: EvaluationInputs
+    noise: dict = field(default_factory=dict)   # label -> noise.NoiseChoice
 
     def records(self) -> list[dict]:
         return [r for b in self.bags for r in b.records()]
 
 
+def prepare(inputs: EvaluationInputs, recs: Sequence[Recording], *, robust: bool = True,
+            tune_budget: int = 30, progress: bool = False,
+            log: Callable[[str], None] = print) -> tuple[LengthMap, str, dict]:
+    """(length map, its source, {label: NoiseChoice}) from the calibration folder and the
+    calibration bag (scenario 'sine') among ``recs``, loaded whole if it was sliced."""
+    from tplatform_estimation.evaluation.noise import table_noise  # noqa: PLC0415
+    from tplatform_estimation.evaluation.signals import bag_signals  # noqa: PLC0415
+
+    cal = next((r for r in recs if r.name == CALIBRATION_SCENARIO), None)
+    if cal is not None and cal.duration < load_recording_duration(cal) - 0.5:
+        cal = load_recording(cal.path)   # the fits need the whole run (both actuators driven)
+    length_map = inputs.length_map
+    source = str(inputs.calibration_dir / 'length_map.yaml') if length_map is not None else ''
+    if length_map is None:
+        if cal is None:
+            raise ValueError('no length map in the calibration folder and no calibration bag '
+                             f"(scenario '{CALIBRATION_SCENARIO}') among the bags to fit one on")
+        length_map = fit_length_map_on(cal, inputs, progress=progress)
+        source = f'fitted on {cal.path} (no length_map.yaml in the calibration folder)'
+        log(f'length map {source}: residual RMS '
+            f'{length_map.residual_rms[0] * 1e6:.1f} / {length_map.residual_rms[1] * 1e6:.1f} um')
+    signals = bag_signals(cal, inputs, length_map) if cal is not None else None
+    if signals is None:
+        log('no calibration bag among the bags: the calibration\'s noise is used as it is')
+    noise = table_noise(inputs, signals, robust=robust, budget=tune_budget, log=log)
+    return length_map, source, noise
+
+
+def load_recording_duration(rec: Recording) -> float:
+    """Duration of the whole bag behind ``rec`` [s] (from its metadata)."""
+    import yaml  # noqa: PLC0415
+    meta = rec.path / 'metadata.yaml'
+    if not meta.is_file():
+        return rec.duration
+    info = yaml.safe_load(meta.read_text()).get('rosbag2_bagfile_information', {})
+    return float(info.get('duration', {}).get('nanoseconds', 0)) * 1e-9
+
+
 def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
                   progress: bool = False, max_duration: float | None = None,
-                  kinematic_stride: int = 1,
+                  kinematic_stride: int = 1, robust: bool = True, tune_budget: int = 30,
                   log: Callable[[str], None] = print) -> EvaluationRun:
-    """Evaluate each bag; the length map comes from the calibration folder or, if it has
-    none, is fitted on the calibration bag (scenario 'sine') among ``paths``."""
+    """Evaluate each bag with :func:`prepare`'s length map and estimator noise."""
     recs = []
     for path in paths:
         t0 = time.perf_counter()
         recs.append(load_recording(path, max_duration=max_duration))
         log(f'read {path}: {recs[-1].blocks} blocks, {recs[-1].truth_t.shape[0]} camera frames '
             f'({time.perf_counter() - t0:.1f} s)')
-    length_map = inputs.length_map
-    source = str(inputs.calibration_dir / 'length_map.yaml') if length_map is not None else ''
-    if length_map is None:
-        cal = next((r for r in recs if r.name == CALIBRATION_SCENARIO), None)
-        if cal is None:
-            raise ValueError('no length map in the calibration folder and no calibration bag '
-                             f"(scenario '{CALIBRATION_SCENARIO}') among the bags to fit one on")
-        if max_duration is not None:  # the fit needs the whole run (both actuators driven)
-            cal = load_recording(cal.path)
-        length_map = fit_length_map_on(cal, inputs, progress=progress)
-        source = f'fitted on {cal.path} (no length_map.yaml in the calibration folder)'
-        log(f'length map {source}: residual RMS '
-            f'{length_map.residual_rms[0] * 1e6:.1f} / {length_map.residual_rms[1] * 1e6:.1f} um')
+    length_map, source, noise = prepare(inputs, recs, robust=robust, tune_budget=tune_budget,
+                                        progress=progress, log=log)
+    estimators = {label: choice.config for label, choice in noise.items()}
     bags = []
     for rec in recs:
         t0 = time.perf_counter()
         ev = evaluate_recording(rec, inputs, length_map, progress=progress,
                                 kinematic=rec.name == CALIBRATION_SCENARIO,
-                                kinematic_stride=kinematic_stride)
+                                kinematic_stride=kinematic_stride, estimators=estimators)
         bags.append(ev)
         summary = ', '.join(f'{k} alpha {e.alpha_deg:.2f} deg' for k, e in ev.errors.items())
         log(f'evaluated {rec.name} ({time.perf_counter() - t0:.1f} s): {summary}')
     return EvaluationRun(bags=bags, length_map=length_map, length_map_source=source,
-                         inputs=inputs)
+                         inputs=inputs, noise=noise)

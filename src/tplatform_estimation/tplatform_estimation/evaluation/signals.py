@@ -1,0 +1,57 @@
+"""A bag reduced to what the pose estimator sees (the RLS output of the node chain) plus the
+camera, for the offline filter runs of Fig. 8 and of the noise selection. No rclpy."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tplatform_estimation.evaluation.chain import ActuatorTrace, SelfSensingChain, actuator_measurement
+from tplatform_estimation.evaluation.inputs import EvaluationInputs
+from tplatform_estimation.evaluation.recording import Recording
+from tplatform_estimation.rls import LengthMap
+
+
+def estimator_inputs(act: ActuatorTrace) -> tuple[np.ndarray, np.ndarray]:
+    """(t [s], u [V^2]) as the pose estimator receives them, but with t absolute (stamps)."""
+    t = act.t
+    u = np.empty((t.shape[0], 2))
+    origin = int(act.stamp_ns[0])
+    for k in range(t.shape[0]):
+        _, _, u[k], _ = actuator_measurement(act.stamp_ns[k], origin, act.length[k],
+                                             act.drive_voltage[k], act.valid[k])
+    return t, u
+
+
+@dataclass
+class BagSignals:
+    """A bag reduced to what the pose estimator sees, plus the camera for scoring."""
+
+    name: str
+    t: np.ndarray          # (K,) [s]
+    z: np.ndarray          # (K, 2) l_DE [m]
+    u: np.ndarray          # (K, 2) [V^2]
+    valid: np.ndarray      # (K, 2)
+    truth_t: np.ndarray
+    truth_q: np.ndarray
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+
+def bag_signals(rec: Recording, inputs: EvaluationInputs, length_map: LengthMap) -> BagSignals:
+    """The node chain's RLS output for ``rec`` (no pose estimator)."""
+    chain = SelfSensingChain(inputs.rls, length_map, {})
+    chain.feed(rec)
+    act: ActuatorTrace = chain.actuator_trace()
+    t, u = estimator_inputs(act)
+    return BagSignals(rec.name, t, act.length.copy(), u, act.valid.copy(), rec.truth_t,
+                      rec.truth_q)
+
+
+def window(b: BagSignals, t0: float, t1: float) -> BagSignals:
+    """The part of ``b`` in [t0, t1] [s]."""
+    k = (b.t >= t0) & (b.t <= t1)
+    c = (b.truth_t >= t0) & (b.truth_t <= t1)
+    return BagSignals(b.name, b.t[k], b.z[k], b.u[k], b.valid[k], b.truth_t[c], b.truth_q[c])
