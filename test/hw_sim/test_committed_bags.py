@@ -1,0 +1,52 @@
+"""The committed bags in bags/ are what the simulator writes now: complete, and bit-identical to a
+fresh run of the same scenario and seed (so a change of the plant file or of the simulator that
+is not followed by regenerating them fails here; see bags/README.md)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
+                                        GROUND_TRUTH_TOPIC, read_messages, stamp_ns)
+from tplatform_hw_sim.parameters import load_values
+from tplatform_hw_sim.scenarios import DURATIONS
+from tplatform_hw_sim.simulator import HardwareSimulator
+
+ROOT = Path(__file__).resolve().parents[2]
+BAGS = {'sine': 1, 'modulated_sine': 2, 'steps': 3, 'stairs': 4, 'manual_pushing': 5}
+CHECKED_S = 0.3
+
+
+@pytest.mark.parametrize('name', list(BAGS))
+def test_committed_bag_matches_a_fresh_run(name):
+    path = ROOT / 'bags' / name
+    sim = HardwareSimulator(load_values(None, {'scenario': name, 'seed': BAGS[name]}))
+    blocks, frames = {}, {}
+    for _ in range(int(CHECKED_S * 1000)):
+        out = sim.next_block()
+        blocks[out.electrical.stamp_ns] = out
+        frames.update({f.stamp_ns: f for f in out.frames})
+    end_ns = int(CHECKED_S * 1e9)
+    seen = {ELECTRICAL_TOPIC: 0, APPLIED_VOLTAGE_TOPIC: 0, GROUND_TRUTH_TOPIC: 0}
+    for m in read_messages(path):
+        t = stamp_ns(m.msg.header.stamp)
+        if m.log_time_ns > end_ns:
+            break
+        seen[m.topic] += 1
+        if m.topic == ELECTRICAL_TOPIC:
+            e = blocks[t].electrical
+            assert m.msg.first_sequence == e.first_sequence
+            assert np.array_equal(m.msg.current_1, e.current_1)
+            assert np.array_equal(m.msg.voltage_2, e.voltage_2)
+        elif m.topic == APPLIED_VOLTAGE_TOPIC:
+            assert np.array_equal(m.msg.voltage, blocks[t].applied.voltage)
+        else:
+            assert np.array_equal(m.msg.q, frames[t].q)
+            assert np.array_equal(m.msg.length, frames[t].length)
+    assert seen[ELECTRICAL_TOPIC] == seen[APPLIED_VOLTAGE_TOPIC] == int(CHECKED_S * 1000)
+    assert seen[GROUND_TRUTH_TOPIC] > 0
+    # and the bag is complete: one pass of the scenario
+    meta = (path / 'metadata.yaml').read_text()
+    assert f'message_count: {int(DURATIONS[name] * 1000)}' in meta
