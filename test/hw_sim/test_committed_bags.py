@@ -1,6 +1,8 @@
-"""The committed bags in bags/ are what the simulator writes now: complete, and bit-identical to a
-fresh run of the same scenario and seed (so a change of the plant file or of the simulator that
-is not followed by regenerating them fails here; see bags/README.md)."""
+"""The committed bags in bags/ are what the simulator writes now: complete, and equal to a fresh
+run of the same scenario and seed (so a change of the plant file or of the simulator that is not
+followed by regenerating them fails here; see bags/README.md). Bit-identical on the machine that
+wrote them; the comparison allows one ADC step and 1 nm / 1 nrad so that another CPU's last-bit
+rounding does not fail it, while a plant refit (micrometres at rest) still does."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -17,6 +19,7 @@ from tplatform_hw_sim.simulator import HardwareSimulator
 ROOT = Path(__file__).resolve().parents[2]
 BAGS = {'sine': 1, 'modulated_sine': 2, 'steps': 3, 'stairs': 4, 'manual_pushing': 5}
 CHECKED_S = 0.3
+V_LSB, I_LSB = 3000.0 / 2**15, 3.0e-3 / 2**15     # one ADC step (defaults)
 
 
 @pytest.mark.parametrize('name', list(BAGS))
@@ -38,13 +41,13 @@ def test_committed_bag_matches_a_fresh_run(name):
         if m.topic == ELECTRICAL_TOPIC:
             e = blocks[t].electrical
             assert m.msg.first_sequence == e.first_sequence
-            assert np.array_equal(m.msg.current_1, e.current_1)
-            assert np.array_equal(m.msg.voltage_2, e.voltage_2)
+            assert np.allclose(m.msg.current_1, e.current_1, rtol=0, atol=I_LSB)
+            assert np.allclose(m.msg.voltage_2, e.voltage_2, rtol=0, atol=V_LSB)
         elif m.topic == APPLIED_VOLTAGE_TOPIC:
             assert np.array_equal(m.msg.voltage, blocks[t].applied.voltage)
         else:
-            assert np.array_equal(m.msg.q, frames[t].q)
-            assert np.array_equal(m.msg.length, frames[t].length)
+            assert np.allclose(m.msg.q, frames[t].q, rtol=0, atol=1e-9)
+            assert np.allclose(m.msg.length, frames[t].length, rtol=0, atol=1e-9)
     assert seen[ELECTRICAL_TOPIC] == seen[APPLIED_VOLTAGE_TOPIC] == int(CHECKED_S * 1000)
     assert seen[GROUND_TRUTH_TOPIC] > 0
     # and the bag is complete: one pass of the scenario
