@@ -145,6 +145,13 @@ def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_
         procs.append((exe, key, range_text, subprocess.Popen(argv, stdout=subprocess.PIPE,
                                                              stderr=subprocess.STDOUT, text=True,
                                                              env=env)))
+    # a misspelt key is not ignored either
+    argv = [str(installed_executable('tplatform_estimation', 'capacitance_estimator')), '--ros-args',
+            '--params-file', str(CONFIG / 'estimation' / 'capacitance_estimator.yaml'),
+            '-p', 'forgeting_factor:=0.9']
+    procs.append(('capacitance_estimator', 'forgeting_factor', 'unknown parameter',
+                  subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                   text=True, env=env)))
     for exe, key, range_text, proc in procs:
         out, _ = proc.communicate(timeout=120)
         assert proc.returncode in (1, 2), (exe, proc.returncode, out[-2000:])
