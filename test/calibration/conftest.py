@@ -123,3 +123,93 @@ def rms(x: np.ndarray, axis=0) -> np.ndarray:
 @pytest.fixture(scope='session')
 def degrees():
     return math.degrees
+
+
+# -- synthetic bags -------------------------------------------------------------------------
+def electrical_samples(experiment: Experiment, *, excitation: bool = True, seed: int = 0):
+    """10 kHz monitor samples (2, N) of both DEAs for an experiment: series RC with the
+    simulator's C = 2 gamma_e l_DE (coreless roll), drive + 100 V / 1 kHz excitation."""
+    from tplatform_estimation.rls import synthetic
+    p = experiment.params
+    gamma = [math.pi * (p.R_o[j] ** 2 - p.R_i[j] ** 2) * p.alpha_e[j] * p.epsilon_0
+             * p.epsilon_r[j] / (2.0 * p.L_3[j] ** 2) for j in range(2)]
+    t, l, v = experiment.t, experiment.length, experiment.drive
+
+    def chan(j):
+        return synthetic.ChannelSpec(
+            capacitance=lambda tt, j=j: 2.0 * gamma[j] * np.interp(tt, t, l[:, j]),
+            drive=lambda tt, j=j: np.interp(tt, t, v[:, j]),
+            excitation_on=synthetic.constant(1.0 if excitation else 0.0))
+
+    rec = synthetic.simulate(t[-1], (chan(0), chan(1)), seed=seed, substeps=10)
+    return rec.t, rec.voltage, rec.current, rec.drive
+
+
+def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np.ndarray,
+              t_cam: np.ndarray | None, q_cam: np.ndarray | None, l_cam: np.ndarray | None,
+              block: int = 10) -> Path:
+    """A rosbag2 with the simulator's topics from arrays (t [s] from 0, SI values)."""
+    from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, CAMERA_MEASUREMENT,
+                                            ELECTRICAL_SAMPLES, ELECTRICAL_TOPIC,
+                                            GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND, BagWriter,
+                                            header_msg)
+    nb = t.size // block
+    with BagWriter(path) as bag:
+        st = bag.store
+        bag.add_topic(ELECTRICAL_TOPIC, ELECTRICAL_SAMPLES, sensor_data=True)
+        bag.add_topic(APPLIED_VOLTAGE_TOPIC, VOLTAGE_COMMAND, sensor_data=True)
+        if t_cam is not None:
+            bag.add_topic(GROUND_TRUTH_TOPIC, CAMERA_MEASUREMENT, sensor_data=True)
+        es, vc, cm = st.types[ELECTRICAL_SAMPLES], st.types[VOLTAGE_COMMAND], \
+            st.types[CAMERA_MEASUREMENT]
+        frame = 0
+        for k in range(nb):
+            s = slice(k * block, (k + 1) * block)
+            stamp = int(round(t[k * block] * 1e9))
+            ready = stamp + int(round(block * TS * 1e9))
+            while t_cam is not None and frame < t_cam.size and t_cam[frame] * 1e9 <= stamp:
+                fs = int(round(t_cam[frame] * 1e9))
+                bag.write(GROUND_TRUTH_TOPIC, cm(header=header_msg(fs, 'tplatform_base', st),
+                                                 q=np.ascontiguousarray(q_cam[frame], float),
+                                                 length=np.ascontiguousarray(l_cam[frame], float)), fs)
+                frame += 1
+            bag.write(ELECTRICAL_TOPIC, es(header=header_msg(stamp, '', st), sample_period=TS,
+                                           first_sequence=np.uint64(k * block),
+                                           voltage_1=v[0, s].copy(), current_1=i[0, s].copy(),
+                                           voltage_2=v[1, s].copy(), current_2=i[1, s].copy()),
+                      ready)
+            bag.write(APPLIED_VOLTAGE_TOPIC, vc(header=header_msg(stamp, '', st),
+                                                voltage=np.ascontiguousarray(drive[:, k * block], float)),
+                      ready)
+    return path
+
+
+def write_experiment_bag(path: Path, experiment: Experiment, *, camera: bool = True,
+                         excitation: bool = True) -> Path:
+    t, v, i, drive = electrical_samples(experiment, excitation=excitation)
+    return write_bag(path, t, v, i, drive, experiment.t_cam if camera else None,
+                     experiment.q_cam, experiment.l_cam)
+
+
+@pytest.fixture(scope='session')
+def experiment_bag(experiment: Experiment, tmp_path_factory) -> Path:
+    return write_experiment_bag(tmp_path_factory.mktemp('bags') / 'synthetic_sine', experiment)
+
+
+#: Bag checks for the short synthetic recordings of these tests (3 s, alpha range ~2 deg).
+SHORT_BAG_CHECKS = {'min_duration': 2.0, 'min_frames': 100, 'min_alpha_span': 0.5}
+
+
+@pytest.fixture(scope='session')
+def short_checks() -> dict:
+    return dict(SHORT_BAG_CHECKS)
+
+
+@pytest.fixture(scope='session')
+def synth():
+    """The synthetic-data helpers of this folder (test modules cannot import conftest by
+    name in importlib mode)."""
+    from types import SimpleNamespace
+    return SimpleNamespace(TS=TS, electrical_samples=electrical_samples, write_bag=write_bag,
+                           write_experiment_bag=write_experiment_bag,
+                           simulate_experiment=simulate_experiment)

@@ -90,10 +90,15 @@ CALIBRATE_PARAMS = ParamTable('calibrate', (
     ParamSpec('seed', 0, '-', 'seed of the quasi-random screen', low=0, high=2**31 - 1),
     ParamSpec('tau_y_half_width', 15.0, 'N', 'step 4: half width of the tau_y interval '
               'around the static beam force', low=0.1, high=1000.0),
-    ParamSpec('fit_reduced_d_y', True, '-', 'step 4: also fit the reduced model\'s d_y '
-              '(pose_estimator.ekf2_d_y); false keeps reduced_d_y'),
+    ParamSpec('fit_reduced_d_y', False, '-', 'step 4: also fit the reduced model\'s d_y '
+              '(pose_estimator.ekf2_d_y). Off by default, as in the appendix (d_y = 0 for '
+              'EKF2): the fitted d_y (~ the full model\'s) matches (12) better open loop but '
+              'makes (17) stiff, so that RK4 at 400 Hz and FWE below 25.6 kHz diverge'),
     ParamSpec('reduced_d_y', 0.0, 'N s/m', 'step 4: d_y of the reduced model when not fitted '
               '(the appendix gives 0 for EKF2)', low=0.0, high=1e4),
+    ParamSpec('rk45_max_substeps', 512, '-', 'step 5 and the written pose-estimator files: '
+              'RK45 substep bound; the default 64 is too few for the stiff EKF3 at 1 kHz '
+              '(the bound is hit and the covariance loses definiteness)', low=1, high=100000),
     ParamSpec('tuning_window', 10.0, 's', 'step 5: length of the most active window of the '
               'bag the noise is tuned on', low=1.0, high=1e5),
     ParamSpec('tuning_max_steps', 80000, '-', 'step 5: most filter steps per pass; at high '
@@ -119,7 +124,7 @@ _SETTINGS_OF = {
     'kinematics': ('start_file',),
     'dynamics': ('start_file', 'simulation_step', 'screen_points', 'starts', 'max_nfev', 'seed'),
     'reduced': ('simulation_step', 'tau_y_half_width', 'fit_reduced_d_y', 'reduced_d_y'),
-    'noise': ('tuning_window', 'tuning_max_steps', 'tuning_max_evals', 'tuning_min_evals', 'tuning_time_budget'),
+    'noise': ('rk45_max_substeps', 'tuning_window', 'tuning_max_steps', 'tuning_max_evals', 'tuning_min_evals', 'tuning_time_budget'),
 }
 
 
@@ -431,7 +436,8 @@ class Pipeline:
     def base_config(self, model: str, integrator: str, rate: float) -> PoseEstimatorConfig:
         return PoseEstimatorConfig.from_values({
             'model': model, 'integrator': integrator, 'update_rate': float(rate),
-            'platform_file': PLATFORM_FILE_REF, 'ekf2_d_y': float(self.reduced_d_y)})
+            'platform_file': PLATFORM_FILE_REF, 'ekf2_d_y': float(self.reduced_d_y),
+            'rk45_max_substeps': int(self.values['rk45_max_substeps'])})
 
     def write_noise_files(self) -> list[Path]:
         """noise_tuning.yaml (all configurations) and a pose-estimator parameter file for each
@@ -443,6 +449,8 @@ class Pipeline:
                  'diverged': r.status != 'ok', key: list(r.S_f), 'S_h': list(r.S_h)}
             if r.model == 'EKF2':
                 e['ekf2_d_y'] = float(self.reduced_d_y)
+            if r.integrator == 'rk45':
+                e['rk45_max_substeps'] = int(self.values['rk45_max_substeps'])
             e.update({'rms_error': r.to_dict()['rms_error'], 'evaluations': r.evaluations,
                       'message': r.message})
             entries.append(_jsonable(e))
@@ -469,6 +477,7 @@ class Pipeline:
         values.update({'model': r.model, 'integrator': r.integrator,
                        'update_rate': r.update_rate, 'platform_file': PLATFORM_FILE_REF,
                        'ekf2_d_y': float(self.reduced_d_y), 'S_h': tuple(r.S_h),
+                       'rk45_max_substeps': int(self.values['rk45_max_substeps']),
                        'S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3': tuple(r.S_f)})
         head = (f'# Pose estimator {r.key} calibrated by calibrate from bag {self.data.name} '
                 f'({_now()}).\n# ros2 run tplatform_estimation pose_estimator --ros-args '
@@ -605,8 +614,9 @@ def calibrated_config(model: str, integrator: str, update_rate: float,
             values = {'model': model, 'integrator': integrator, 'update_rate': float(update_rate),
                       'platform_file': str((folder / PLATFORM_FILE).resolve()),
                       key: tuple(e[key]), 'S_h': tuple(e['S_h'])}
-            if 'ekf2_d_y' in e:
-                values['ekf2_d_y'] = float(e['ekf2_d_y'])
+            for extra in ('ekf2_d_y', 'rk45_max_substeps'):
+                if extra in e:
+                    values[extra] = e[extra]
             return PoseEstimatorConfig.from_values(values)
     raise CalibrationError(f'{path}: no configuration {config_key(model, integrator, update_rate)}')
 

@@ -64,7 +64,7 @@ class ReducedFit:
 
 def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.ndarray,
               q_cam: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
-              half_width: float = 15.0, grid_points: int = 13, fit_d_y: bool = True,
+              half_width: float = 15.0, grid_points: int = 61, fit_d_y: bool = True,
               max_nfev: int = 20, q_target: np.ndarray | None = None) -> ReducedFit:
     """Fit tau_y [N] (see the module docstring). ``params``: identified full model;
     ``t_u``, ``u``: input [s], [V^2]; ``t_cam``, ``q_cam``: camera times and q (the full

@@ -1,0 +1,64 @@
+"""Step 5: tune_noise lowers the estimator's error and reports diverging configurations."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tplatform_estimation.calibration.tuning import (STANDARD_SET, TuningData, estimator_model,
+                                                     evaluate_noise, most_active_window,
+                                                     tune_noise)
+from tplatform_estimation.ekf.config import PoseEstimatorConfig
+
+
+@pytest.fixture(scope='module')
+def signals(experiment):
+    """What the pose estimator sees at 1 kHz: l_DE with 40 um noise (the length map's
+    residual), u = drive^2, and the camera."""
+    rng = np.random.default_rng(11)
+    t = experiment.t[::10]
+    z = experiment.length[::10] + 40e-6 * rng.standard_normal((t.size, 2))
+    u = experiment.drive[::10] ** 2
+    return t, z, u, np.ones_like(z, dtype=bool), experiment.t_cam, experiment.q_cam
+
+
+def test_tuning_lowers_the_error_of_ekf2(truth, signals):
+    cfg = PoseEstimatorConfig.from_values({'model': 'EKF2', 'integrator': 'rk4',
+                                           'update_rate': 1000.0, 'ekf2_d_y': 0.0})
+    model = estimator_model(truth, 'EKF2', 0.0)
+    res = tune_noise(cfg, *signals, model=model, S_h0=(1e-7, 1e-7), max_evaluations=20)
+    assert res.status == 'ok' and res.recoveries == 0
+    assert res.cost < 0.7 * res.cost_start, (res.cost, res.cost_start)
+    assert res.evaluations <= 20 + 5
+    assert res.config.S_f_ekf2 == res.S_f and res.config.S_h == res.S_h
+    # the tuned values are what the estimator scores with
+    data = TuningData(*signals)
+    ev = evaluate_noise(res.config, model, data, res.S_f, res.S_h, skip_s=1.0)
+    assert ev.cost == pytest.approx(res.cost, rel=1e-9)
+
+
+def test_unstable_integrator_is_reported_as_diverged(truth, signals):
+    """FWE on the stiff full model at 400 Hz (paper Section V-E) cannot be tuned."""
+    cfg = PoseEstimatorConfig.from_values({'model': 'EKF3', 'integrator': 'fwe',
+                                           'update_rate': 400.0})
+    res = tune_noise(cfg, *signals, model=estimator_model(truth, 'EKF3'), max_evaluations=10)
+    assert res.status == 'diverged'
+    assert 'diverges in the first' in res.message and res.recoveries > 0
+    assert res.to_dict()['status'] == 'diverged'
+
+
+def test_most_active_window_holds_the_largest_motion():
+    t = np.arange(0.0, 20.0, 1e-3)
+    t_cam = np.arange(0.0, 20.0, 1.0 / 120.0)
+    q = np.zeros((t_cam.size, 3))
+    q[:, 2] = np.where((t_cam > 12.0) & (t_cam < 14.0), np.sin(20 * t_cam), 0.0)
+    data = TuningData(t, np.zeros((t.size, 2)), np.zeros((t.size, 2)),
+                      np.ones((t.size, 2), bool), t_cam, q)
+    t0, t1 = most_active_window(data, 4.0)
+    assert t0 <= 12.0 and t1 >= 14.0 and t1 - t0 == pytest.approx(4.0)
+
+
+def test_standard_set_covers_fig8():
+    for rate in (400.0, 1000.0, 3200.0, 25600.0):
+        for model in ('EKF2', 'EKF3'):
+            for integ in ('fwe', 'rk4', 'rk45'):
+                assert (model, integ, rate) in STANDARD_SET
