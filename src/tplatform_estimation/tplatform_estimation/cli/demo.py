@@ -43,6 +43,14 @@ def not_built_reason(run: Running) -> str | None:
     return None
 
 
+def node_environment(base: dict[str, str] | None = None) -> dict[str, str]:
+    """The environment of the started nodes: DDS discovery stays on this host
+    (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST) unless the caller set it otherwise."""
+    env = dict(os.environ if base is None else base)
+    env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    return env
+
+
 def start(action: NodeAction, log_dir: Path) -> Running:
     exe = executable_path(action)
     if not exe.exists():
@@ -51,7 +59,7 @@ def start(action: NodeAction, log_dir: Path) -> Running:
     log = log_dir / f'{action.name or action.executable}.log'
     handle = log.open('w')
     proc = subprocess.Popen([str(exe), *action.ros_arguments()], stdout=handle,
-                            stderr=subprocess.STDOUT, env=dict(os.environ))
+                            stderr=subprocess.STDOUT, env=node_environment())
     return Running(action, proc, log)
 
 
