@@ -1,0 +1,44 @@
+# Step 1: length map (25) from the RLS capacitance and the camera lengths.
+# The map itself is in length_map.yaml (read by capacitance_estimator).
+calibration_step:
+  step: 1
+  name: length_map
+  date: '2026-12-14T01:56:15+00:00'
+  bag: sine
+  bag_path: bags/sine
+  bag_sha256: ab3b37704e7b61959aa628064ac8ffd95ede664d0702cb0427879068f35dc7f8
+  bag_duration_s: 39.9999
+  start_file: paper_appendix.yaml
+  settings:
+    rls:
+      forgetting_factor: 0.92
+      excitation_frequency: 1000.0
+      sample_period: 0.0001
+      sample_period_tolerance: 0.001
+      initial_capacitance: 1.5e-09
+      initial_resistance: 10000.0
+      initial_covariance: 1000000000.0
+      covariance_bound: 1000000000.0
+      covariance_floor: 100.0
+      residual_clip: 3.0
+      outlier_threshold: 8.0
+      noise_tracking_rate: 0.02
+      excitation_threshold: 20.0
+      current_threshold: 5.0e-05
+      settle_samples: 20
+      capacitance_range: [1.0e-11, 1.0e-07]
+      resistance_range: [0.0, 1000000.0]
+      block_length: 10
+      clock_jump_tolerance: 0.001
+      resync_after_blocks: 10
+      length_map_file: config/calibration/length_map.yaml
+      diagnostics_period: 1.0
+  upstream: {}
+  seconds: 1.87
+  result: {length_map_file: length_map.yaml}
+  fit:
+    residual_rms_m: [4.643139946449192e-05, 4.62704137038477e-05]
+    max_abs_residual_m: [0.00015369165281112207, 0.00017040584843056733]
+    condition_number: [17407.08247418972, 26068.4490711981]
+    samples: [4797, 4797]
+    rls_valid_fraction: [0.99995, 0.99995]
