@@ -83,8 +83,10 @@ def test_exponential_integrator_matches_radau(name, plant):
         return a.copy()
 
     t_eval = np.arange(n + 1) * TS
+    # max_step: from rest, Radau's error estimate is tiny and it would step over a push or a
+    # voltage step entirely (it never samples the input there); 10 ms resolves every profile
     ref = solve_ivp(rhs, (0.0, DURATION), x0, method='Radau', jac=jac, t_eval=t_eval,
-                    rtol=1e-10, atol=[1e-12, 1e-12, 1e-11, 1e-9, 1e-9, 1e-8])
+                    rtol=1e-10, atol=[1e-12, 1e-12, 1e-11, 1e-9, 1e-9, 1e-8], max_step=0.01)
     assert ref.success, ref.message
     err = np.abs(ours[:, :3] - ref.y[:3].T).max(axis=0)
     print(f'{name}: max |error| q_x {err[0]:.2e} m, q_y {err[1]:.2e} m, alpha {err[2]:.2e} rad; '
