@@ -276,7 +276,7 @@ def test_open_loop_is_prediction_only(pend_model):
     ws = kn.FilterWorkspace.allocate(2, 2, 5)
     for k in range(1, 201):
         pend_model.kernels.predict(x, P, 1e-3, u[k - 1], u[k], np.zeros(3), est.Sf, PEND_P,
-                                   est.cfg, ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                                   est.cfg, *ws.predict_arrays())
     np.testing.assert_allclose(res.x[-1], x, rtol=1e-13)
     assert np.all(res.flags[1:] & kn.FLAG_NO_MEASUREMENT)
     assert res.P[-1, 0, 0] > res.P[0, 0, 0] * 0.0 and np.isnan(res.nis[1:]).all()

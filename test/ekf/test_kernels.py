@@ -107,7 +107,7 @@ def test_forward_euler_converges_first_order(osc):
         x, P = x0.copy(), P0.copy()
         ws = kn.FilterWorkspace.allocate(4, 2, 10)
         osc.predict(x, P, 0.01, u, u, W0, SF, OSC_P, kn.make_cfg('fwe', substeps=sub),
-                    ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                    *ws.predict_arrays())
         errors.append(np.max(np.abs(x - xe)))
     ratios = [errors[0] / errors[1], errors[1] / errors[2]]
     assert all(1.8 < r < 2.2 for r in ratios), ratios
@@ -122,7 +122,7 @@ def test_rk4_converges_fourth_order(osc):
         x, P = x0.copy(), P0.copy()
         ws = kn.FilterWorkspace.allocate(4, 2, 10)
         osc.predict(x, P, 0.05, u, u, W0, SF, OSC_P, kn.make_cfg('rk4', substeps=sub),
-                    ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                    *ws.predict_arrays())
         errors.append(np.max(np.abs(x - xe)))
     assert 12.0 < errors[0] / errors[1] < 20.0
 
@@ -135,16 +135,16 @@ def test_linear_input_interpolation_within_the_step(osc):
     ws = kn.FilterWorkspace.allocate(4, 2, 10)
     osc.predict(x, P, 0.02, u0, u1, W0, SF, OSC_P,
                 kn.make_cfg('rk45', rtol=1e-12, atol_x=1e-14, atol_P=1e-16, max_substeps=5000),
-                ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                *ws.predict_arrays())
     for k in range(400):  # 400 small steps of the same ramp, each with its own u segment
         a, b = u0 + (u1 - u0) * k / 400, u0 + (u1 - u0) * (k + 1) / 400
         osc.predict(xr, Pr, 0.02 / 400, a, b, W0, SF, OSC_P, kn.make_cfg('rk4'),
-                    ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                    *ws.predict_arrays())
     assert np.max(np.abs(x - xr)) < 1e-12
     # and it differs from holding u0: the ramp matters
     xh, Ph = start_state()
     osc.predict(xh, Ph, 0.02, u0, u0, W0, SF, OSC_P, kn.make_cfg('rk4', substeps=50),
-                ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                *ws.predict_arrays())
     assert np.max(np.abs(xh - x)) > 1e-6
 
 
@@ -185,7 +185,7 @@ def test_innovation_covariance_not_pd_skips_the_update(osc):
                       sh=np.array([-1.0, -1.0]))
     assert flags & kn.FLAG_S_NOT_PD
     xp, Pp = start_state()
-    osc.predict(xp, Pp, 0.01, u, u, W0, SF, OSC_P, cfg, ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+    osc.predict(xp, Pp, 0.01, u, u, W0, SF, OSC_P, cfg, *ws.predict_arrays())
     np.testing.assert_allclose(x, xp, rtol=0, atol=1e-15)
 
 
@@ -194,9 +194,9 @@ def test_rk45_substep_bound_is_flagged_and_the_interval_completed(osc):
     ws = kn.FilterWorkspace.allocate(4, 2, 10)
     u = np.zeros(2)
     cfg = kn.make_cfg('rk45', rtol=1e-14, atol_x=1e-18, atol_P=1e-20, max_substeps=3)
-    osc.predict(x, P, 0.5, u, u, W0, SF, OSC_P, cfg, ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
-    flags, attempts = osc.predict(*start_state(), 0.5, u, u, W0, SF, OSC_P, cfg, ws.kx, ws.kP,
-                                  ws.mats, ws.ubuf, ws.aux)
+    osc.predict(x, P, 0.5, u, u, W0, SF, OSC_P, cfg, *ws.predict_arrays())
+    flags, attempts = osc.predict(*start_state(), 0.5, u, u, W0, SF, OSC_P, cfg,
+                                  *ws.predict_arrays())
     assert flags == kn.FLAG_RK45_LIMIT
     assert attempts == 3
     assert np.all(np.isfinite(x))
@@ -204,8 +204,8 @@ def test_rk45_substep_bound_is_flagged_and_the_interval_completed(osc):
     x2, P2 = start_state()
     ws.aux[kn.AUX_H45] = 0.0
     cfg2 = kn.make_cfg('rk45', rtol=1e-10, atol_x=1e-13, atol_P=1e-15, max_substeps=10000)
-    flags2, attempts2 = osc.predict(x2, P2, 0.5, u, u, W0, SF, OSC_P, cfg2, ws.kx, ws.kP,
-                                    ws.mats, ws.ubuf, ws.aux)
+    flags2, attempts2 = osc.predict(x2, P2, 0.5, u, u, W0, SF, OSC_P, cfg2,
+                                    *ws.predict_arrays())
     assert flags2 == 0 and attempts2 > 3
     xe, _ = exact_predict(*start_state(), 0.5, u)
     assert np.max(np.abs(x2 - xe)) < 1e-9

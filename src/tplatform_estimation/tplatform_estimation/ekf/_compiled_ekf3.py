@@ -41,45 +41,46 @@ def set_u(ubuf, u0, u1, frac):
         ubuf[i] = u0[i] + (u1[i] - u0[i]) * frac
 
 @njit(cache=CACHE, error_model='numpy')
-def deriv(x, P, u, w, Sf, p, Abuf, fx, Pd):
-    # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22)
+def deriv(x, P, u, w, Sf, p, fx, Ab, kx, kP, st):
+    # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22), into stage st.
+    # Whole arrays and indices only: array views would cost reference counting.
     model_f(x, u, w, p, fx)
-    model_A(x, u, w, p, Abuf)
+    model_A(x, u, w, p, Ab)
+    for i in range(n):
+        kx[st, i] = fx[i]
     if SECOND_ORDER:
         # x = [q; q_dot]: the upper half of A is [0 I], so (A P)[i] = P[half + i]
         half = n // 2
         for i in range(half):
             for j in range(n):
-                Pd[i, j] = P[half + i, j]
+                kP[st, i, j] = P[half + i, j]
         for i in range(half, n):
             for j in range(n):
                 s = 0.0
                 for k in range(n):
-                    s += Abuf[i, k] * P[k, j]
-                Pd[i, j] = s
+                    s += Ab[i, k] * P[k, j]
+                kP[st, i, j] = s
     else:
         for i in range(n):
             for j in range(n):
                 s = 0.0
                 for k in range(n):
-                    s += Abuf[i, k] * P[k, j]
-                Pd[i, j] = s
-    # Pd = A P + (A P)^T + S_f, symmetric by construction
+                    s += Ab[i, k] * P[k, j]
+                kP[st, i, j] = s
+    # A P + (A P)^T + S_f, symmetric by construction
     for i in range(n):
         for j in range(i + 1, n):
-            s = Pd[i, j] + Pd[j, i]
-            Pd[i, j] = s
-            Pd[j, i] = s
-        Pd[i, i] = 2.0 * Pd[i, i] + Sf[i]
+            s = kP[st, i, j] + kP[st, j, i]
+            kP[st, i, j] = s
+            kP[st, j, i] = s
+        kP[st, i, i] = 2.0 * kP[st, i, i] + Sf[i]
 
 
 @njit(cache=CACHE, error_model='numpy')
-def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf):
-    Abuf = mats[0]
-    xs = kx[7]
-    Ps = kP[7]
+def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,
+               ubuf):
     set_u(ubuf, u0, u1, tau / hfull)
-    deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
+    deriv(x, P, ubuf, w, Sf, p, fx, Ab, kx, kP, 0)
     if method == METHOD_FWE:
         for i in range(n):
             x[i] += hh * kx[0, i]
@@ -92,18 +93,18 @@ def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubu
         for j in range(n):
             Ps[i, j] = P[i, j] + half * kP[0, i, j]
     set_u(ubuf, u0, u1, (tau + half) / hfull)
-    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[1], kP[1])
+    deriv(xs, Ps, ubuf, w, Sf, p, fx, Ab, kx, kP, 1)
     for i in range(n):
         xs[i] = x[i] + half * kx[1, i]
         for j in range(n):
             Ps[i, j] = P[i, j] + half * kP[1, i, j]
-    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[2], kP[2])
+    deriv(xs, Ps, ubuf, w, Sf, p, fx, Ab, kx, kP, 2)
     for i in range(n):
         xs[i] = x[i] + hh * kx[2, i]
         for j in range(n):
             Ps[i, j] = P[i, j] + hh * kP[2, i, j]
     set_u(ubuf, u0, u1, (tau + hh) / hfull)
-    deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[3], kP[3])
+    deriv(xs, Ps, ubuf, w, Sf, p, fx, Ab, kx, kP, 3)
     sixth = hh / 6.0
     for i in range(n):
         x[i] += sixth * (kx[0, i] + 2.0 * kx[1, i] + 2.0 * kx[2, i] + kx[3, i])
@@ -112,11 +113,8 @@ def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubu
                                 + kP[3, i, j])
 
 @njit(cache=CACHE, error_model='numpy')
-def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
+def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux):
     """Adaptive Dormand-Prince over [0, hfull]; returns (flags, attempts)."""
-    Abuf = mats[0]
-    xs = kx[7]
-    Ps = kP[7]
     rtol = cfg[CFG_RTOL]
     atol_x = cfg[CFG_ATOL_X]
     atol_p = cfg[CFG_ATOL_P]
@@ -137,7 +135,7 @@ def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
         h_try = min(hs, hfull - tau)
         if not have_k0:
             set_u(ubuf, u0, u1, tau / hfull)
-            deriv(x, P, ubuf, w, Sf, p, Abuf, kx[0], kP[0])
+            deriv(x, P, ubuf, w, Sf, p, fx, Ab, kx, kP, 0)
             have_k0 = True
         for s in range(1, 7):
             for i in range(n):
@@ -151,7 +149,7 @@ def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
                         acc += _DP_A[s, j] * kP[j, i, q]
                     Ps[i, q] = P[i, q] + h_try * acc
             set_u(ubuf, u0, u1, (tau + _DP_C[s] * h_try) / hfull)
-            deriv(xs, Ps, ubuf, w, Sf, p, Abuf, kx[s], kP[s])
+            deriv(xs, Ps, ubuf, w, Sf, p, fx, Ab, kx, kP, s)
         # xs, Ps now hold the 5th-order solution (last stage point, FSAL)
         err2 = 0.0
         for i in range(n):
@@ -190,19 +188,20 @@ def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
     return flags, attempts
 
 @njit(cache=CACHE, error_model='numpy')
-def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux):
+def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux):
     """Integrate (21a)-(21b) over one interval hfull [s]; returns (flags, substeps)."""
     method = int(cfg[CFG_METHOD])
     if method == METHOD_RK45:
-        return rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
+        return rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux)
     nsub = max(1, int(cfg[CFG_SUBSTEPS]))
     hh = hfull / nsub
     for s in range(nsub):
-        fixed_step(x, P, s * hh, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, mats, ubuf)
+        fixed_step(x, P, s * hh, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,
+                   ubuf)
     return 0, nsub
 
 @njit(cache=CACHE, error_model='numpy')
-def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
+def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, L, nu, sol, shv, innov):
     """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
     model_h(x, p, hbuf)
     model_C(x, p, Cbuf)
@@ -212,17 +211,15 @@ def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
         if zmask[r] > 0.5 and math.isfinite(z[r]):
             # compact the valid rows to the top: row r -> row `rows` (rows <= r)
             innov[r] = z[r] - hbuf[r]
-            mv[0, rows] = innov[r]
-            mv[2, rows] = Sh[r]
+            nu[rows] = innov[r]
+            shv[rows] = Sh[r]
             for j in range(n):
                 Cbuf[rows, j] = Cbuf[r, j]
             rows += 1
     if rows == 0:
         return FLAG_NO_MEASUREMENT, np.nan, 0
     flags = FLAG_PARTIAL_MEASUREMENT if rows < m else 0
-    S = Sbuf[0]
-    L = Sbuf[1]
-    PCt = mats[1]  # n x rows, stored in the first columns
+    # PCt: n x rows, in the first columns
     for i in range(n):
         for r in range(rows):
             s = 0.0
@@ -235,32 +232,30 @@ def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
             for k in range(n):
                 s += Cbuf[a, k] * PCt[k, b]
             S[a, b] = s
-        S[a, a] += mv[2, a]
+        S[a, a] += shv[a]
     if not cholesky_lower(S, rows, L):
         return flags | FLAG_S_NOT_PD, np.nan, rows
     # K^T = S^-1 (C P) column by column of (C P) = PCt^T  (23a), no inverse
     for i in range(n):
         for r in range(rows):
-            mv[1, r] = PCt[i, r]
-        cholesky_solve_inplace(L, rows, mv[1])
+            sol[r] = PCt[i, r]
+        cholesky_solve_inplace(L, rows, sol)
         for r in range(rows):
-            Kbuf[i, r] = mv[1, r]
+            Kbuf[i, r] = sol[r]
     # NIS = nu^T S^-1 nu
     for r in range(rows):
-        mv[1, r] = mv[0, r]
-    cholesky_solve_inplace(L, rows, mv[1])
+        sol[r] = nu[r]
+    cholesky_solve_inplace(L, rows, sol)
     nis = 0.0
     for r in range(rows):
-        nis += mv[0, r] * mv[1, r]
+        nis += nu[r] * sol[r]
     # (23b)
     for i in range(n):
         s = 0.0
         for r in range(rows):
-            s += Kbuf[i, r] * mv[0, r]
+            s += Kbuf[i, r] * nu[r]
         x[i] += s
     # (23c) Joseph form: (I - K C) P (I - K C)^T + K S_h K^T
-    IKC = mats[4]
-    T = mats[2]
     for i in range(n):
         for j in range(n):
             s = 1.0 if i == j else 0.0
@@ -279,7 +274,7 @@ def update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv, innov):
             for k in range(n):
                 s += T[i, k] * IKC[j, k]
             for r in range(rows):
-                s += Kbuf[i, r] * mv[2, r] * Kbuf[j, r]
+                s += Kbuf[i, r] * shv[r] * Kbuf[j, r]
             P[i, j] = s
             P[j, i] = s
     return flags, nis, rows
@@ -318,11 +313,12 @@ def monitor(nis, rows, cfg, ring, aux):
 
 @njit(cache=CACHE, error_model='numpy')
 def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
-         kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov):
+         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol, shv,
+         ring, aux, info, innov):
     """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
 
     Returns the FLAG_* mask (also in info[INFO_FLAGS])."""
-    flags, nsub = predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, mats, ubuf, aux)
+    flags, nsub = predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux)
     info[INFO_SUBSTEPS] = nsub
     info[INFO_NIS] = np.nan
     info[INFO_ROWS] = 0
@@ -338,8 +334,8 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
         info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
         return flags
     if cfg[CFG_CORRECT] > 0.5:
-        uflags, nis, rows = update(x, P, z, zmask, Sh, p, mats, Cbuf, hbuf, Kbuf, Sbuf, mv,
-                                   innov)
+        uflags, nis, rows = update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, LS,
+                                   nu, sol, shv, innov)
         flags |= uflags
         info[INFO_NIS] = nis
         info[INFO_ROWS] = rows
@@ -349,7 +345,7 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
         flags |= FLAG_NO_MEASUREMENT
     if not (all_finite(x) and all_finite_2d(P)):
         flags |= FLAG_NONFINITE
-    elif not cholesky_lower(P, n, mats[3]):
+    elif not cholesky_lower(P, n, Lp):
         flags |= FLAG_P_NOT_PD
     info[INFO_FLAGS] = flags
     info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
@@ -357,8 +353,8 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
 
 @njit(cache=CACHE, error_model='numpy')
 def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
-        kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
-        X_out, P_out, info_out, innov_out):
+        kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol, shv,
+        ring, aux, info, innov, X_out, P_out, info_out, innov_out):
     """Offline loop over an update grid with constant step hfull [s].
 
     Row k of U [V^2], Z [m], M (1 valid / 0 invalid) belongs to grid time t_0 + k hfull.
@@ -369,10 +365,21 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
     """
     N = U.shape[0]
     keep_p = P_out.shape[0] == N
+    # row copies (allocated once per call): row views would cost reference counting
+    u0 = np.empty(2)
+    u1 = np.empty(2)
+    zk = np.empty(m)
+    mk = np.empty(m)
     for k in range(start, N):
-        flags = step(x, P, hfull, U[k - 1], U[k], w, Z[k], M[k], Sf, Sh, p, cfg,
-                     kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
-                     innov)
+        for i in range(2):
+            u0[i] = U[k - 1, i]
+            u1[i] = U[k, i]
+        for r in range(m):
+            zk[r] = Z[k, r]
+            mk[r] = M[k, r]
+        flags = step(x, P, hfull, u0, u1, w, zk, mk, Sf, Sh, p, cfg,
+                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS,
+                     nu, sol, shv, ring, aux, info, innov)
         for i in range(n):
             X_out[k, i] = x[i]
         if keep_p:
@@ -391,14 +398,14 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
 @njit(cache=CACHE, error_model='numpy')
 def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_new,
             u_last, w, Sf, Sh, p, cfg, stop_mask,
-            kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info, innov,
-            zi, mi, ui):
+            kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol,
+            shv, ring, aux, info, innov, zi, mi, ui):
     """Online: take every update-grid step with grid time in (t_prev, t_new] [s].
 
     z and u at a grid time are interpolated linearly between the previous
     measurement (t_prev, z_prev, u_prev) and the new one; a row is valid when
-    every end it is interpolated from is valid. ``u_last`` holds u at the last grid time and is
-    updated. Returns (steps taken, OR of their flags, grid time of the last
+    every end it is interpolated from is valid. ``u_last`` holds u at the last
+    grid time and is updated. Returns (steps taken, OR of their flags, grid time of the last
     step); stops early after a step whose flags intersect stop_mask.
     """
     span = t_new - t_prev
@@ -423,8 +430,8 @@ def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_
         for i in range(2):
             ui[i] = u_prev[i] + (u_new[i] - u_prev[i]) * frac
         flags = step(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg,
-                     kx, kP, mats, ubuf, Cbuf, hbuf, Kbuf, Sbuf, mv, ring, aux, info,
-                     innov)
+                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS,
+                     nu, sol, shv, ring, aux, info, innov)
         for i in range(2):
             u_last[i] = ui[i]
         aux[AUX_GRID_K] = k + 1.0

@@ -83,7 +83,7 @@ class FilterpyTwin:
             ws = self._ws
             self.model.kernels.predict(x, P, h, np.asarray(u0, dtype=np.float64),
                                        np.asarray(u1, dtype=np.float64), self.w, self._sf_diag,
-                                       self.p, self._cfg, ws.kx, ws.kP, ws.mats, ws.ubuf, ws.aux)
+                                       self.p, self._cfg, *ws.predict_arrays())
             self.kf.x = x
             self.kf.P = 0.5 * (P + P.T)
             return

@@ -64,17 +64,31 @@ class FilterKernels(NamedTuple):
 
 @dataclass
 class FilterWorkspace:
-    """Preallocated scratch arrays of one filter instance (shapes fixed by n, m, NIS window)."""
+    """Preallocated scratch arrays of one filter instance (shapes fixed by n, m, NIS window).
 
-    kx: np.ndarray      # (8, n): integrator stages of x, row 7 the stage state
-    kP: np.ndarray      # (8, n, n): the same for P
-    mats: np.ndarray    # (5, n, n): A, temporaries, Cholesky factor
+    Separate whole arrays rather than slices of a few big ones: the compiled code
+    passes them without creating array views (each view costs reference counting).
+    """
+
+    kx: np.ndarray      # (8, n): integrator stages of x
+    kP: np.ndarray      # (8, n, n): integrator stages of P
+    xs: np.ndarray      # (n,): stage state x
+    Ps: np.ndarray      # (n, n): stage state P
+    fx: np.ndarray      # (n,): model f output
+    Ab: np.ndarray      # (n, n): model A output
     ubuf: np.ndarray    # (2,): interpolated input u
     Cbuf: np.ndarray    # (m, n): output Jacobian, compacted to the valid rows
     hbuf: np.ndarray    # (m,): predicted output
     Kbuf: np.ndarray    # (n, m): Kalman gain
-    Sbuf: np.ndarray    # (2, m, m): innovation covariance and its Cholesky factor
-    mv: np.ndarray      # (3, m): innovation, solves
+    PCt: np.ndarray     # (n, n): P C^T in the first columns
+    T: np.ndarray       # (n, n): (I - K C) P
+    IKC: np.ndarray     # (n, n): I - K C
+    Lp: np.ndarray      # (n, n): Cholesky factor of P (positive-definiteness check)
+    S: np.ndarray       # (m, m): innovation covariance
+    LS: np.ndarray      # (m, m): its Cholesky factor
+    nu: np.ndarray      # (m,): innovation of the valid rows
+    sol: np.ndarray     # (m,): solves
+    shv: np.ndarray     # (m,): S_h of the valid rows
     ring: np.ndarray    # (W,): NIS/dof history
     aux: np.ndarray     # (AUX_SIZE,): persistent scalars
     info: np.ndarray    # (INFO_SIZE,): last step report
@@ -82,23 +96,31 @@ class FilterWorkspace:
 
     @classmethod
     def allocate(cls, n: int, m: int, nis_window: int) -> 'FilterWorkspace':
-        ws = cls(kx=np.zeros((8, n)), kP=np.zeros((8, n, n)), mats=np.zeros((5, n, n)),
-                 ubuf=np.zeros(2), Cbuf=np.zeros((m, n)), hbuf=np.zeros(m),
-                 Kbuf=np.zeros((n, m)), Sbuf=np.zeros((2, m, m)), mv=np.zeros((3, m)),
-                 ring=np.zeros(max(1, int(nis_window))), aux=np.zeros(AUX_SIZE),
-                 info=np.zeros(INFO_SIZE), innov=np.full(m, np.nan))
-        return ws
+        return cls(kx=np.zeros((8, n)), kP=np.zeros((8, n, n)), xs=np.zeros(n),
+                   Ps=np.zeros((n, n)), fx=np.zeros(n), Ab=np.zeros((n, n)), ubuf=np.zeros(2),
+                   Cbuf=np.zeros((m, n)), hbuf=np.zeros(m), Kbuf=np.zeros((n, m)),
+                   PCt=np.zeros((n, n)), T=np.zeros((n, n)), IKC=np.zeros((n, n)),
+                   Lp=np.zeros((n, n)), S=np.zeros((m, m)), LS=np.zeros((m, m)),
+                   nu=np.zeros(m), sol=np.zeros(m), shv=np.zeros(m),
+                   ring=np.zeros(max(1, int(nis_window))), aux=np.zeros(AUX_SIZE),
+                   info=np.zeros(INFO_SIZE), innov=np.full(m, np.nan))
 
     def arrays(self) -> tuple:
-        """The workspace in the argument order of the compiled functions."""
-        return (self.kx, self.kP, self.mats, self.ubuf, self.Cbuf, self.hbuf, self.Kbuf,
-                self.Sbuf, self.mv, self.ring, self.aux, self.info, self.innov)
+        """The workspace in the argument order of step / run / advance."""
+        return (self.kx, self.kP, self.xs, self.Ps, self.fx, self.Ab, self.ubuf, self.Cbuf,
+                self.hbuf, self.Kbuf, self.PCt, self.T, self.IKC, self.Lp, self.S, self.LS,
+                self.nu, self.sol, self.shv, self.ring, self.aux, self.info, self.innov)
+
+    def predict_arrays(self) -> tuple:
+        """The workspace in the argument order of predict (after cfg)."""
+        return (self.kx, self.kP, self.xs, self.Ps, self.fx, self.Ab, self.ubuf, self.aux)
 
     def reset_monitor(self) -> None:
         """Forget the NIS history and the RK45 step proposal (after a re-initialisation)."""
         self.ring[:] = 0.0
         for k in (AUX_NIS_SUM, AUX_NIS_POS, AUX_NIS_COUNT, AUX_NIS_RUN, AUX_H45, AUX_NIS_MEAN):
             self.aux[k] = 0.0
+
 
 def body_source(binding: str) -> str:
     """The filter body with its binding section replaced by ``binding`` (Python text)."""
