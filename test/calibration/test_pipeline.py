@@ -92,3 +92,17 @@ def test_step_names_and_numbers():
     assert parse_steps(['5', 'kinematics', '1']) == ['length_map', 'kinematics', 'noise']
     with pytest.raises(CalibrationError, match='unknown step'):
         parse_steps(['7'])
+
+
+def test_holdout_check_scores_model_and_estimators(calibrated, experiment_bag):
+    """The hold-out function runs the open-loop identified model and each calibrated
+    estimator on a bag and scores them against its camera (here the calibration bag itself;
+    with the test's two-evaluation fit the model is rough, so the bounds are loose)."""
+    from tplatform_estimation.calibration.holdout import evaluate_on_bags, format_rows
+    out, _ = calibrated
+    rows = evaluate_on_bags([experiment_bag], out, configs=CONFIGS, skip_s=0.5)
+    assert [r.estimator for r in rows] == ['Model', 'EKF2_rk4_1000Hz']
+    for r in rows:
+        assert r.bag == experiment_bag.name
+        assert 0.0 < r.alpha_deg < 1.0 and 0.0 < r.q_x_mm < 5.0, r
+    assert '| synthetic_sine | Model |' in format_rows(rows)
