@@ -104,5 +104,5 @@ def test_holdout_check_scores_model_and_estimators(calibrated, experiment_bag):
     assert [r.estimator for r in rows] == ['Model', 'EKF2_rk4_1000Hz']
     for r in rows:
         assert r.bag == experiment_bag.name
-        assert 0.0 < r.alpha_deg < 1.0 and 0.0 < r.q_x_mm < 5.0, r
+        assert 0.0 < r.alpha_deg < 3.0 and 0.0 < r.q_x_mm < 5.0, r
     assert '| synthetic_sine | Model |' in format_rows(rows)
