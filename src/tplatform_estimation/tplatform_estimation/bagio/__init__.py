@@ -69,6 +69,10 @@ def message_definitions_dir() -> Path:
 @lru_cache(maxsize=1)
 def typestore() -> Typestore:
     """ROS 2 Jazzy typestore with the project's message types registered from their .msg files."""
+    return _new_typestore()
+
+
+def _new_typestore() -> Typestore:
     store = get_typestore(Stores.ROS2_JAZZY)
     share = message_definitions_dir()
     types: dict = {}
@@ -151,29 +155,264 @@ class BagMessage:
     msg: Any
 
 
-def read_messages(path: str | Path, topics: Iterable[str] | None = None) -> Iterator[BagMessage]:
+def read_messages(path: str | Path, topics: Iterable[str] | None = None,
+                  problems: list[str] | None = None) -> Iterator[BagMessage]:
     """Messages of a rosbag2 (sqlite3 or MCAP) in log-time order, deserialized.
 
     Types stored in the bag are registered from the bag itself, so bags of other
-    workspaces decode too. A missing, truncated or corrupt bag raises BagError.
+    workspaces decode too. A missing bag or a missing topic raises BagError.
+
+    Bad content loses no valid data: a message that cannot be decoded (a type the bag
+    does not define, a corrupt record) is skipped and reported, and the messages after it
+    are delivered; of a truncated or corrupt MCAP file every complete message before the
+    damage is delivered (in file order), then the damage is reported. Reports go to
+    ``problems`` when a list is given; without one, skipped messages are reported by a
+    :class:`BagWarning` (once per topic) and damage by a BagError after the readable
+    messages.
     """
-    from rosbags.highlevel import AnyReader, AnyReaderError
+    from rosbags.highlevel import AnyReader
 
     path = Path(path)
     if not path.exists():
         raise BagError(f'bag {path} does not exist')
+    wanted = set(topics) if topics is not None else None
+    report = _Reporter(path, problems)
     try:
-        with AnyReader([path], default_typestore=typestore()) as reader:
-            wanted = set(topics) if topics is not None else None
-            conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
-            if wanted is not None:
-                missing = wanted - {c.topic for c in conns}
-                if missing:
-                    raise BagError(f'bag {path} has no topic {", ".join(sorted(missing))} '
-                                   f'(it has: {", ".join(sorted({c.topic for c in reader.connections}))})')
+        reader = AnyReader([path], default_typestore=typestore())
+        reader.open()
+    except Exception as exc:  # noqa: BLE001 - rosbags raises several unrelated types on bad files
+        mcap = _mcap_file(path)
+        if mcap is None:
+            raise BagError(f'cannot read bag {path}: {type(exc).__name__}: {exc}') from exc
+        yield from _scan_mcap(mcap, wanted, report, f'{type(exc).__name__}: {exc}')
+        report.finish()
+        return
+    try:
+        conns = [c for c in reader.connections if wanted is None or c.topic in wanted]
+        if wanted is not None:
+            missing = wanted - {c.topic for c in conns}
+            if missing:
+                raise BagError(f'bag {path} has no topic {", ".join(sorted(missing))} '
+                               f'(it has: {", ".join(sorted({c.topic for c in reader.connections}))})')
+        count = 0
+        try:
             for conn, log_time, raw in reader.messages(connections=conns):
-                yield BagMessage(conn.topic, conn.msgtype, log_time, reader.deserialize(raw, conn.msgtype))
-    except BagError:
-        raise
-    except (AnyReaderError, Exception) as exc:  # rosbags raises several unrelated types on bad files
-        raise BagError(f'cannot read bag {path}: {type(exc).__name__}: {exc}') from exc
+                try:
+                    msg = reader.deserialize(raw, conn.msgtype)
+                except Exception as exc:  # noqa: BLE001 - unknown type, corrupt record
+                    report.skipped(conn.topic, conn.msgtype, exc)
+                    continue
+                count += 1
+                yield BagMessage(conn.topic, conn.msgtype, log_time, msg)
+        except BagError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - damage found while reading
+            report.damaged(f'unreadable after {count} messages: {type(exc).__name__}: {exc}')
+        report.finish()
+    finally:
+        reader.close()
+
+
+class BagWarning(UserWarning):
+    """Messages of a bag were skipped (the warning says which and why)."""
+
+
+class _Reporter:
+    """Collects what read_messages skipped or found damaged, for ``problems`` or warnings."""
+
+    def __init__(self, path: Path, problems: list[str] | None) -> None:
+        self.path = path
+        self.problems = problems
+        self._skipped: dict[str, int] = {}
+        self._damage: str | None = None
+
+    def skipped(self, topic: str, msgtype: str, exc: BaseException) -> None:
+        first = topic not in self._skipped
+        self._skipped[topic] = self._skipped.get(topic, 0) + 1
+        if first:
+            text = (f'bag {self.path}: messages of {topic} ({msgtype}) cannot be decoded, '
+                    f'skipped: {type(exc).__name__}: {exc}')
+            if self.problems is not None:
+                self.problems.append(text)
+            else:
+                import warnings
+                warnings.warn(text, BagWarning, stacklevel=3)
+
+    def note(self, text: str) -> None:
+        """A problem that lost nothing (the messages were read another way)."""
+        text = f'bag {self.path}: {text}'
+        if self.problems is not None:
+            self.problems.append(text)
+        else:
+            import warnings
+            warnings.warn(text, BagWarning, stacklevel=3)
+
+    def damaged(self, text: str) -> None:
+        self._damage = f'cannot read bag {self.path}: damaged: {text}'
+
+    def finish(self) -> None:
+        if self.problems is not None:
+            for topic, n in self._skipped.items():
+                self.problems.append(f'bag {self.path}: {n} messages of {topic} skipped')
+            if self._damage:
+                self.problems.append(self._damage)
+        elif self._damage:
+            raise BagError(self._damage)
+
+
+def _mcap_file(path: Path) -> Path | None:
+    if path.is_file():
+        return path if path.suffix == '.mcap' else None
+    files = sorted(path.glob('*.mcap'))
+    return files[0] if len(files) == 1 else None
+
+
+_MCAP_MAGIC = b'\x89MCAP0\r\n'
+
+
+def read_raw_mcap(path: str | Path, topics: Iterable[str] | None = None,
+                  problems: list[str] | None = None) -> Iterator[BagMessage]:
+    """The recorded CDR bytes of an MCAP bag, record by record from the start (for a bag
+    whose summary is damaged or that the regular reader refuses): BagMessage.msg is the
+    bytes; ``msgtype`` as stored; BagMessage.topic/metadata as the channel says. Problems as
+    in :func:`read_messages`."""
+    path = Path(path)
+    mcap = _mcap_file(path) if path.exists() else None
+    if mcap is None:
+        raise BagError(f'bag {path} is not a single MCAP file')
+    report = _Reporter(path, problems)
+    yield from _scan_mcap(mcap, set(topics) if topics is not None else None, report,
+                          'read record by record', raw=True)
+    report.finish()
+
+
+def raw_channel_qos(path: str | Path) -> dict[str, bool]:
+    """topic -> offered best effort (True) or reliable (False), from the channels of an MCAP
+    file read record by record (the profile text rosbag2 stores; reliability 2 = best effort)."""
+    out: dict[str, bool] = {}
+    mcap = _mcap_file(Path(path))
+    if mcap is None:
+        return out
+    for topic, meta in _scan_channels(mcap.read_bytes()):
+        out[topic] = 'reliability: 2' in meta.get('offered_qos_profiles', '') or \
+            'reliability: best_effort' in meta.get('offered_qos_profiles', '')
+    return out
+
+
+def _scan_channels(data: bytes) -> list[tuple[str, dict[str, str]]]:
+    import struct
+    out = []
+    pos = len(_MCAP_MAGIC)
+    while pos + 9 <= len(data):
+        op, n = struct.unpack_from('<BQ', data, pos)
+        body = data[pos + 9:pos + 9 + n]
+        if len(body) < n or op == 0x0F:
+            break
+        if op == 0x04:
+            try:
+                (tlen,) = struct.unpack_from('<I', body, 4)
+                topic = body[8:8 + tlen].decode()
+                q = 8 + tlen
+                (elen,) = struct.unpack_from('<I', body, q)
+                q += 4 + elen
+                (mlen,) = struct.unpack_from('<I', body, q)
+                q += 4
+                end = q + mlen
+                meta = {}
+                while q < end:
+                    (kl,) = struct.unpack_from('<I', body, q)
+                    key = body[q + 4:q + 4 + kl].decode()
+                    q += 4 + kl
+                    (vl,) = struct.unpack_from('<I', body, q)
+                    meta[key] = body[q + 4:q + 4 + vl].decode()
+                    q += 4 + vl
+                out.append((topic, meta))
+            except (struct.error, UnicodeDecodeError):
+                pass
+        pos += 9 + n
+    return out
+
+
+def _scan_mcap(path: Path, wanted: set[str] | None, report: _Reporter,
+               why: str, raw: bool = False) -> Iterator[BagMessage]:
+    """Read an MCAP file record by record from its start, without its summary section (gone
+    in a truncated file): every complete message up to the damage, in file order."""
+    import struct
+
+    from rosbags.rosbag2.storage_mcap import decompress
+
+    store = _new_typestore()          # a private one: the bag's own types get registered
+    schemas: dict[int, str] = {}
+    channels: dict[int, tuple[str, str]] = {}
+    count = 0
+
+    def string(buf: bytes, pos: int) -> tuple[str, int]:
+        (n,) = struct.unpack_from('<I', buf, pos)
+        return buf[pos + 4:pos + 4 + n].decode(), pos + 4 + n
+
+    def records(buf: bytes, pos: int, end: int) -> Iterator[tuple[int, bytes]]:
+        while pos < end:
+            if pos + 9 > end:
+                raise EOFError('record header cut off')
+            op, n = struct.unpack_from('<BQ', buf, pos)
+            if pos + 9 + n > end:
+                raise EOFError(f'record of {n} bytes cut off')
+            yield op, buf[pos + 9:pos + 9 + n]
+            pos += 9 + n
+
+    def handle(op: int, body: bytes) -> Iterator[BagMessage]:
+        nonlocal count
+        if op == 0x03:                                     # Schema
+            (sid,) = struct.unpack_from('<H', body, 0)
+            name, pos = string(body, 2)
+            encoding, pos = string(body, pos)
+            schemas[sid] = name
+            if encoding == 'ros2msg' and name not in store.types:
+                text, _ = string(body, pos)
+                try:
+                    store.register(get_types_from_msg(text, name))
+                except Exception:  # noqa: BLE001 - its messages are reported when skipped
+                    pass
+        elif op == 0x04:                                   # Channel
+            cid, sid = struct.unpack_from('<HH', body, 0)
+            topic, _ = string(body, 4)
+            channels[cid] = (topic, schemas.get(sid, ''))
+        elif op == 0x05:                                   # Message
+            cid, _, log_time, _ = struct.unpack_from('<HIQQ', body, 0)
+            topic, msgtype = channels.get(cid, ('?', ''))
+            if wanted is not None and topic not in wanted:
+                return
+            if raw:
+                count += 1
+                yield BagMessage(topic, msgtype, log_time, bytes(body[22:]))
+                return
+            try:
+                msg = store.deserialize_cdr(body[22:], msgtype)
+            except Exception as exc:  # noqa: BLE001 - unknown type, corrupt record
+                report.skipped(topic, msgtype or '?', exc)
+                return
+            count += 1
+            yield BagMessage(topic, msgtype, log_time, msg)
+        elif op == 0x06:                                   # Chunk
+            _, _, size, crc = struct.unpack_from('<QQQI', body, 0)
+            compression, pos = string(body, 28)
+            (n,) = struct.unpack_from('<Q', body, pos)
+            data = decompress(body[pos + 8:pos + 8 + n], compression, size, crc)
+            for op2, body2 in records(data, 0, len(data)):
+                yield from handle(op2, body2)
+
+    data = path.read_bytes()
+    if not data.startswith(_MCAP_MAGIC):
+        report.damaged(f'{why}; not an MCAP file')
+        return
+    try:
+        for op, body in records(data, len(_MCAP_MAGIC), len(data)):
+            if op == 0x0F:                                 # DataEnd: the rest is the summary
+                report.note(f'{why}; read record by record instead, {count} messages')
+                return
+            yield from handle(op, body)
+    except Exception as exc:  # noqa: BLE001 - the damage itself
+        report.damaged(f'{why}; {count} messages read before the damage '
+                       f'({type(exc).__name__}: {exc})')
+        return
+    report.damaged(f'{why}; summary section missing, {count} messages read')
