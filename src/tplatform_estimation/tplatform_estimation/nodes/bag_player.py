@@ -77,13 +77,28 @@ def play(node, args: argparse.Namespace) -> int:
         reader = AnyReader([args.bag], default_typestore=bagio.typestore())
         reader.open()
     except Exception as exc:  # rosbags raises several unrelated types on bad files
-        raise bagio.BagError(f'cannot open bag {args.bag}: {exc}') from exc
+        if bagio._mcap_file(args.bag) is None:
+            raise bagio.BagError(f'cannot open bag {args.bag}: {exc}') from exc
+        # a damaged summary or a type the reader refuses: play what the records hold
+        print(f'bag_player: cannot open {args.bag} normally ({exc}); reading it record by '
+              'record', file=sys.stderr, flush=True)
+        return play_records(node, args)
     conns = [c for c in reader.connections if args.topics is None or c.topic in args.topics]
     if args.topics:
         missing = set(args.topics) - {c.topic for c in conns}
         if missing:
             raise bagio.BagError(f'bag {args.bag} has no topic {", ".join(sorted(missing))}')
     pubs = {}
+    playable = []
+    for conn in conns:
+        try:
+            import_message_type(conn.msgtype)
+        except (ImportError, AttributeError, ValueError) as exc:
+            print(f'bag_player: skipping {conn.topic} ({conn.msgtype}): type not available here '
+                  f'({type(exc).__name__}: {exc})', file=sys.stderr, flush=True)
+            continue
+        playable.append(conn)
+    conns = playable
     for conn in conns:
         if conn.topic in pubs:
             continue
@@ -129,6 +144,49 @@ def play(node, args: argparse.Namespace) -> int:
         pub.wait_for_all_acked(Duration(seconds=10 if args.reliable else 1))
     print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
     return 0
+
+
+def play_records(node, args: argparse.Namespace) -> int:
+    """Fallback of :func:`play` for an MCAP file read record by record (bagio.read_raw_mcap):
+    every complete message up to any damage is published; skipped topics and the damage are
+    reported on stderr, damage with exit code 2."""
+    best_effort = bagio.raw_channel_qos(args.bag)
+    problems: list[str] = []
+    pubs: dict = {}
+    skipped: set[str] = set()
+    count = 0
+    t_bag0 = None
+    t_wall0 = time.monotonic()
+    for rec in bagio.read_raw_mcap(args.bag, args.topics, problems):
+        if rec.topic in skipped:
+            continue
+        if rec.topic not in pubs:
+            try:
+                cls = import_message_type(rec.msgtype)
+            except (ImportError, AttributeError, ValueError) as exc:
+                print(f'bag_player: skipping {rec.topic} ({rec.msgtype}): type not available '
+                      f'here ({type(exc).__name__}: {exc})', file=sys.stderr, flush=True)
+                skipped.add(rec.topic)
+                continue
+            reliable = args.reliable or not best_effort.get(rec.topic, False)
+            qos = QoSProfile(depth=RELIABLE_DEPTH if args.reliable else 1000,
+                             reliability=ReliabilityPolicy.RELIABLE if reliable
+                             else ReliabilityPolicy.BEST_EFFORT)
+            pubs[rec.topic] = node.create_publisher(cls, rec.topic, qos)
+        if t_bag0 is None:
+            t_bag0 = rec.log_time_ns
+        if args.rate > 0:
+            delay = t_wall0 + (rec.log_time_ns - t_bag0) * 1e-9 / args.rate - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+        pubs[rec.topic].publish(rec.msg)
+        count += 1
+    for pub in pubs.values():
+        pub.wait_for_all_acked(Duration(seconds=10 if args.reliable else 1))
+    for text in problems:
+        print(f'bag_player: {text}', file=sys.stderr, flush=True)
+    print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
+    return 2 if any('damaged' in p or 'not an MCAP' in p for p in problems) else 0
 
 
 if __name__ == '__main__':
