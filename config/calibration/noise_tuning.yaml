@@ -2,7 +2,7 @@
 # process noise of the model's states [SI^2/s]; S_h: measurement noise [m^2];
 # rms_error on the calibration window (mm, mm, deg). diverged: no usable tuning.
 calibration: {bag: sine, bag_sha256: ab3b37704e7b61959aa628064ac8ffd95ede664d0702cb0427879068f35dc7f8,
-  date: '2026-12-14T02:03:39+00:00', platform_file: platform_identified.yaml}
+  date: '2026-12-14T02:08:43+00:00', platform_file: platform_identified.yaml}
 configurations:
 - model: EKF2
   integrator: fwe

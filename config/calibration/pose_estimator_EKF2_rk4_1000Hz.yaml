@@ -1,4 +1,4 @@
-# Pose estimator EKF2_rk4_1000Hz calibrated by calibrate from bag sine (2026-12-14T02:03:39+00:00).
+# Pose estimator EKF2_rk4_1000Hz calibrated by calibrate from bag sine (2026-12-14T02:08:43+00:00).
 # ros2 run tplatform_estimation pose_estimator --ros-args --params-file config/calibration/pose_estimator_EKF2_rk4_1000Hz.yaml
 pose_estimator:
   ros__parameters:

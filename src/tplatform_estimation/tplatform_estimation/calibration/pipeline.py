@@ -343,7 +343,7 @@ class Pipeline:
                         half_width=float(self.values['tau_y_half_width']),
                         fit_d_y=bool(self.values['fit_reduced_d_y']))
         self.reduced_d_y = fit.reduced_d_y
-        self._assemble(fit.tau_y)
+        self._assemble(fit.tau_y, _now())
         self.log(f'step 4: tau_y = {fit.tau_y:.4f} N, reduced d_y = {fit.reduced_d_y:.4g} N s/m; '
                  'reduced - full RMS {:.3f} mm, {:.3f} mm, {:.3f} deg'.format(*fit.rms_to_full))
         return ({'tau_y': fit.tau_y, 'ekf2_d_y': fit.reduced_d_y, 'platform_file': PLATFORM_FILE},
@@ -353,14 +353,14 @@ class Pipeline:
 
     def load_reduced(self, rec: dict) -> None:
         self.reduced_d_y = float(rec['result']['ekf2_d_y'])
-        self._assemble(float(rec['result']['tau_y']))
+        self._assemble(float(rec['result']['tau_y']), str(rec.get('date', '')))
 
-    def _assemble(self, tau_y: float) -> None:
+    def _assemble(self, tau_y: float, date: str) -> None:
         assert self.dynamic_params is not None
         notes = ('Identified by the calibrate pipeline (paper Section V-B) from bag '
                  f'{self.data.name}.\nd_y is the full model\'s (EKF3); EKF2 uses ekf2_d_y = '
                  f'{self.reduced_d_y!r} N s/m (step4_reduced.yaml, pose_estimator_EKF2_*.yaml).')
-        prov = (f'calibrate {_now()}: start {self.start_path.name}; bag {self.data.name} '
+        prov = (f'calibrate {date}: start {self.start_path.name}; bag {self.data.name} '
                 f'sha256 {self.data.digest}; steps 2-4 (step2_kinematics.yaml, '
                 'step3_dynamics.yaml, step4_reduced.yaml); fixed as in the start: l_b, E, I, A, '
                 'm_H, J_H, g, epsilon_0, epsilon_r, R_i, R_o, alpha_e, L_1, L_3.')
@@ -432,6 +432,9 @@ class Pipeline:
 
     def load_noise(self, rec: dict) -> None:
         self.noise = [_tuning_from_dict(d) for d in rec['result']['configurations']]
+        self.reduced_d_y = float(self.reduced_d_y)
+        if not ((self.out / NOISE_FILE).is_file() and (self.out / 'pose_estimator.yaml').is_file()):
+            self.write_noise_files()      # outputs deleted or from an older version: rewrite
 
     def base_config(self, model: str, integrator: str, rate: float) -> PoseEstimatorConfig:
         return PoseEstimatorConfig.from_values({
@@ -470,7 +473,29 @@ class Pipeline:
             if r is None or r.status != 'ok':
                 continue
             files.append(self.write_pose_file(r))
+        files.append(self.write_pose_overlay([by_key.get(c) for c in NODE_CONFIGS]))
         return files
+
+    def write_pose_overlay(self, tuned: list[NoiseTuning | None]) -> Path:
+        """pose_estimator.yaml: the calibrated values only (platform, noise of the node
+        configurations, ekf2_d_y, RK45 bound), loaded by the launch file after
+        config/estimation/pose_estimator.yaml so that the live node runs the calibration.
+        S_h is the EKF2 configuration's (the node has one S_h for both models)."""
+        values: dict[str, Any] = {'platform_file': PLATFORM_FILE_REF,
+                                  'ekf2_d_y': float(self.reduced_d_y),
+                                  'rk45_max_substeps': int(self.values['rk45_max_substeps'])}
+        for r in reversed([t for t in tuned if t is not None and t.status == 'ok']):
+            values['S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3'] = [float(x) for x in r.S_f]
+            values['S_h'] = [float(x) for x in r.S_h]
+        POSE_ESTIMATOR_PARAMS.validate(values, partial=True)
+        head = (f'# Calibrated pose-estimator values (calibrate, bag {self.data.name}, {_now()}),\n'
+                '# an overlay on config/estimation/pose_estimator.yaml (the launch file loads '
+                'both).\n# S_f_ekf2, S_h: EKF2 rk4 1 kHz; S_f_ekf3: EKF3 rk45 1 kHz '
+                '(noise_tuning.yaml has every configuration).\n')
+        path = self.out / 'pose_estimator.yaml'
+        path.write_text(head + yaml.safe_dump({'pose_estimator': {'ros__parameters': values}},
+                                              sort_keys=False, default_flow_style=None))
+        return path
 
     def write_pose_file(self, r: NoiseTuning) -> Path:
         values = POSE_ESTIMATOR_PARAMS.defaults()
