@@ -45,6 +45,8 @@ launch:
     output: screen
     param:
     - from: $(find-pkg-share tplatform_estimation)/config/estimation/pose_estimator.yaml
+    # calibrated platform and noise (written by calibrate, issue 7) over the defaults
+    - from: $(find-pkg-share tplatform_estimation)/config/calibration/pose_estimator.yaml
     - name: model
       value: $(var model)
 - node:
