@@ -394,6 +394,19 @@ def ekf_latency_ns(actuator: list, pose: list, bucket_ns: int = 100_000) -> np.n
     return np.asarray(out, dtype=np.int64)
 
 
+def cpu_seconds(pids: dict[str, int]) -> dict[str, float]:
+    """User + system CPU time of each process so far [s]."""
+    import psutil
+    out = {}
+    for name, pid in pids.items():
+        try:
+            t = psutil.Process(pid).cpu_times()
+            out[name] = t.user + t.system
+        except (psutil.NoSuchProcess, psutil.AccessDenied):
+            out[name] = math.nan
+    return out
+
+
 def rss_mb(pids: dict[str, int]) -> dict[str, float]:
     import psutil
     out = {}
@@ -441,6 +454,7 @@ class Interval:
     rls_latency: tuple[float, float, float]
     ekf_latency: tuple[float, float, float]
     rss: dict[str, float]
+    cpu: dict[str, float]          # CPU share of each process over the interval [cores]
     stale_events: int
     errors: int
 
@@ -448,10 +462,11 @@ class Interval:
         def lat(x):
             return '/'.join('  nan' if math.isnan(v) else f'{v:5.2f}' for v in x)
         rss = ' '.join(f'{self.rss.get(n, math.nan):6.1f}' for n in names)
+        cpu = ' '.join(f'{self.cpu.get(n, math.nan):4.2f}' for n in names + ['monitor'])
         lost = '-' if self.rls_lost_total is None else str(self.rls_lost_total)
         return (f'{self.index:3d} {self.t_end_s:7.0f} {self.rls_block_rate:7.0f} '
                 f'{self.driver_lag_p99_ms:7.1f} {lost:>7} {self.actuator_states:7d} {self.actuator_gaps:5d} {self.poses:7d}  '
-                f'{lat(self.rls_latency)}  {lat(self.ekf_latency)}  {rss}  '
+                f'{lat(self.rls_latency)}  {lat(self.ekf_latency)}  {rss}  {cpu}  '
                 f'{self.stale_events:4d} {self.errors:4d}')
 
 
@@ -459,8 +474,10 @@ def header_line(names: list[str]) -> str:
     short = {'amplifier_sim': 'sim', 'capacitance_estimator': 'rls', 'pose_estimator': 'ekf',
              'recorder': 'rec'}
     rss = ' '.join(f'{short.get(n, n)[:6]:>6}' for n in names)
+    cpu = ' '.join(f'{short.get(n, n)[:4]:>4}' for n in names + ['mon'])
     return ('  # t_end_s rls_blk/s lag99ms rlslost  states sgaps   poses  '
-            'RLS lat p50/p99/max ms  EKF lat p50/p99/max ms  RSS MB: ' + rss + ' stale errs')
+            'RLS lat p50/p99/max ms  EKF lat p50/p99/max ms  RSS MB: ' + rss
+            + '  CPU cores: ' + cpu + ' stale errs')
 
 
 class SoakRecorder:
@@ -474,6 +491,18 @@ class SoakRecorder:
         self.rss_samples: list[tuple[float, dict[str, float]]] = []
         self._last_act_seq: int | None = None
         self.t0 = time.monotonic()
+        self._cpu_last = (time.monotonic(), self._cpu_now())
+
+    def _cpu_now(self) -> dict[str, float]:
+        pids = {n: r.pid for n, r in self.pipeline.nodes.items() if r.alive()}
+        pids['monitor'] = os.getpid()
+        return cpu_seconds(pids)
+
+    def cpu_share(self) -> dict[str, float]:
+        t0, c0 = self._cpu_last
+        t1, c1 = time.monotonic(), self._cpu_now()
+        self._cpu_last = (t1, c1)
+        return {n: (c1[n] - c0.get(n, math.nan)) / max(t1 - t0, 1e-9) for n in c1}
 
     def sample_rss(self) -> dict[str, float]:
         pids = {n: r.pid for n, r in self.pipeline.nodes.items() if r.alive()}
@@ -503,7 +532,8 @@ class SoakRecorder:
                       actuator_states=len(rx.actuator), actuator_gaps=act_gaps,
                       poses=len(rx.pose), rls_latency=percentiles_ms(rls_latency_ns(rx.actuator, self.ts_ns)),
                       ekf_latency=percentiles_ms(ekf_latency_ns(rx.actuator, rx.pose)),
-                      rss=self.sample_rss(), stale_events=stale, errors=errors)
+                      rss=self.sample_rss(), cpu=self.cpu_share(), stale_events=stale,
+                      errors=errors)
         self.intervals.append(iv)
         return iv
 
