@@ -213,7 +213,6 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
         t += dt
     for fault, j, bad in faults:
         totals = dict(node._totals)
-        status_before = est.status
         length, volt, valid, stamp = z.copy(), v.copy(), [True, True], t
         if fault.endswith('_length'):
             length[j] = {'nan_length': math.nan, 'inf_length': math.inf,

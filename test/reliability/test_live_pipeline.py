@@ -29,7 +29,6 @@ from reliability_support import (DIAG_STALE, EKF_PARAMS, REACQUIRE_BOUND_S, bad_
                                  get_parameters, param_client, pose_check, set_parameter, statuses)
 from soak import Monitor, Pipeline
 
-NODE_TABLES = {}
 
 
 def _tables():
