@@ -21,10 +21,10 @@ import yaml
 
 from tplatform_testing import ROOT, installed_executable
 from tplatform_estimation import bagio
-from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS, load_inputs
+from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 from tplatform_estimation.evaluation.recording import load_recording, slice_bag
-from tplatform_estimation.evaluation.run import evaluate_recording, fit_length_map_on
+from tplatform_estimation.evaluation.run import evaluate_recording
 
 #: Seconds of each committed bag replayed (CI time: about 20 s per replay).
 SLICE_S = 6.0
@@ -33,6 +33,8 @@ RATE = 0.5
 #: (scenario, alpha limits EKF3 / EKF2 [deg]) of issue 8.
 CASES = (('steps', 0.5, 0.6), ('manual_pushing', 0.8, 0.9))
 DEEP = '10000'
+#: Seconds at the start of a slice not scored against the targets (initial convergence).
+SKIP_S = 1.0
 
 
 def _qos_args(*entities: str) -> list[str]:
@@ -44,15 +46,13 @@ def _qos_args(*entities: str) -> list[str]:
 
 
 @pytest.fixture(scope='module')
-def setup(tmp_path_factory):
-    """Inputs (node parameter files + calibration) and a length map file for the RLS node."""
+def setup(tmp_path_factory, prepared):
+    """Inputs, the length map (as a file for the RLS node) and the Table I configurations,
+    exactly as ``evaluate`` derives them from the calibration."""
     tmp = tmp_path_factory.mktemp('replay')
-    inputs = load_inputs()
-    lmap = inputs.length_map
-    if lmap is None:   # no calibration committed yet: the evaluation's own fallback
-        lmap = fit_length_map_on(load_recording(ROOT / 'bags' / 'sine'), inputs)
+    inputs, lmap, noise = prepared
     map_file = lmap.save(tmp / 'length_map.yaml')
-    return inputs, lmap, map_file, tmp
+    return inputs, lmap, map_file, tmp, {label: c.config for label, c in noise.items()}
 
 
 def _pose_params_file(path: Path, configs: dict) -> Path:
@@ -101,13 +101,12 @@ def _wait(predicate, timeout: float) -> bool:
 @pytest.mark.parametrize('scenario,limit_ekf3,limit_ekf2', CASES)
 def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node, scenario,
                                                limit_ekf3, limit_ekf2):
-    inputs, lmap, map_file, tmp = setup
+    inputs, lmap, map_file, tmp, configs = setup
     bag = tmp / f'{scenario}_slice'
     slice_bag(ROOT / 'bags' / scenario, bag, SLICE_S,
               topics=(bagio.ELECTRICAL_TOPIC, bagio.GROUND_TRUTH_TOPIC))
     rec = load_recording(bag)
-    configs = inputs.table_estimators()
-    offline = evaluate_recording(rec, inputs, lmap, open_loop=False)
+    offline = evaluate_recording(rec, inputs, lmap, estimators=configs, open_loop=False)
 
     collector = _Collector(rclpy_context, list(configs))
     try:
@@ -155,7 +154,9 @@ def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node,
         np.testing.assert_allclose(q, est.q, rtol=1e-12, atol=1e-15)
         np.testing.assert_allclose(q_dot, est.q_dot, rtol=1e-9, atol=1e-12)
         assert all(m.model == TABLE_ESTIMATORS[label]['model'] for m in got)
-        live = pose_rms_errors(rec.truth_t, rec.truth_q, stamps * 1e-9, q)
+        # the filters' initial convergence (kinematic start) is left out of a short slice's
+        # score: over a whole run (Table I, test_table1.py) it is negligible
+        live = pose_rms_errors(rec.truth_t, rec.truth_q, stamps * 1e-9, q, skip_s=SKIP_S)
         limit = limit_ekf3 if label == 'EKF3' else limit_ekf2
         assert live.alpha_deg <= limit, f'{scenario} {label}: alpha RMS {live.alpha_deg:.3f} deg'
         if scenario != 'manual_pushing':

@@ -43,9 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help='use the first S seconds of each bag (default 8; 0 = whole bags)')
     ap.add_argument('--full', action='store_true',
                     help='all rates 400 Hz .. 25.6 kHz and whole bags')
-    ap.add_argument('--tune-budget', type=int, default=0, metavar='N',
-                    help='tune S_f/S_h with at most N filter runs on the calibration bag where '
-                         'the calibration has no tuned noise (default 0: use the file values)')
+    ap.add_argument('--tune-budget', type=int, default=12, metavar='N',
+                    help='tune S_f/S_h with at most N filter passes on the calibration bag where '
+                         'the calibration has no tuned noise (default 12; 0: node file values)')
     ap.add_argument('--twin-steps', type=int, default=2000, metavar='N',
                     help='grid steps on which the filterpy twin is timed (default 2000)')
     ap.add_argument('--quiet', action='store_true')
@@ -68,13 +68,15 @@ def main(argv: list[str] | None = None) -> int:
         inputs = load_inputs(args.calibration)
         recs = [load_recording(b, max_duration=max_dur) for b in args.bags]
         lmap = inputs.length_map
+        cal = next((r for r in recs if r.name == 'sine'), None)
+        cal_full = load_recording(cal.path) if cal is not None else None
         if lmap is None:
-            cal = next((r for r in recs if r.name == 'sine'), None)
             if cal is None:
                 raise ValueError('no length map in the calibration folder and no sine bag to fit one')
             # the fit needs the whole calibration run (both actuators driven)
-            lmap = fit_length_map_on(load_recording(cal.path), inputs)
+            lmap = fit_length_map_on(cal_full, inputs)
             say(f'length map fitted on {cal.path} (none in the calibration folder)')
+        calibration = fig8.bag_signals(cal_full, inputs, lmap) if cal_full is not None else None
         bags = []
         for r in recs:
             bags.append(fig8.bag_signals(r, inputs, lmap))
@@ -83,7 +85,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f'benchmark: {exc}', file=sys.stderr)
         return 1
     results = fig8.sweep(inputs, bags, models=args.models, integrators=args.integrators,
-                         rates=rates, tune_budget=args.tune_budget, progress=say)
+                         rates=rates, tune_budget=args.tune_budget, calibration=calibration,
+                         progress=say)
     total = sum(b.duration for b in bags)
     print(f'\nFig. 8 (simulated runs): {len(bags)} bags, {total:.1f} s of data '
           f'({", ".join(b.name for b in bags)})')
@@ -92,7 +95,8 @@ def main(argv: list[str] | None = None) -> int:
     for model, integ, rate in (('EKF2', 'rk4', 1000.0), ('EKF3', 'rk4', 25600.0)):
         if model not in args.models:
             continue
-        cfg = inputs.estimator(model, integ, rate)
+        cfg = next((r.config for r in results if (r.model, r.integrator, r.rate) ==
+                    (model, integ, rate)), None) or inputs.estimator(model, integ, rate)
         tt = fig8.time_twin(cfg, bags[0], args.twin_steps)
         twins.append(tt)
     if twins:

@@ -28,7 +28,10 @@ from tplatform_estimation.evaluation.metrics import pose_rms_errors
 from tplatform_estimation.evaluation.signals import BagSignals, bag_signals  # noqa: F401
 
 RATES = (400.0, 800.0, 1600.0, 3200.0, 6400.0, 12800.0, 25600.0)
-DEFAULT_RATES = (400.0, 1600.0, 6400.0, 25600.0)
+#: Default: the rates of the calibration's standard set (calibrate step 5), so that the
+#: default run uses tuned noise everywhere without tuning of its own.
+DEFAULT_RATES = (400.0, 1000.0, 3200.0, 25600.0)
+RK45_MAX_SUBSTEPS = 512
 MODELS = ('EKF2', 'EKF3')
 INTEGRATORS = ('fwe', 'rk4', 'rk45')
 #: Mean alpha RMS error [deg] above which a configuration counts as diverged (the paper
@@ -37,8 +40,6 @@ DIVERGED_ALPHA_DEG = 5.0
 #: Probe: seconds of the first bag run first, and the recoveries there that stop a configuration.
 PROBE_SECONDS = 1.0
 PROBE_MAX_RECOVERIES = 5
-#: Length of the calibration bag's most active window that tune_noise optimises on [s].
-TUNING_WINDOW_S = 8.0
 
 
 @dataclass
@@ -119,36 +120,28 @@ def run_config(cfg: PoseEstimatorConfig, bags: Sequence[BagSignals], tuning: str
 def tuned_config(inputs: EvaluationInputs, model: str, integrator: str, rate: float,
                  calibration: BagSignals | None, budget: int
                  ) -> tuple[PoseEstimatorConfig, str]:
-    """(configuration, how its noise was obtained) for one point of the sweep."""
-    base = inputs.estimator(model, integrator, rate)
-    if inputs.has_tuned_noise(model, integrator, rate):
-        return base, 'calibration'
-    if calibration is None or budget <= 0:
-        return base, 'untuned'
+    """(configuration, how its noise was obtained) for one point of the sweep: the
+    calibration's tuned noise, else ``tune_noise`` on the calibration bag with ``budget``
+    passes (:func:`~tplatform_estimation.evaluation.noise.noise_for`). RK45 may take up to
+    RK45_MAX_SUBSTEPS substeps per step (as Table I's EKF3)."""
+    from tplatform_estimation.evaluation.noise import noise_for  # noqa: PLC0415
+    extra = {'rk45_max_substeps': RK45_MAX_SUBSTEPS} if integrator == 'rk45' else None
     try:
-        from tplatform_estimation.calibration.tuning import tune_noise  # noqa: PLC0415
-    except ImportError:
-        return base, 'untuned'
-    try:
-        tuned = tune_noise(base, calibration.t, calibration.z, calibration.u, calibration.valid,
-                           calibration.truth_t, calibration.truth_q, max_evaluations=budget,
-                           window=TUNING_WINDOW_S)
+        return noise_for(inputs, model, integrator, rate, calibration, budget, extra)
     except Exception as exc:  # noqa: BLE001 - a failed tuning is reported, not fatal
-        return base, f'untuned (tuning failed: {type(exc).__name__})'
-    if getattr(tuned, 'status', 'ok') == 'diverged':
-        return base, 'tuning: diverged'
-    cfg = getattr(tuned, 'config', tuned)
-    if not isinstance(cfg, PoseEstimatorConfig):
-        return base, 'untuned (tune_noise returned no configuration)'
-    return cfg, 'tuned here'
+        return inputs.estimator(model, integrator, rate, extra), \
+            f'untuned (tuning failed: {type(exc).__name__}: {exc})'
 
 
 def sweep(inputs: EvaluationInputs, bags: Sequence[BagSignals], *,
           models: Sequence[str] = MODELS, integrators: Sequence[str] = INTEGRATORS,
           rates: Sequence[float] = DEFAULT_RATES, tune_budget: int = 0,
+          calibration: BagSignals | None = None,
           progress: Callable[[str], None] | None = None) -> list[ConfigResult]:
-    """Every (model, integrator, rate) of the grid; see the module docstring."""
-    calibration = next((b for b in bags if b.name == 'sine'), None)
+    """Every (model, integrator, rate) of the grid; see the module docstring. Tuning (where
+    the calibration has no noise) runs on ``calibration`` (default: the sine among bags)."""
+    if calibration is None:
+        calibration = next((b for b in bags if b.name == 'sine'), None)
     out = []
     for model in models:
         for integrator in integrators:
@@ -231,6 +224,15 @@ def time_twin(cfg: PoseEstimatorConfig, b: BagSignals, steps: int) -> TwinTiming
                       twin_s / (K - 1) * 1e6, diff)
 
 
+def short_source(source: str) -> str:
+    """Table form of a noise source: calibration / tuned here / node file / untuned."""
+    for prefix, tag in (('calibration', 'calibration'), ('tune_noise here', 'tuned here'),
+                        ('node parameter file', 'node file'), ('untuned', 'untuned')):
+        if source.startswith(prefix):
+            return tag + (' *' if 'stopped after the probe' in source else '')
+    return source[:12]
+
+
 def format_table(results: Sequence[ConfigResult]) -> str:
     """The printed Fig. 8 table."""
     lines = [f'{"model":5} {"integr.":7} {"rate [Hz]":>9} {"mean alpha RMS [deg]":>20} '
@@ -240,7 +242,8 @@ def format_table(results: Sequence[ConfigResult]) -> str:
         status = 'DIVERGED' + (f' ({r.recoveries} recoveries)' if r.recoveries else '') \
             if r.diverged else 'ok'
         lines.append(f'{r.model:5} {r.integrator:7} {r.rate:9.0f} {r.mean_alpha_deg:20.3f} '
-                     f'{r.real_time_factor:16.4f} {r.mean_substeps:8.2f}  {r.tuning:<12} {status}')
+                     f'{r.real_time_factor:16.4f} {r.mean_substeps:8.2f}  {short_source(r.tuning):<12} '
+                     f'{status}')
     return '\n'.join(lines)
 
 

@@ -31,17 +31,18 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, EstimatorCon
 #: stiff full model (12): at 1 kHz only the adaptive RK45 is stable (Section V-E); EKF2 runs
 #: RK4, the paper's real-time choice. The open-loop "Model" column is the full model (12)
 #: integrated by the same adaptive RK45 without the measurement update.
-#: EKF3's RK45 may take up to 1000 substeps per 1 ms step: with the node default of 64 the
-#: bound is hit in the stiff transients of the identified plant, the rest of the step is
-#: taken in one go and the covariance loses positive definiteness (measured: 41 recoveries
-#: on the calibration run with 64, none with 1000; mean substeps stay about 10).
+#: EKF3's RK45 may take up to 512 substeps per 1 ms step (as calibrate's tuning does): with
+#: the node default of 64 the bound is hit in the stiff transients of the identified plant,
+#: the rest of the step is taken in one go and the covariance loses positive definiteness
+#: (measured: 41 recoveries on the calibration run with 64, none with 1000; mean substeps
+#: stay about 10).
 TABLE_ESTIMATORS: dict[str, dict[str, Any]] = {
     'EKF3': {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0,
-             'rk45_max_substeps': 1000},
+             'rk45_max_substeps': 512},
     'EKF2': {'model': 'EKF2', 'integrator': 'rk4', 'update_rate': 1000.0},
 }
 OPEN_LOOP = {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0,
-             'rk45_max_substeps': 1000}
+             'rk45_max_substeps': 512}
 
 PLATFORM_CANDIDATES = ('platform.yaml', 'platform_identified.yaml', 'identified_platform.yaml')
 #: What a calibration sets per configuration: the noise (step 5) and the reduced model's d_y

@@ -10,7 +10,8 @@
    the model does not know (manual pushing, Fig. 7 (d)). Among the S_f whose alpha RMS
    error on the calibration run stays within ``tolerance`` (relative) of the start's and
    that never need a recovery, the one with the largest velocity noise is taken: the
-   least model-trusting filter that is as accurate on the calibration data. Velocity
+   least model-trusting filter that is as accurate on the calibration data (searched greedily
+   by decades, alpha_dot first, on the whole calibration run: :func:`widen`). Velocity
    entries: q_x_dot and alpha_dot (EKF2: xi[2], xi[3]; EKF3: x[3], x[5]; the stiff
    q_y_dot of EKF3 is left as tuned).
 
@@ -18,7 +19,6 @@ No rclpy.
 """
 from __future__ import annotations
 
-import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -34,7 +34,7 @@ from tplatform_estimation.evaluation.signals import BagSignals, window
 WIDEN_TOLERANCE = 0.05
 #: Factors tried on the q_x_dot and alpha_dot entries of S_f (decades and half decades).
 QX_FACTORS = (1.0, 1e1, 1e2, 1e3, 1e4, 1e5)
-ALPHA_FACTORS = (1.0, 3.0, 10.0, 30.0, 100.0)
+ALPHA_FACTORS = (1.0, 1e1, 1e2, 1e3, 1e4)
 #: Velocity entries of S_f per model: (q_x_dot, alpha_dot).
 VELOCITY_INDEX = {'EKF2': (2, 3), 'EKF3': (3, 5)}
 #: Calibration window for the (slower) EKF3 passes and for tune_noise [s].
@@ -78,11 +78,22 @@ def _active_window(b: BagSignals, length: float | None) -> BagSignals:
 
 def start_noise(inputs: EvaluationInputs, label: str, calibration: BagSignals | None,
                 budget: int = TUNE_BUDGET) -> tuple[PoseEstimatorConfig, str]:
-    """Step 1 of the module docstring."""
+    """Step 1 of the module docstring for Table I's estimator ``label``."""
     spec = TABLE_ESTIMATORS[label]
     extra = {k: v for k, v in spec.items() if k not in ('model', 'integrator', 'update_rate')}
-    cfg = inputs.estimator(spec['model'], spec['integrator'], spec['update_rate'], extra)
-    if inputs.has_tuned_noise(spec['model'], spec['integrator'], spec['update_rate']):
+    return noise_for(inputs, spec['model'], spec['integrator'], spec['update_rate'],
+                     calibration, budget, extra)
+
+
+def noise_for(inputs: EvaluationInputs, model: str, integrator: str, rate: float,
+              calibration: BagSignals | None, budget: int = TUNE_BUDGET,
+              extra: dict | None = None) -> tuple[PoseEstimatorConfig, str]:
+    """(configuration, where its noise came from) for any (model, integrator, rate [Hz]):
+    the calibration's tuned noise, else bounded tune_noise on the calibration bag (kept
+    only if better there than the node file's), else the node file's."""
+    spec = {'model': model}
+    cfg = inputs.estimator(model, integrator, rate, extra)
+    if inputs.has_tuned_noise(model, integrator, rate):
         return cfg, 'calibration (tuned)'
     if calibration is None or budget <= 0:
         return cfg, 'node parameter file (no tuned noise in the calibration)'
@@ -111,33 +122,40 @@ def widen(cfg: PoseEstimatorConfig, calibration: BagSignals, *,
           log: Callable[[str], None] | None = None) -> tuple[PoseEstimatorConfig,
                                                              tuple[float, float],
                                                              tuple[float, float]]:
-    """Step 2 of the module docstring: (config, factors, (alpha start, alpha chosen))."""
-    b = _active_window(calibration, WINDOW_S[cfg.model])
+    """Step 2 of the module docstring: (config, factors, (alpha start, alpha chosen)).
+
+    Greedy by decades over the whole calibration run: first the alpha_dot noise is raised
+    while the calibration alpha RMS stays within ``tolerance`` of the start's (no
+    recovery), then the q_x_dot noise the same way."""
+    b = calibration
     ix, ia = VELOCITY_INDEX[cfg.model]
     key = 'S_f_ekf2' if cfg.model == 'EKF2' else 'S_f_ekf3'
     sf0 = np.array(getattr(cfg, key))
     ref, rec = _score(cfg, b)
-    best = (cfg, (1.0, 1.0), ref)
     if not np.isfinite(ref) or rec:
         return cfg, (1.0, 1.0), (ref, ref)
     limit = ref * (1.0 + tolerance)
-    # largest product first; the first acceptable one wins
-    for kx, ka in sorted(itertools.product(QX_FACTORS, ALPHA_FACTORS),
-                         key=lambda f: (-f[0] * f[1], -f[1])):
-        if kx == 1.0 and ka == 1.0:
-            break
-        sf = sf0.copy()
-        sf[ix] *= kx
-        sf[ia] *= ka
-        trial = cfg.replace(**{key: tuple(float(x) for x in sf)})
-        alpha, recoveries = _score(trial, b)
-        if log is not None:
-            log(f'  {cfg.model} x{kx:g} / x{ka:g}: calibration alpha {alpha:.3f} deg, '
-                f'{recoveries} recoveries')
-        if recoveries == 0 and alpha <= limit:
-            best = (trial, (kx, ka), alpha)
-            break
-    return best[0], best[1], (ref, best[2])
+    chosen = [1.0, 1.0]
+    best = (cfg, ref)
+    for axis, factors in ((1, ALPHA_FACTORS), (0, QX_FACTORS)):
+        for k in factors[1:]:
+            trial_f = list(chosen)
+            trial_f[axis] = k
+            sf = sf0.copy()
+            sf[ix] *= trial_f[0]
+            sf[ia] *= trial_f[1]
+            trial = cfg.replace(**{key: tuple(float(x) for x in sf)})
+            alpha, recoveries = _score(trial, b)
+            ok = recoveries == 0 and alpha <= limit
+            if log is not None:
+                log(f'  {cfg.model} q_x_dot x{trial_f[0]:g}, alpha_dot x{trial_f[1]:g}: '
+                    f'calibration alpha {alpha:.3f} deg (limit {limit:.3f}), {recoveries} '
+                    f'recoveries{"" if ok else ": stop"}')
+            if not ok:
+                break
+            chosen = trial_f
+            best = (trial, alpha)
+    return best[0], (chosen[0], chosen[1]), (ref, best[1])
 
 
 def table_noise(inputs: EvaluationInputs, calibration: BagSignals | None, *,
