@@ -3,8 +3,9 @@
 
 Prints, for each model, the time per f + A pair when called from Python (one call of
 each kernel per evaluation, as a notebook or a Python loop would) and inside a
-compiled numba loop (as the EKF and the simulator call them). Targets inside a
-compiled loop: reduced <= 1 us, full <= 1.5 us. Example:
+compiled numba loop, both as the separate kernels f then A (as the simulator calls
+them) and as the combined kernel fA (one CSE over f and A, as the EKF calls it).
+Targets inside a compiled loop: reduced <= 1 us, full <= 1.5 us. Example:
 
     PYTHONPATH=src/tplatform_estimation python benchmarks/bench_model.py --repeat 5
 """
@@ -54,6 +55,32 @@ def _reduced_loop(xis, u, p, n):
     return acc
 
 
+@njit(cache=True)
+def _full_loop_combined(xs, u, w, p, n):
+    f = np.empty(6)
+    A = np.empty((6, 6))
+    acc = 0.0
+    m = xs.shape[0]
+    for k in range(n):
+        x = xs[k % m]
+        model.full_fA(x, u, w, p, f, A)
+        acc += f[3] + A[3, 2]
+    return acc
+
+
+@njit(cache=True)
+def _reduced_loop_combined(xis, u, p, n):
+    f = np.empty(4)
+    A = np.empty((4, 4))
+    acc = 0.0
+    m = xis.shape[0]
+    for k in range(n):
+        xi = xis[k % m]
+        model.reduced_fA(xi, u, p, f, A)
+        acc += f[2] + A[2, 1]
+    return acc
+
+
 def _states(rng: np.random.Generator, count: int) -> tuple[np.ndarray, np.ndarray]:
     qx = rng.uniform(-8e-3, 5e-3, count)
     alpha = rng.uniform(-0.25, 0.35, count)
@@ -93,6 +120,8 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     _full_loop(xs, u, w, p, 10)
     _reduced_loop(xis, u, p, 10)
+    _full_loop_combined(xs, u, w, p, 10)
+    _reduced_loop_combined(xis, u, p, 10)
     print(f'compile / cache load: {time.perf_counter() - t0:.2f} s')
 
     def py_full():
@@ -109,18 +138,24 @@ def main(argv: list[str] | None = None) -> int:
             reduced_f(xi, u, p, f4)
             reduced_A(xi, u, p, A4)
 
+    def compiled(loop, states):
+        return best_of(lambda: loop(states, args.n_compiled), args.repeat) / args.n_compiled
+
     rows = [
         ('full (12)', 'python', best_of(py_full, args.repeat) / args.n_python, None),
-        ('full (12)', 'compiled loop',
-         best_of(lambda: _full_loop(xs, u, w, p, args.n_compiled), args.repeat) / args.n_compiled, 1.5),
+        ('full (12)', 'compiled, f+A', compiled(lambda s, k: _full_loop(s, u, w, p, k), xs), 1.5),
+        ('full (12)', 'compiled, fA',
+         compiled(lambda s, k: _full_loop_combined(s, u, w, p, k), xs), 1.5),
         ('reduced (17)', 'python', best_of(py_reduced, args.repeat) / args.n_python, None),
-        ('reduced (17)', 'compiled loop',
-         best_of(lambda: _reduced_loop(xis, u, p, args.n_compiled), args.repeat) / args.n_compiled, 1.0),
+        ('reduced (17)', 'compiled, f+A', compiled(lambda s, k: _reduced_loop(s, u, p, k), xis),
+         1.0),
+        ('reduced (17)', 'compiled, fA',
+         compiled(lambda s, k: _reduced_loop_combined(s, u, p, k), xis), 1.0),
     ]
-    print(f'{"model":<14}{"called from":<16}{"f + A [us]":>12}  target')
+    print(f'{"model":<14}{"called from":<18}{"f + A [us]":>12}  target')
     for name, where, seconds, target in rows:
         mark = '' if target is None else f'<= {target} us ' + ('ok' if seconds * 1e6 <= target else 'MISSED')
-        print(f'{name:<14}{where:<16}{seconds * 1e6:>12.3f}  {mark}')
+        print(f'{name:<14}{where:<18}{seconds * 1e6:>12.3f}  {mark}')
     return 0
 
 

@@ -338,8 +338,11 @@ class Kernel:
     name: str
     doc: str
     inputs: tuple[Input, ...]
-    outputs: sp.Matrix | sp.Expr        # Matrix -> written to out, Expr -> returned
+    outputs: sp.Matrix | sp.Expr | tuple[sp.Matrix, ...]  # Matrix -> out, Expr -> returned
     pre: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()   # assignments before the CSE block
+    # Several outputs (outputs is a tuple of matrices): one argument per matrix, these names.
+    # One CSE runs over all of them, so a subexpression shared by f and A is computed once.
+    out_names: tuple[str, ...] = ()
 
 
 def _param_input(s: Symbols) -> Input:
@@ -347,8 +350,15 @@ def _param_input(s: Symbols) -> Input:
 
 
 def _emit(kernel: Kernel, printer: KernelPrinter) -> str:
-    is_scalar = not isinstance(kernel.outputs, sp.MatrixBase)
-    exprs = [kernel.outputs] if is_scalar else list(kernel.outputs)
+    if kernel.out_names:
+        is_scalar = False
+        out_mats = list(kernel.outputs)
+        out_args = list(kernel.out_names)
+    else:
+        is_scalar = not isinstance(kernel.outputs, sp.MatrixBase)
+        out_mats = [] if is_scalar else [kernel.outputs]
+        out_args = [] if is_scalar else ['out']
+    exprs = [kernel.outputs] if is_scalar else [e for mat in out_mats for e in mat]
     pre = list(kernel.pre)
     # One CSE over the prelude and the outputs so that they share subexpressions.
     replacements, reduced = sp.cse([e for _, e in pre] + exprs, order='canonical',
@@ -357,9 +367,7 @@ def _emit(kernel: Kernel, printer: KernelPrinter) -> str:
     free: set[sp.Symbol] = set()
     for e in [e for _, e in replacements] + reduced:
         free |= e.free_symbols
-    args = [inp.name for inp in kernel.inputs]
-    if not is_scalar:
-        args.append('out')
+    args = [inp.name for inp in kernel.inputs] + out_args
     lines = ['@njit(cache=True)', f"def {kernel.name}({', '.join(args)}):",
              f'    """{kernel.doc}"""']
     pre_syms = {sym for sym, _ in pre}
@@ -392,11 +400,14 @@ def _emit(kernel: Kernel, printer: KernelPrinter) -> str:
     if is_scalar:
         lines.append(f'    return {printer.doprint(out_exprs[0])}')
     else:
-        rows, cols = kernel.outputs.shape
-        for k, e in enumerate(out_exprs):
-            i, j = divmod(k, cols)
-            idx = f'{i}' if cols == 1 else f'{i}, {j}'
-            lines.append(f'    out[{idx}] = {printer.doprint(e)}')
+        start = 0
+        for mat, arg in zip(out_mats, out_args):
+            rows, cols = mat.shape
+            for k, e in enumerate(out_exprs[start:start + rows * cols]):
+                i, j = divmod(k, cols)
+                idx = f'{i}' if cols == 1 else f'{i}, {j}'
+                lines.append(f'    {arg}[{idx}] = {printer.doprint(e)}')
+            start += rows * cols
     return '\n'.join(lines) + '\n'
 
 
@@ -457,11 +468,19 @@ def build_kernels() -> list[Kernel]:
     kernels.append(Kernel('full_f', 'Eq. (12): out = f_x(x, u) + [0; M^-1 w]; x = [q, q_dot] '
                           '(SI), u = [v_DE1^2, v_DE2^2] [V^2], w [N, N, N m], out[6].',
                           (xin, uin, win, P), f))
-    kernels.append(Kernel('full_A', 'A = df_x/dx (exact), out[6, 6].', (xin, uin, win, P),
-                          _zero_safe(f.jacobian(x))))
+    A = _zero_safe(f.jacobian(x))
+    kernels.append(Kernel('full_A', 'A = df_x/dx (exact), out[6, 6].', (xin, uin, win, P), A))
     kernels.append(Kernel('full_h', 'Eq. (12): y = h_x(x) = l_DE(q) [m], out[2].', (xin, P), lde))
-    kernels.append(Kernel('full_C', 'C = dh_x/dx (exact), out[2, 6].', (xin, P),
-                          _zero_safe(lde.jacobian(x))))
+    C = _zero_safe(lde.jacobian(x))
+    kernels.append(Kernel('full_C', 'C = dh_x/dx (exact), out[2, 6].', (xin, P), C))
+    # f and A (h and C) at the same point in one kernel, for the EKF's integrator stages
+    # (update): one CSE over both, the shared subexpressions computed once. Same
+    # mathematics as full_f + full_A (full_h + full_C); results agree to rounding.
+    kernels.append(Kernel('full_fA', 'Eq. (12) f_x(x, u) + [0; M^-1 w] into f_out[6] and '
+                          'A = df_x/dx into A_out[6, 6] (arguments as full_f).',
+                          (xin, uin, win, P), (f, A), out_names=('f_out', 'A_out')))
+    kernels.append(Kernel('full_hC', 'Eq. (12) y = l_DE(q) [m] into h_out[2] and C = dh_x/dx '
+                          'into C_out[2, 6].', (xin, P), (lde, C), out_names=('h_out', 'C_out')))
     kernels.append(Kernel('full_energy', 'Eq. (4): 1/2 q_dot^T M q_dot + V(q) [J].', (xin, P),
                           total_energy(s)))
 
@@ -497,14 +516,17 @@ def build_kernels() -> list[Kernel]:
             syms |= e.free_symbols
         return tuple((sym, e) for sym, e in qy_pre if sym in syms)
 
-    def kern(name, doc, inputs, outputs_fn, extra_pre=()):
+    def kern(name, doc, inputs, outputs_fn, extra_pre=(), out_names=()):
         out = outputs_fn()
-        out = with_qy(out)
+        out = tuple(with_qy(o) for o in out) if out_names else with_qy(out)
         extra = tuple((sym, sub(e)) for sym, e in extra_pre)
-        flat = [out] if not isinstance(out, sp.MatrixBase) else list(out)
+        if out_names:
+            flat = [e for o in out for e in o]
+        else:
+            flat = [out] if not isinstance(out, sp.MatrixBase) else list(out)
         # q_y(r) and its derivatives first (they depend on r only), then the extra prelude.
         kernels.append(Kernel(name, doc, inputs, out,
-                              needed(flat + [e for _, e in extra]) + extra))
+                              needed(flat + [e for _, e in extra]) + extra, out_names))
 
     kern('q_of_r', 'Eq. (14)-(15): q(r) = [q_x, q_y(q_x, alpha), alpha] [m, m, rad]; '
          'r = [q_x, alpha], out[3].', (rin, P), lambda: red.q_of_r)
@@ -527,6 +549,18 @@ def build_kernels() -> list[Kernel]:
          lambda: lde_r)
     kern('reduced_C', 'C = dh_xi/dxi (exact), out[2, 4].', (xiin, P),
          lambda: _zero_safe(lde_r.jacobian(xi)))
+    # f and A (h and C) at the same point, one CSE: f's accelerations are the prelude's
+    # M_r^-1 F that A needs anyway (reduced_jacobian_structured). Same mathematics as
+    # reduced_f + reduced_A (reduced_h + reduced_C); results agree to rounding.
+    acc_syms = [sym for sym, _ in A_pre if sym.name in ('acc_1', 'acc_2')]
+    f_structured = sp.Matrix.vstack(sp.Matrix([qd[0], qd[2]]), sp.Matrix(acc_syms))
+    kern('reduced_fA', 'Eq. (17) f_xi(xi, u) into f_out[4] and A = df_xi/dxi into '
+         'A_out[4, 4] (arguments as reduced_f).', (xiin, uin, P),
+         lambda: (f_structured, _zero_safe(A_xi)), extra_pre=A_pre,
+         out_names=('f_out', 'A_out'))
+    kern('reduced_hC', 'Eq. (17) zeta = l_DE(q(r)) [m] into h_out[2] and C = dh_xi/dxi into '
+         'C_out[2, 4].', (xiin, P), lambda: (lde_r, _zero_safe(lde_r.jacobian(xi))),
+         out_names=('h_out', 'C_out'))
     kern('reduced_energy', '1/2 r_dot^T M_r r_dot + V(q(r)) [J].', (xiin, P),
          lambda: reduced_energy(s, red))
     return kernels
