@@ -6,7 +6,10 @@ text for a model given at run time (uncached), and ``generate_kernels`` writes
 it, with the model binding in place of the section between the BINDING
 markers, into the cached modules ``_compiled_ekf2.py`` / ``_compiled_ekf3.py``.
 The model functions are ``model_f(x, u, w, p, out[n])``, ``model_A(x, u, w, p,
-out[n, n])``, ``model_h(x, p, out[m])``, ``model_C(x, p, out[m, n])``.
+out[n, n])``, ``model_h(x, p, out[m])``, ``model_C(x, p, out[m, n])`` and the
+combined ``model_fA(x, u, w, p, f_out[n], A_out[n, n])`` and ``model_hC(x, p,
+h_out[m], C_out[m, n])`` that the filter calls (f and A are always needed at the
+same point, so a combined kernel computes their shared subexpressions once).
 """
 import math
 
@@ -25,9 +28,10 @@ from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky
 
 # BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot],
 # outputs l_DE(q(r))
-from tplatform_estimation.model import reduced_A, reduced_f  # noqa: E402
+from tplatform_estimation.model import reduced_A, reduced_f, reduced_fA  # noqa: E402
 from tplatform_estimation.model import reduced_C as model_C  # noqa: E402
 from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
+from tplatform_estimation.model import reduced_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 4
@@ -46,6 +50,12 @@ def model_A(x, u, w, p, out):
     reduced_A(x, u, p, out)
 
 
+@njit(cache=True)
+def model_fA(x, u, w, p, f_out, A_out):
+    # f and A at one point, one CSE (model/_generated.py)
+    reduced_fA(x, u, p, f_out, A_out)
+
+
 @njit(cache=CACHE, error_model='numpy')
 def set_u(ubuf, u0, u1, frac):
     for i in range(2):
@@ -55,8 +65,7 @@ def set_u(ubuf, u0, u1, frac):
 def deriv(x, P, u, w, Sf, p, fx, Ab, kx, kP, st):
     # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22), into stage st.
     # Whole arrays and indices only: array views would cost reference counting.
-    model_f(x, u, w, p, fx)
-    model_A(x, u, w, p, Ab)
+    model_fA(x, u, w, p, fx, Ab)
     for i in range(n):
         kx[st, i] = fx[i]
     if SECOND_ORDER:
@@ -214,8 +223,7 @@ def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, au
 @njit(cache=CACHE, error_model='numpy')
 def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, L, nu, sol, shv, innov):
     """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
-    model_h(x, p, hbuf)
-    model_C(x, p, Cbuf)
+    model_hC(x, p, hbuf, Cbuf)
     rows = 0
     for r in range(m):
         innov[r] = np.nan

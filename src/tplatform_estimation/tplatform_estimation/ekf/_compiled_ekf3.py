@@ -6,7 +6,10 @@ text for a model given at run time (uncached), and ``generate_kernels`` writes
 it, with the model binding in place of the section between the BINDING
 markers, into the cached modules ``_compiled_ekf2.py`` / ``_compiled_ekf3.py``.
 The model functions are ``model_f(x, u, w, p, out[n])``, ``model_A(x, u, w, p,
-out[n, n])``, ``model_h(x, p, out[m])``, ``model_C(x, p, out[m, n])``.
+out[n, n])``, ``model_h(x, p, out[m])``, ``model_C(x, p, out[m, n])`` and the
+combined ``model_fA(x, u, w, p, f_out[n], A_out[n, n])`` and ``model_hC(x, p,
+h_out[m], C_out[m, n])`` that the filter calls (f and A are always needed at the
+same point, so a combined kernel computes their shared subexpressions once).
 """
 import math
 
@@ -27,7 +30,9 @@ from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky
 from tplatform_estimation.model import full_A as model_A  # noqa: E402
 from tplatform_estimation.model import full_C as model_C  # noqa: E402
 from tplatform_estimation.model import full_f as model_f  # noqa: E402
+from tplatform_estimation.model import full_fA as model_fA  # noqa: E402
 from tplatform_estimation.model import full_h as model_h  # noqa: E402
+from tplatform_estimation.model import full_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 6
@@ -44,8 +49,7 @@ def set_u(ubuf, u0, u1, frac):
 def deriv(x, P, u, w, Sf, p, fx, Ab, kx, kP, st):
     # (21a) f(x, u) and (21b) A P + P A^T + S_f, with A = df/dx (22), into stage st.
     # Whole arrays and indices only: array views would cost reference counting.
-    model_f(x, u, w, p, fx)
-    model_A(x, u, w, p, Ab)
+    model_fA(x, u, w, p, fx, Ab)
     for i in range(n):
         kx[st, i] = fx[i]
     if SECOND_ORDER:
@@ -203,8 +207,7 @@ def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, au
 @njit(cache=CACHE, error_model='numpy')
 def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, L, nu, sol, shv, innov):
     """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
-    model_h(x, p, hbuf)
-    model_C(x, p, Cbuf)
+    model_hC(x, p, hbuf, Cbuf)
     rows = 0
     for r in range(m):
         innov[r] = np.nan

@@ -23,7 +23,9 @@ BINDINGS = {
 from tplatform_estimation.model import full_A as model_A  # noqa: E402
 from tplatform_estimation.model import full_C as model_C  # noqa: E402
 from tplatform_estimation.model import full_f as model_f  # noqa: E402
+from tplatform_estimation.model import full_fA as model_fA  # noqa: E402
 from tplatform_estimation.model import full_h as model_h  # noqa: E402
+from tplatform_estimation.model import full_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 6
@@ -32,9 +34,10 @@ SECOND_ORDER = True  # f = [q_dot; M^-1 (...)] (12)
 ''',
     '_compiled_ekf2.py': '''# BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot],
 # outputs l_DE(q(r))
-from tplatform_estimation.model import reduced_A, reduced_f  # noqa: E402
+from tplatform_estimation.model import reduced_A, reduced_f, reduced_fA  # noqa: E402
 from tplatform_estimation.model import reduced_C as model_C  # noqa: E402
 from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
+from tplatform_estimation.model import reduced_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 4
@@ -51,6 +54,12 @@ def model_f(x, u, w, p, out):
 @njit(cache=True)
 def model_A(x, u, w, p, out):
     reduced_A(x, u, p, out)
+
+
+@njit(cache=True)
+def model_fA(x, u, w, p, f_out, A_out):
+    # f and A at one point, one CSE (model/_generated.py)
+    reduced_fA(x, u, p, f_out, A_out)
 ''',
 }
 

@@ -136,6 +136,23 @@ def _collect(namespace: dict, n: int, m: int) -> FilterKernels:
                          update=namespace['update'])
 
 
+# The body calls model_fA / model_hC; for a model given as four separate kernels they
+# are the pairs of calls.
+_PAIRED_BINDING = '''
+
+@njit(cache=CACHE, error_model='numpy')
+def model_fA(x, u, w, p, f_out, A_out):
+    model_f(x, u, w, p, f_out)
+    model_A(x, u, w, p, A_out)
+
+
+@njit(cache=CACHE, error_model='numpy')
+def model_hC(x, p, h_out, C_out):
+    model_h(x, p, h_out)
+    model_C(x, p, C_out)
+'''
+
+
 def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
                          n: int, m: int, *, second_order: bool = False) -> FilterKernels:
     """Compile the EKF body for the njit model kernels ``f, A, h, C`` (n states, m outputs).
@@ -151,7 +168,7 @@ def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
     namespace = {'__name__': f'tplatform_estimation.ekf._dynamic_{id(f):x}',
                  'CACHE': False, 'n': int(n), 'm': int(m), 'SECOND_ORDER': bool(second_order),
                  'model_f': f, 'model_A': A, 'model_h': h, 'model_C': C}
-    binding = '# model bound at run time by build_filter_kernels\n'
+    binding = '# model bound at run time by build_filter_kernels\n' + _PAIRED_BINDING
     code = compile(body_source(binding), f'<ekf kernels for {getattr(f, "__name__", f)}>',
                    'exec')
     exec(code, namespace)  # noqa: S102 - our own file, the model functions injected
