@@ -207,7 +207,7 @@ def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, au
     return 0, nsub
 
 @njit(cache=CACHE, error_model='numpy')
-def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, L, nu, sol, shv, innov):
+def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, TCt, S, L, nu, sol, shv, innov):
     """Update (23) with the valid rows of z, Joseph form (23c); returns (flags, nis, rows)."""
     model_hC(x, p, hbuf, Cbuf)
     rows = 0
@@ -231,55 +231,81 @@ def update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, L, nu, sol, 
             for k in range(n):
                 s += P[i, k] * Cbuf[r, k]
             PCt[i, r] = s
+    # S = C P C^T + S_h: the lower triangle (all that the solves read), mirrored
     for a in range(rows):
-        for b in range(rows):
+        for b in range(a + 1):
             s = 0.0
             for k in range(n):
                 s += Cbuf[a, k] * PCt[k, b]
             S[a, b] = s
+            S[b, a] = s
         S[a, a] += shv[a]
-    if not cholesky_lower(S, rows, L):
-        return flags | FLAG_S_NOT_PD, np.nan, rows
-    # K^T = S^-1 (C P) column by column of (C P) = PCt^T  (23a), no inverse
-    for i in range(n):
+    if rows == 1:
+        # one valid row: S is a positive scalar
+        s00 = S[0, 0]
+        if not (s00 > 0.0) or not math.isfinite(s00):
+            return flags | FLAG_S_NOT_PD, np.nan, rows
+        for i in range(n):
+            Kbuf[i, 0] = PCt[i, 0] / s00          # (23a)
+        nis = nu[0] * nu[0] / s00
+    elif rows == 2:
+        # two rows (the platform's l_DE): closed-form 2x2 solve. S is positive definite
+        # exactly when S_00 > 0 and det S > 0 (the conditions of its Cholesky factor).
+        s00, s10, s11 = S[0, 0], S[1, 0], S[1, 1]
+        det = s00 * s11 - s10 * s10
+        if not (s00 > 0.0) or not (det > 0.0) or not math.isfinite(det):
+            return flags | FLAG_S_NOT_PD, np.nan, rows
+        i00, i10, i11 = s11 / det, -s10 / det, s00 / det
+        for i in range(n):                        # K = P C^T S^-1 (23a)
+            a0, a1 = PCt[i, 0], PCt[i, 1]
+            Kbuf[i, 0] = a0 * i00 + a1 * i10
+            Kbuf[i, 1] = a0 * i10 + a1 * i11
+        n0, n1 = nu[0], nu[1]
+        nis = n0 * (i00 * n0 + i10 * n1) + n1 * (i10 * n0 + i11 * n1)
+    else:
+        if not cholesky_lower(S, rows, L):
+            return flags | FLAG_S_NOT_PD, np.nan, rows
+        # K^T = S^-1 (C P) column by column of (C P) = PCt^T  (23a), no inverse
+        for i in range(n):
+            for r in range(rows):
+                sol[r] = PCt[i, r]
+            cholesky_solve_inplace(L, rows, sol)
+            for r in range(rows):
+                Kbuf[i, r] = sol[r]
+        # NIS = nu^T S^-1 nu
         for r in range(rows):
-            sol[r] = PCt[i, r]
+            sol[r] = nu[r]
         cholesky_solve_inplace(L, rows, sol)
+        nis = 0.0
         for r in range(rows):
-            Kbuf[i, r] = sol[r]
-    # NIS = nu^T S^-1 nu
-    for r in range(rows):
-        sol[r] = nu[r]
-    cholesky_solve_inplace(L, rows, sol)
-    nis = 0.0
-    for r in range(rows):
-        nis += nu[r] * sol[r]
+            nis += nu[r] * sol[r]
     # (23b)
     for i in range(n):
         s = 0.0
         for r in range(rows):
             s += Kbuf[i, r] * nu[r]
         x[i] += s
-    # (23c) Joseph form: (I - K C) P (I - K C)^T + K S_h K^T
+    # (23c) Joseph form (I - K C) P (I - K C)^T + K S_h K^T, multiplied out through the
+    # rows-wide factors (n^2 rows products instead of two n^3 matrix products):
+    # T = (I - K C) P = P - K (P C^T)^T  (P symmetric), then
+    # T (I - K C)^T = T - (T C^T) K^T, with T C^T in the first columns of TCt.
     for i in range(n):
         for j in range(n):
-            s = 1.0 if i == j else 0.0
+            s = P[i, j]
             for r in range(rows):
-                s -= Kbuf[i, r] * Cbuf[r, j]
-            IKC[i, j] = s
-    for i in range(n):
-        for j in range(n):
-            s = 0.0
-            for k in range(n):
-                s += IKC[i, k] * P[k, j]
+                s -= Kbuf[i, r] * PCt[j, r]
             T[i, j] = s
     for i in range(n):
-        for j in range(i, n):
+        for r in range(rows):
             s = 0.0
             for k in range(n):
-                s += T[i, k] * IKC[j, k]
+                s += T[i, k] * Cbuf[r, k]
+            TCt[i, r] = s
+    for i in range(n):
+        for j in range(i, n):
+            s = T[i, j]
             for r in range(rows):
-                s += Kbuf[i, r] * shv[r] * Kbuf[j, r]
+                s += Kbuf[j, r] * (Kbuf[i, r] * shv[r] - TCt[i, r])
             P[i, j] = s
             P[j, i] = s
     return flags, nis, rows
@@ -318,7 +344,7 @@ def monitor(nis, rows, cfg, ring, aux):
 
 @njit(cache=CACHE, error_model='numpy')
 def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
-         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol, shv,
+         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv,
          ring, aux, info, innov):
     """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
 
@@ -339,7 +365,7 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
         info[INFO_NIS_MEAN] = aux[AUX_NIS_MEAN]
         return flags
     if cfg[CFG_CORRECT] > 0.5:
-        uflags, nis, rows = update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, IKC, S, LS,
+        uflags, nis, rows = update(x, P, z, zmask, Sh, p, Cbuf, hbuf, Kbuf, PCt, T, TCt, S, LS,
                                    nu, sol, shv, innov)
         flags |= uflags
         info[INFO_NIS] = nis
@@ -358,7 +384,7 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
 
 @njit(cache=CACHE, error_model='numpy')
 def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
-        kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol, shv,
+        kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv,
         ring, aux, info, innov, X_out, P_out, info_out, innov_out):
     """Offline loop over an update grid with constant step hfull [s].
 
@@ -383,7 +409,7 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
             zk[r] = Z[k, r]
             mk[r] = M[k, r]
         flags = step(x, P, hfull, u0, u1, w, zk, mk, Sf, Sh, p, cfg,
-                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS,
+                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS,
                      nu, sol, shv, ring, aux, info, innov)
         for i in range(n):
             X_out[k, i] = x[i]
@@ -403,7 +429,7 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
 @njit(cache=CACHE, error_model='numpy')
 def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_new,
             u_last, w, Sf, Sh, p, cfg, stop_mask,
-            kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS, nu, sol,
+            kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol,
             shv, ring, aux, info, innov, zi, mi, ui):
     """Online: take every update-grid step with grid time in (t_prev, t_new] [s].
 
@@ -435,7 +461,7 @@ def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_
         for i in range(2):
             ui[i] = u_prev[i] + (u_new[i] - u_prev[i]) * frac
         flags = step(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg,
-                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, IKC, Lp, S, LS,
+                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS,
                      nu, sol, shv, ring, aux, info, innov)
         for i in range(2):
             u_last[i] = ui[i]

@@ -82,7 +82,7 @@ class FilterWorkspace:
     Kbuf: np.ndarray    # (n, m): Kalman gain
     PCt: np.ndarray     # (n, n): P C^T in the first columns
     T: np.ndarray       # (n, n): (I - K C) P
-    IKC: np.ndarray     # (n, n): I - K C
+    TCt: np.ndarray     # (n, n): T C^T in the first columns (Joseph form)
     Lp: np.ndarray      # (n, n): Cholesky factor of P (positive-definiteness check)
     S: np.ndarray       # (m, m): innovation covariance
     LS: np.ndarray      # (m, m): its Cholesky factor
@@ -99,7 +99,7 @@ class FilterWorkspace:
         return cls(kx=np.zeros((8, n)), kP=np.zeros((8, n, n)), xs=np.zeros(n),
                    Ps=np.zeros((n, n)), fx=np.zeros(n), Ab=np.zeros((n, n)), ubuf=np.zeros(2),
                    Cbuf=np.zeros((m, n)), hbuf=np.zeros(m), Kbuf=np.zeros((n, m)),
-                   PCt=np.zeros((n, n)), T=np.zeros((n, n)), IKC=np.zeros((n, n)),
+                   PCt=np.zeros((n, n)), T=np.zeros((n, n)), TCt=np.zeros((n, n)),
                    Lp=np.zeros((n, n)), S=np.zeros((m, m)), LS=np.zeros((m, m)),
                    nu=np.zeros(m), sol=np.zeros(m), shv=np.zeros(m),
                    ring=np.zeros(max(1, int(nis_window))), aux=np.zeros(AUX_SIZE),
@@ -108,7 +108,7 @@ class FilterWorkspace:
     def arrays(self) -> tuple:
         """The workspace in the argument order of step / run / advance."""
         return (self.kx, self.kP, self.xs, self.Ps, self.fx, self.Ab, self.ubuf, self.Cbuf,
-                self.hbuf, self.Kbuf, self.PCt, self.T, self.IKC, self.Lp, self.S, self.LS,
+                self.hbuf, self.Kbuf, self.PCt, self.T, self.TCt, self.Lp, self.S, self.LS,
                 self.nu, self.sol, self.shv, self.ring, self.aux, self.info, self.innov)
 
     def predict_arrays(self) -> tuple:
