@@ -591,6 +591,27 @@ class SoakResult:
         return out
 
 
+#: Parameters that make the 10 kHz stream reliable with deep queues end to end (driver ->
+#: RLS, driver -> recorder follows the publisher): with them, a CPU-starved machine makes the
+#: pipeline lag instead of dropping blocks, so sequence gaps measure the pipeline's own losses.
+RELIABLE_STREAM_PARAMS: dict[str, dict[str, str]] = {
+    'amplifier_sim': {'qos_overrides./tplatform/electrical.publisher.reliability': 'reliable',
+                      'qos_overrides./tplatform/electrical.publisher.depth': '1000'},
+    'capacitance_estimator': {
+        'qos_overrides./tplatform/electrical.subscription.reliability': 'reliable',
+        'qos_overrides./tplatform/electrical.subscription.depth': '1000'},
+}
+
+
+def merge_params(*tables: dict[str, dict[str, str]] | None) -> dict[str, dict[str, str]]:
+    """Per-node parameter overrides, later tables winning."""
+    out: dict[str, dict[str, str]] = {}
+    for table in tables:
+        for node, values in (table or {}).items():
+            out.setdefault(node, {}).update(values)
+    return out
+
+
 def run_soak(duration_s: float, workdir: Path, length_map: Path, *, report_every_s: float = 60.0,
              warmup_s: float = DEFAULT_WARMUP_S, scenario: str = 'sine', seed: int = 1,
              ekf: bool | None = None, rss_every_s: float = 5.0, start_timeout_s: float = 180.0,
@@ -693,6 +714,10 @@ def main(argv: list[str] | None = None) -> int:
                     help=f'allowed RSS growth per process after the warm-up [MB] (default {DEFAULT_RSS_BOUND_MB:g})')
     ap.add_argument('--scenario', default='sine', help='amplifier_sim scenario (default sine)')
     ap.add_argument('--no-ekf', action='store_true', help='run without pose_estimator')
+    ap.add_argument('--transport', choices=('sensor_data', 'reliable'), default='sensor_data',
+                    help='QoS of the 10 kHz stream: sensor_data (the default of the nodes: a '
+                         'starved machine drops blocks) or reliable (deep reliable queues: a starved '
+                         'machine lags instead, and gaps are the pipeline\'s own losses)')
     ap.add_argument('--ekf-platform', default='plant_default.yaml',
                     help='platform_file of pose_estimator (default plant_default.yaml, the plant '
                          'the simulator plays; config/estimation names paper_appendix.yaml)')
@@ -715,7 +740,9 @@ def main(argv: list[str] | None = None) -> int:
         result = run_soak(args.duration, workdir, length_map, report_every_s=args.report_every,
                           warmup_s=args.warmup, scenario=args.scenario,
                           ekf=False if args.no_ekf else None,
-                          params={'pose_estimator': {'platform_file': args.ekf_platform}})
+                          params=merge_params(
+                              RELIABLE_STREAM_PARAMS if args.transport == 'reliable' else None,
+                              {'pose_estimator': {'platform_file': args.ekf_platform}}))
     finally:
         rclpy.try_shutdown()
     print(summary(result, args.rss_bound, args.warmup), flush=True)

@@ -34,6 +34,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos_overriding_options import QoSOverridingOptions
 
 from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
                                         GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
@@ -76,12 +77,18 @@ class AmplifierSim(Node):
         start_ns = self.get_clock().now().nanoseconds
         self.sim = HardwareSimulator(values, start_ns=start_ns)
         self.add_on_set_parameters_callback(self._check_rating)
+        # Sensor-data QoS by default, as a DAQ driver; overridable by parameters
+        # (qos_overrides./tplatform/electrical.publisher.reliability etc.) for lossless runs.
+        overridable = QoSOverridingOptions.with_default_policies()
         self.pub_electrical = self.create_publisher(ElectricalSamples, ELECTRICAL_TOPIC,
-                                                    qos_profile_sensor_data)
+                                                    qos_profile_sensor_data,
+                                                    qos_overriding_options=overridable)
         self.pub_applied = self.create_publisher(VoltageCommand, APPLIED_VOLTAGE_TOPIC,
-                                                 qos_profile_sensor_data)
+                                                 qos_profile_sensor_data,
+                                                 qos_overriding_options=overridable)
         self.pub_camera = self.create_publisher(CameraMeasurement, GROUND_TRUTH_TOPIC,
-                                                qos_profile_sensor_data)
+                                                qos_profile_sensor_data,
+                                                qos_overriding_options=overridable)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
                                  QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
