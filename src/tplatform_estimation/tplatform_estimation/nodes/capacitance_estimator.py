@@ -31,9 +31,7 @@ from collections import deque
 from pathlib import Path
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -47,7 +45,7 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       CapacitanceEstimator, ChannelStatus, EstimatorConfig,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
-from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.cli import run_node
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DIAGNOSTICS_TOPIC = '/diagnostics'
@@ -343,23 +341,8 @@ def _text(value) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    if print_help_if_asked(__doc__, argv):
-        return 0
-    rclpy.init(args=argv if argv is not None else sys.argv)
-    try:
-        node = CapacitanceEstimatorNode()
-    except ParameterError as exc:
-        print(f'{NODE_NAME}: {exc}', file=sys.stderr, flush=True)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(CapacitanceEstimatorNode, __doc__, argv, name=NODE_NAME,
+                    startup_errors=(ParameterError,))
 
 
 if __name__ == '__main__':

@@ -30,11 +30,9 @@ import time
 from collections import deque
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -49,7 +47,7 @@ from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, PoseEstimato
                                              resolve_platform_file)
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_estimation.params import ParameterError, Value
-from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.cli import run_node
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
@@ -384,23 +382,8 @@ class PoseEstimatorNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    if print_help_if_asked(__doc__, argv):
-        return 0
-    rclpy.init(args=argv if argv is not None else sys.argv)
-    try:
-        node = PoseEstimatorNode()
-    except ParameterError as exc:
-        print(f'{NODE_NAME}: {exc}', file=sys.stderr, flush=True)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(PoseEstimatorNode, __doc__, argv, name=NODE_NAME,
+                    startup_errors=(ParameterError,))
 
 
 if __name__ == '__main__':

@@ -16,15 +16,13 @@ import importlib
 import sys
 from pathlib import Path
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
 
 from tplatform_estimation import bagio
 from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
-from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.cli import run_node
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DEFAULT_TOPICS = (
@@ -91,25 +89,10 @@ class Recorder(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    if print_help_if_asked(__doc__, argv):
-        return 0
-    rclpy.init(args=argv if argv is not None else sys.argv)
-    try:
-        node = Recorder()
-    except (ParameterError, bagio.BagError, OSError, WriterError) as exc:
-        # a bad parameter or an unwritable/existing bag: say so, no traceback
-        print(f'recorder: cannot start: {exc}', file=sys.stderr, flush=True)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.close()
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    # a bad parameter or an unwritable/existing bag: say so, no traceback
+    return run_node(Recorder, __doc__, argv, name='recorder',
+                    startup_errors=(ParameterError, bagio.BagError, OSError, WriterError),
+                    on_stop=Recorder.close)
 
 
 if __name__ == '__main__':

@@ -13,3 +13,37 @@ def print_help_if_asked(doc: str, argv: list[str] | None = None) -> bool:
         print('\nParameters are ROS parameters: --ros-args --params-file FILE, or -p name:=value.')
         return True
     return False
+
+
+def run_node(factory, doc: str, argv: list[str] | None = None, *, name: str,
+             startup_errors: tuple[type[BaseException], ...] = (),
+             on_stop=None) -> int:
+    """The entry point every node shares: ``--help``, rclpy.init, build the node, spin until
+    Ctrl-C or shutdown, clean up.
+
+    A node that cannot start because of its configuration (one of ``startup_errors``, e.g. a
+    ParameterError naming the key) prints the reason without a traceback and returns 2.
+    ``on_stop(node)`` runs before the node is destroyed (stop threads, close files).
+    """
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+
+    if print_help_if_asked(doc, argv):
+        return 0
+    rclpy.init(args=argv if argv is not None else sys.argv)
+    try:
+        node = factory()
+    except startup_errors as exc:
+        print(f'{name}: cannot start: {exc}', file=sys.stderr, flush=True)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if on_stop is not None:
+            on_stop(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

@@ -30,7 +30,6 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import SetParametersResult
 from rclpy._rclpy_pybind11 import RCLError
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -39,7 +38,7 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
                                         GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
 from tplatform_estimation.params import ParameterError
-from tplatform_estimation.ros.cli import print_help_if_asked
+from tplatform_estimation.ros.cli import run_node
 from tplatform_estimation.ros.parameters import DeclaredParameters
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
@@ -265,24 +264,9 @@ class AmplifierSim(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    if print_help_if_asked(__doc__, argv):
-        return 0
-    rclpy.init(args=argv if argv is not None else sys.argv)
-    try:
-        node = AmplifierSim()
-    except (ParameterError, FileNotFoundError, ValueError) as exc:
-        print(f'amplifier_sim: cannot start: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.stop()
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(AmplifierSim, __doc__, argv, name='amplifier_sim',
+                    startup_errors=(ParameterError, FileNotFoundError, ValueError),
+                    on_stop=AmplifierSim.stop)
 
 
 if __name__ == '__main__':
