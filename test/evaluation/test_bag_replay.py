@@ -1,6 +1,6 @@
 """Bag replay through the live nodes equals the offline evaluation, message for message.
 
-A slice of a committed bag is replayed by ``bag_player`` (its own process) into
+A committed bag (or a slice of it) is replayed by ``bag_player`` (its own process) into
 ``capacitance_estimator`` -> two ``pose_estimator`` processes (EKF3 and EKF2, with
 the Table I configurations); this test subscribes to their /tplatform/state over
 DDS. Every estimate of ``evaluate``'s offline path on the same slice must arrive
@@ -26,15 +26,18 @@ from tplatform_estimation.evaluation.metrics import pose_rms_errors
 from tplatform_estimation.evaluation.recording import load_recording, slice_bag
 from tplatform_estimation.evaluation.run import evaluate_recording
 
-#: Seconds of each committed bag replayed (CI time: about 20 s per replay).
-SLICE_S = 6.0
-#: Replay speed: the recorded timing at half speed keeps both cores of CI out of saturation.
-RATE = 0.5
+#: Seconds of each committed bag replayed: None = the whole bag (30-34 s), since the error
+#: targets are those of whole runs (a 6 s slice of steps holds mostly its first snap-through).
+SLICE_S = None
+#: Replay speed: the recorded timing (1 kHz blocks), as on the robot.
+RATE = 1.0
 #: (scenario, alpha limits EKF3 / EKF2 [deg]) of issue 8.
 CASES = (('steps', 0.5, 0.6), ('manual_pushing', 0.8, 0.9))
-DEEP = '10000'
-#: Seconds at the start of a slice not scored against the targets (initial convergence).
-SKIP_S = 1.0
+#: Queue depth of every hop: 100 s of 1 kHz messages, so that a node running behind real
+#: time on a busy CI machine queues its input instead of losing it.
+DEEP = '100000'
+#: Seconds at the start not scored against the targets (0: scored as Table I).
+SKIP_S = 0.0
 
 
 def _qos_args(*entities: str) -> list[str]:
@@ -98,6 +101,19 @@ def _wait(predicate, timeout: float) -> bool:
     return predicate()
 
 
+def _wait_while_arriving(collector, expected: dict, idle: float) -> None:
+    """Until every stream has its expected count, or none grew for ``idle`` seconds (a node
+    still working through its queue keeps the wait alive)."""
+    last, t_last = None, time.monotonic()
+    while time.monotonic() - t_last < idle:
+        counts = tuple(len(collector.got[lab]) for lab in expected)
+        if all(c >= expected[lab] for c, lab in zip(counts, expected)):
+            return
+        if counts != last:
+            last, t_last = counts, time.monotonic()
+        time.sleep(0.2)
+
+
 @pytest.mark.parametrize('scenario,limit_ekf3,limit_ekf2', CASES)
 def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node, scenario,
                                                limit_ekf3, limit_ekf2):
@@ -130,32 +146,32 @@ def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node,
                      and node.count_publishers(bagio.ACTUATOR_STATE_TOPIC) >= 1
                      and all(node.count_publishers(f'/tplatform/state_{lab.lower()}') >= 1
                              for lab in configs), 90.0), 'nodes did not come up'
-        time.sleep(1.0)   # let the nodes' own endpoints match each other
+        time.sleep(3.0)   # let the nodes' own endpoints match each other (graph != matched)
         player = subprocess.run(
             [str(installed_executable('tplatform_estimation', 'bag_player')), str(bag),
              '--rate', str(RATE), '--reliable', '--topics', bagio.ELECTRICAL_TOPIC,
              '--wait-for-subscribers', '1'],
-            capture_output=True, text=True, timeout=SLICE_S / RATE + 120)
+            capture_output=True, text=True, timeout=(SLICE_S or 60.0) / RATE + 120)
         assert player.returncode == 0, player.stdout + player.stderr
         expected = {lab: offline.estimates[lab].stamp_ns.shape[0] for lab in configs}
-        _wait(lambda: all(len(collector.got[lab]) >= expected[lab] for lab in configs), 60.0)
+        _wait_while_arriving(collector, expected, idle=20.0)
     finally:
         collector.close()
 
     for label in configs:
         est = offline.estimates[label]
         got = collector.got[label]
-        assert len(got) == est.stamp_ns.shape[0], (
-            f'{label}: received {len(got)} of {est.stamp_ns.shape[0]} estimates')
         stamps = np.array([m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec for m in got])
+        missing = np.setdiff1d(est.stamp_ns, stamps)
+        assert len(got) == est.stamp_ns.shape[0], (
+            f'{label}: received {len(got)} of {est.stamp_ns.shape[0]} estimates; missing '
+            f'{missing.size}, first {missing[:3] * 1e-9} s, last {missing[-3:] * 1e-9} s')
         np.testing.assert_array_equal(stamps, est.stamp_ns)
         q = np.array([m.q for m in got])
         q_dot = np.array([m.q_dot for m in got])
         np.testing.assert_allclose(q, est.q, rtol=1e-12, atol=1e-15)
         np.testing.assert_allclose(q_dot, est.q_dot, rtol=1e-9, atol=1e-12)
         assert all(m.model == TABLE_ESTIMATORS[label]['model'] for m in got)
-        # the filters' initial convergence (kinematic start) is left out of a short slice's
-        # score: over a whole run (Table I, test_table1.py) it is negligible
         live = pose_rms_errors(rec.truth_t, rec.truth_q, stamps * 1e-9, q, skip_s=SKIP_S)
         limit = limit_ekf3 if label == 'EKF3' else limit_ekf2
         assert live.alpha_deg <= limit, f'{scenario} {label}: alpha RMS {live.alpha_deg:.3f} deg'

@@ -176,11 +176,11 @@ def _topics_of(path: Path) -> set[str]:
         raise bagio.BagError(f'cannot read bag {path}: {type(exc).__name__}: {exc}') from exc
 
 
-def slice_bag(source: str | Path, dest: str | Path, duration: float, *,
+def slice_bag(source: str | Path, dest: str | Path, duration: float | None, *,
               topics: tuple[str, ...] | None = None) -> int:
-    """Copy the first ``duration`` [s] (by log time) of ``source`` to a new bag ``dest``, the
-    recorded bytes unchanged, only ``topics`` (default all); returns the messages written.
-    For replay tests and quick runs on a part of a committed recording."""
+    """Copy the first ``duration`` [s] (by log time; None: all) of ``source`` to a new bag
+    ``dest``, the recorded bytes unchanged, only ``topics`` (default all); returns the
+    messages written. For replay tests and quick runs on a part of a committed recording."""
     from rosbags.highlevel import AnyReader
 
     source = Path(source)
@@ -195,7 +195,9 @@ def slice_bag(source: str | Path, dest: str | Path, duration: float, *,
         t_end = None
         for conn, log_time, raw in reader.messages(connections=conns):
             if t_end is None:
-                t_end = log_time + int(round(duration * 1e9))
+                t_end = log_time + int(round(duration * 1e9)) if duration is not None \
+                    else None
+                t_end = t_end if t_end is not None else 2 ** 63 - 1
             if log_time >= t_end:
                 break
             out.write_raw(conn.topic, bytes(raw), log_time)
