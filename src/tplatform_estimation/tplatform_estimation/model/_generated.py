@@ -1763,7 +1763,7 @@ def full_C(x, p, out):
     out[1, 4] = 0.0
     out[1, 5] = 0.0
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def full_fA(x, u, w, p, f_out, A_out):
     """Eq. (12) f_x(x, u) + [0; M^-1 w] into f_out[6] and A = df_x/dx into A_out[6, 6] (arguments as full_f)."""
     q_x = x[0]
@@ -2190,7 +2190,7 @@ def full_fA(x, u, w, p, f_out, A_out):
     A_out[5, 4] = -t146*t154
     A_out[5, 5] = -t146*(p_d_alpha + (0.5)*t150 + (0.5)*t152)
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def full_hC(x, p, h_out, C_out):
     """Eq. (12) y = l_DE(q) [m] into h_out[2] and C = dh_x/dx into C_out[2, 6]."""
     q_x = x[0]
@@ -3441,7 +3441,7 @@ def reduced_C(xi, p, out):
     out[1, 2] = 0.0
     out[1, 3] = 0.0
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def reduced_fA(xi, u, p, f_out, A_out):
     """Eq. (17) f_xi(xi, u) into f_out[4] and A = df_xi/dxi into A_out[4, 4] (arguments as reduced_f)."""
     q_x = xi[0]
@@ -4006,7 +4006,7 @@ def reduced_fA(xi, u, p, f_out, A_out):
     A_out[3, 2] = -0.5*Mri_12*t469 - 0.5*Mri_22*t473
     A_out[3, 3] = -0.5*Mri_12*t474 - 0.5*Mri_22*t475
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def reduced_hC(xi, p, h_out, C_out):
     """Eq. (17) zeta = l_DE(q(r)) [m] into h_out[2] and C = dh_xi/dxi into C_out[2, 4]."""
     q_x = xi[0]

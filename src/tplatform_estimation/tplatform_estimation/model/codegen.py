@@ -343,6 +343,8 @@ class Kernel:
     # Several outputs (outputs is a tuple of matrices): one argument per matrix, these names.
     # One CSE runs over all of them, so a subexpression shared by f and A is computed once.
     out_names: tuple[str, ...] = ()
+    # numba options of the kernel's @njit (besides cache=True)
+    njit_options: str = ''
 
 
 def _param_input(s: Symbols) -> Input:
@@ -368,7 +370,8 @@ def _emit(kernel: Kernel, printer: KernelPrinter) -> str:
     for e in [e for _, e in replacements] + reduced:
         free |= e.free_symbols
     args = [inp.name for inp in kernel.inputs] + out_args
-    lines = ['@njit(cache=True)', f"def {kernel.name}({', '.join(args)}):",
+    options = ', '.join(['cache=True'] + ([kernel.njit_options] if kernel.njit_options else []))
+    lines = [f'@njit({options})', f"def {kernel.name}({', '.join(args)}):",
              f'    """{kernel.doc}"""']
     pre_syms = {sym for sym, _ in pre}
     for inp in kernel.inputs:
@@ -413,6 +416,10 @@ def _emit(kernel: Kernel, printer: KernelPrinter) -> str:
 
 def _zero_safe(m: sp.Matrix) -> sp.Matrix:
     return m.applyfunc(lambda e: sp.Float(0.0) if e == 0 else e)
+
+
+# numba options of the combined kernels (see full_fA in build_kernels)
+COMBINED_NJIT = "error_model='numpy'"
 
 
 def build_kernels() -> list[Kernel]:
@@ -476,11 +483,16 @@ def build_kernels() -> list[Kernel]:
     # f and A (h and C) at the same point in one kernel, for the EKF's integrator stages
     # (update): one CSE over both, the shared subexpressions computed once. Same
     # mathematics as full_f + full_A (full_h + full_C); results agree to rounding.
+    # error_model='numpy': a zero divisor (only in a diverged state) gives inf/NaN,
+    # which the filter detects and reports (FLAG_NONFINITE), instead of an exception
+    # out of the compiled loop; and no zero test per division.
     kernels.append(Kernel('full_fA', 'Eq. (12) f_x(x, u) + [0; M^-1 w] into f_out[6] and '
                           'A = df_x/dx into A_out[6, 6] (arguments as full_f).',
-                          (xin, uin, win, P), (f, A), out_names=('f_out', 'A_out')))
+                          (xin, uin, win, P), (f, A), out_names=('f_out', 'A_out'),
+                          njit_options=COMBINED_NJIT))
     kernels.append(Kernel('full_hC', 'Eq. (12) y = l_DE(q) [m] into h_out[2] and C = dh_x/dx '
-                          'into C_out[2, 6].', (xin, P), (lde, C), out_names=('h_out', 'C_out')))
+                          'into C_out[2, 6].', (xin, P), (lde, C), out_names=('h_out', 'C_out'),
+                          njit_options=COMBINED_NJIT))
     kernels.append(Kernel('full_energy', 'Eq. (4): 1/2 q_dot^T M q_dot + V(q) [J].', (xin, P),
                           total_energy(s)))
 
@@ -516,7 +528,7 @@ def build_kernels() -> list[Kernel]:
             syms |= e.free_symbols
         return tuple((sym, e) for sym, e in qy_pre if sym in syms)
 
-    def kern(name, doc, inputs, outputs_fn, extra_pre=(), out_names=()):
+    def kern(name, doc, inputs, outputs_fn, extra_pre=(), out_names=(), njit_options=''):
         out = outputs_fn()
         out = tuple(with_qy(o) for o in out) if out_names else with_qy(out)
         extra = tuple((sym, sub(e)) for sym, e in extra_pre)
@@ -526,7 +538,8 @@ def build_kernels() -> list[Kernel]:
             flat = [out] if not isinstance(out, sp.MatrixBase) else list(out)
         # q_y(r) and its derivatives first (they depend on r only), then the extra prelude.
         kernels.append(Kernel(name, doc, inputs, out,
-                              needed(flat + [e for _, e in extra]) + extra, out_names))
+                              needed(flat + [e for _, e in extra]) + extra, out_names,
+                              njit_options))
 
     kern('q_of_r', 'Eq. (14)-(15): q(r) = [q_x, q_y(q_x, alpha), alpha] [m, m, rad]; '
          'r = [q_x, alpha], out[3].', (rin, P), lambda: red.q_of_r)
@@ -557,10 +570,10 @@ def build_kernels() -> list[Kernel]:
     kern('reduced_fA', 'Eq. (17) f_xi(xi, u) into f_out[4] and A = df_xi/dxi into '
          'A_out[4, 4] (arguments as reduced_f).', (xiin, uin, P),
          lambda: (f_structured, _zero_safe(A_xi)), extra_pre=A_pre,
-         out_names=('f_out', 'A_out'))
+         out_names=('f_out', 'A_out'), njit_options=COMBINED_NJIT)
     kern('reduced_hC', 'Eq. (17) zeta = l_DE(q(r)) [m] into h_out[2] and C = dh_xi/dxi into '
          'C_out[2, 4].', (xiin, P), lambda: (lde_r, _zero_safe(lde_r.jacobian(xi))),
-         out_names=('h_out', 'C_out'))
+         out_names=('h_out', 'C_out'), njit_options=COMBINED_NJIT)
     kern('reduced_energy', '1/2 r_dot^T M_r r_dot + V(q(r)) [J].', (xiin, P),
          lambda: reduced_energy(s, red))
     return kernels
