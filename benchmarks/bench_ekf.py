@@ -70,13 +70,17 @@ def time_compiled(est: PoseEstimator, run, rate: float, repeats: int) -> tuple[f
     return best / (K - 1), subs, ok
 
 
-def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray) -> tuple[float, float]:
-    """Seconds per evaluation of f + A and of h + C of the bound model (compiled loop)."""
+def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray,
+                combined: bool = True) -> tuple[float, float]:
+    """Seconds per evaluation of f + A and of h + C of the bound model (compiled loop):
+    ``combined``: the kernels model_fA and model_hC that the filter calls (one CSE over
+    f and A, h and C); else the separate model_f then model_A, model_h then model_C."""
     import importlib  # noqa: PLC0415
 
     from numba import njit  # noqa: PLC0415
     mod = importlib.import_module(kn.PLATFORM_KERNEL_MODULES[model])
     f, A, h, C = mod.model_f, mod.model_A, mod.model_h, mod.model_C
+    fA, hC = mod.model_fA, mod.model_hC
 
     # two copies of p, alternated, and a varying x keep the compiler from hoisting
     # parameter-only subexpressions out of the loop (the filter cannot either)
@@ -86,8 +90,11 @@ def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray) -> tupl
         for i in range(N):
             for j in range(x.shape[0]):
                 x[j] += 1e-15 * (1 - 2 * (i & 1))
-            f(x, u, w, p2[i & 1], fo)
-            A(x, u, w, p2[i & 1], Ao)
+            if combined:
+                fA(x, u, w, p2[i & 1], fo, Ao)
+            else:
+                f(x, u, w, p2[i & 1], fo)
+                A(x, u, w, p2[i & 1], Ao)
             s += fo[-1] + Ao[-1, -1]
         return s
 
@@ -97,8 +104,11 @@ def model_costs(model: str, p: np.ndarray, x: np.ndarray, u: np.ndarray) -> tupl
         for i in range(N):
             for j in range(x.shape[0]):
                 x[j] += 1e-15 * (1 - 2 * (i & 1))
-            h(x, p2[i & 1], ho)
-            C(x, p2[i & 1], Co)
+            if combined:
+                hC(x, p2[i & 1], ho, Co)
+            else:
+                h(x, p2[i & 1], ho)
+                C(x, p2[i & 1], Co)
             s += ho[0] + Co[0, 0]
         return s
 
@@ -252,10 +262,12 @@ def main(argv: list[str] | None = None) -> int:
     for model in ('EKF2', 'EKF3'):
         mdl = build_model(model, args.platform)
         x = mdl.state_from_full(run.x[0])
+        fa_sep, hc_sep = model_costs(model, mdl.p, x, run.u[len(run.u) // 4], combined=False)
         fa, hc = model_costs(model, mdl.p, x, run.u[len(run.u) // 4])
         floors[model] = (fa, hc)
         print(f'{model}: one evaluation of f + A costs {fa * 1e6:.3f} us, of h + C '
-              f'{hc * 1e6:.3f} us (model kernels alone)')
+              f'{hc * 1e6:.3f} us (combined kernels fA, hC the filter calls; separate '
+              f'f then A {fa_sep * 1e6:.3f} us, h then C {hc_sep * 1e6:.3f} us)')
     print('floor = model evaluations per step x their cost (fwe 1, rk4 4, rk45 6 per attempt '
           'after the first): what the filter cannot go below with these kernels')
     header = (f"{'model':5} {'integ':5} {'rate [Hz]':>9} {'us/step':>9} {'floor us':>9} "
