@@ -52,9 +52,11 @@ class NoiseChoice:
 
     def describe(self) -> str:
         sf = self.config.S_f
-        return (f'{self.label}: noise from {self.source}; velocity noise x{self.factors[0]:g} '
-                f'(q_x_dot), x{self.factors[1]:g} (alpha_dot); calibration alpha RMS '
-                f'{self.calibration_alpha[0]:.3f} -> {self.calibration_alpha[1]:.3f} deg; '
+        widened = (f'velocity noise x{self.factors[0]:g} (q_x_dot), x{self.factors[1]:g} '
+                   f'(alpha_dot); calibration alpha RMS {self.calibration_alpha[0]:.3f} -> '
+                   f'{self.calibration_alpha[1]:.3f} deg'
+                   if np.all(np.isfinite(self.calibration_alpha)) else 'not widened')
+        return (f'{self.label}: noise from {self.source}; {widened}; '
                 f'S_f = [{", ".join(f"{x:.3g}" for x in sf)}], '
                 f'S_h = [{", ".join(f"{x:.3g}" for x in self.config.S_h)}]')
 
