@@ -22,8 +22,10 @@ EPILOG = """examples:
 
 The length map comes from CALIBRATION/length_map.yaml; if there is none, it is
 fitted on the calibration bag (sine) among the bags, and the output says so. The
-estimators' parameters are config/estimation/pose_estimator.yaml, with tuned noise
-of the calibration folder where it has some for the configuration.
+estimators' parameters are config/estimation/pose_estimator.yaml, with the identified
+platform and the tuned noise of the calibration folder (tune_noise on the calibration
+bag where it has none), then the velocity process noise widened as far as the
+calibration error allows (5 %; --no-widening: as tuned). See docs/EVALUATION.md.
 Exit status: 0 done, 1 bad input (message names the bag or file), 3 targets missed
 with --check.
 """
