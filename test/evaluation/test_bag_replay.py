@@ -29,8 +29,10 @@ from tplatform_estimation.evaluation.run import evaluate_recording
 #: Seconds of each committed bag replayed: None = the whole bag (30-34 s), since the error
 #: targets are those of whole runs (a 6 s slice of steps holds mostly its first snap-through).
 SLICE_S = None
-#: Replay speed: the recorded timing (1 kHz blocks), as on the robot.
-RATE = 1.0
+#: Replay speed: half the recorded timing. At 1.0 on a loaded 2-core machine the EKF3 node
+#: fell several seconds behind; bag_player then exits 10 s after its last message
+#: (wait_for_all_acked) and the unacknowledged tail is lost.
+RATE = 0.5
 #: (scenario, alpha limits EKF3 / EKF2 [deg]) of issue 8.
 CASES = (('steps', 0.5, 0.6), ('manual_pushing', 0.8, 0.9))
 #: Queue depth of every hop: 100 s of 1 kHz messages, so that a node running behind real
