@@ -30,6 +30,9 @@ from tplatform_estimation.nodes.recorder import import_message_type
 # Reliable history per topic: how far the player may run ahead of a subscriber
 # before DDS drops the oldest unacknowledged message (10 s of a 1 kHz stream).
 RELIABLE_DEPTH = 10_000
+# With --reliable, how long the player stays up after the last message so that slow
+# subscribers still receive the tail (it leaves as soon as every subscriber has acknowledged) [s].
+FINAL_ACK_TIMEOUT_S = 120.0
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:
@@ -141,7 +144,7 @@ def play(node, args: argparse.Namespace) -> int:
         reader.close()
     for pub in pubs.values():
         # Let reliable subscribers receive the tail before the publishers vanish.
-        pub.wait_for_all_acked(Duration(seconds=10 if args.reliable else 1))
+        pub.wait_for_all_acked(Duration(seconds=FINAL_ACK_TIMEOUT_S if args.reliable else 1))
     print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
     return 0
 
@@ -182,7 +185,7 @@ def play_records(node, args: argparse.Namespace) -> int:
         pubs[rec.topic].publish(rec.msg)
         count += 1
     for pub in pubs.values():
-        pub.wait_for_all_acked(Duration(seconds=10 if args.reliable else 1))
+        pub.wait_for_all_acked(Duration(seconds=FINAL_ACK_TIMEOUT_S if args.reliable else 1))
     for text in problems:
         print(f'bag_player: {text}', file=sys.stderr, flush=True)
     print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
