@@ -18,3 +18,9 @@ def appendix():
 @pytest.fixture(scope='session')
 def plant():
     return load_platform(PLANT)
+
+
+@pytest.fixture(params=['appendix', 'plant'])
+def p(request, appendix, plant):
+    """The p-vector of each parameter file in turn."""
+    return (appendix if request.param == 'appendix' else plant).to_array()

@@ -2,53 +2,12 @@
 h and C) give the same f, A, h, C as the separate kernels to rounding (relative 1e-12),
 and their Jacobians match central finite differences (relative 1e-6 per column)."""
 import numpy as np
-import pytest
 
+from derivative_support import (XI_SCALE, X_SCALE, assert_columns_close, central_difference,
+                                random_states)
 from tplatform_estimation import model
 
 REL = 1e-12
-N_STATES = 12
-# Step scale per coordinate: q_x, q_y [m], alpha [rad], then rates (as test_derivatives).
-X_SCALE = np.array([1e-2, 1e-3, 1.0, 0.1, 0.01, 1.0])
-XI_SCALE = X_SCALE[[0, 2, 3, 5]]
-
-
-def _states(seed):
-    """Random states within the workspace, inputs up to 2.9 kV, small external forces."""
-    rng = np.random.default_rng(seed)
-    q = np.column_stack([rng.uniform(-9e-3, 7e-3, N_STATES), rng.uniform(-1.2e-3, 0.0, N_STATES),
-                         rng.uniform(-0.3, 0.35, N_STATES)])
-    qd = rng.normal(0.0, [0.05, 0.005, 2.0], (N_STATES, 3))
-    u = rng.uniform(0.0, 2900.0, (N_STATES, 2)) ** 2
-    w = rng.normal(0.0, [0.02, 0.02, 1e-3], (N_STATES, 3))
-    return np.hstack([q, qd]), u, w
-
-
-def central_difference(fun, x, n_out, scale, rel_step=2e-6):
-    J = np.empty((n_out, x.size))
-    a, b = np.empty(n_out), np.empty(n_out)
-    for k in range(x.size):
-        h = rel_step * scale[k]
-        e = np.zeros(x.size)
-        e[k] = h
-        fun(x + e, a)
-        fun(x - e, b)
-        J[:, k] = (a - b) / (2 * h)
-    return J
-
-
-def assert_columns_close(exact, approx, rel=1e-6):
-    for k in range(exact.shape[1]):
-        ref = max(np.abs(exact[:, k]).max(), np.abs(approx[:, k]).max())
-        if ref == 0.0:
-            continue
-        err = np.abs(exact[:, k] - approx[:, k]).max() / ref
-        assert err < rel, f'column {k}: relative error {err:.2e}'
-
-
-@pytest.fixture(params=['appendix', 'plant'])
-def p(request, appendix, plant):
-    return (appendix if request.param == 'appendix' else plant).to_array()
 
 
 def assert_rounding_close(combined, separate, what):
@@ -61,7 +20,7 @@ def assert_rounding_close(combined, separate, what):
 
 
 def test_full_fA_equals_full_f_and_full_A(p):
-    xs, us, ws = _states(11)
+    xs, us, ws = random_states(11)
     for x, u, w in zip(xs, us, ws):
         f_sep, A_sep = np.empty(6), np.empty((6, 6))
         model.full_f(x, u, w, p, f_sep)
@@ -74,7 +33,7 @@ def test_full_fA_equals_full_f_and_full_A(p):
 
 
 def test_reduced_fA_equals_reduced_f_and_reduced_A(p):
-    xs, us, _ = _states(12)
+    xs, us, _ = random_states(12)
     for x, u in zip(xs, us):
         xi = x[[0, 2, 3, 5]].copy()
         f_sep, A_sep = np.empty(4), np.empty((4, 4))
@@ -88,7 +47,7 @@ def test_reduced_fA_equals_reduced_f_and_reduced_A(p):
 
 
 def test_hC_equals_h_and_C(p):
-    xs, _, _ = _states(13)
+    xs, _, _ = random_states(13)
     for x in xs:
         h_sep, C_sep = np.empty(2), np.empty((2, 6))
         model.full_h(x, p, h_sep)
@@ -108,7 +67,7 @@ def test_hC_equals_h_and_C(p):
 
 
 def test_combined_jacobians_against_finite_differences(p):
-    xs, us, ws = _states(14)
+    xs, us, ws = random_states(14)
     for x, u, w in zip(xs, us, ws):
         f, A = np.empty(6), np.empty((6, 6))
         model.full_fA(x, u, w, p, f, A)

@@ -6,51 +6,12 @@ import pytest
 
 from tplatform_estimation import model
 
-N_STATES = 12
-# Step scale per coordinate: q_x, q_y [m], alpha [rad], then rates.
-X_SCALE = np.array([1e-2, 1e-3, 1.0, 0.1, 0.01, 1.0])
-XI_SCALE = X_SCALE[[0, 2, 3, 5]]
-
-
-def _states(seed):
-    rng = np.random.default_rng(seed)
-    q = np.column_stack([rng.uniform(-9e-3, 7e-3, N_STATES), rng.uniform(-1.2e-3, 0.0, N_STATES),
-                         rng.uniform(-0.3, 0.35, N_STATES)])
-    qd = rng.normal(0.0, [0.05, 0.005, 2.0], (N_STATES, 3))
-    u = rng.uniform(0.0, 2900.0, (N_STATES, 2)) ** 2
-    w = rng.normal(0.0, [0.02, 0.02, 1e-3], (N_STATES, 3))
-    return np.hstack([q, qd]), u, w
-
-
-def central_difference(fun, x, n_out, scale, rel_step=2e-6):
-    J = np.empty((n_out, x.size))
-    a, b = np.empty(n_out), np.empty(n_out)
-    for k in range(x.size):
-        h = rel_step * scale[k]
-        e = np.zeros(x.size)
-        e[k] = h
-        fun(x + e, a)
-        fun(x - e, b)
-        J[:, k] = (a - b) / (2 * h)
-    return J
-
-
-def assert_columns_close(exact, approx, rel=1e-6):
-    for k in range(exact.shape[1]):
-        ref = max(np.abs(exact[:, k]).max(), np.abs(approx[:, k]).max())
-        if ref == 0.0:
-            continue
-        err = np.abs(exact[:, k] - approx[:, k]).max() / ref
-        assert err < rel, f'column {k}: relative error {err:.2e}'
-
-
-@pytest.fixture(params=['appendix', 'plant'])
-def p(request, appendix, plant):
-    return (appendix if request.param == 'appendix' else plant).to_array()
+from derivative_support import (XI_SCALE, X_SCALE, assert_columns_close, central_difference,
+                                random_states)
 
 
 def test_full_A_and_C(p):
-    xs, us, ws = _states(1)
+    xs, us, ws = random_states(1)
     for x, u, w in zip(xs, us, ws):
         A = np.empty((6, 6))
         model.full_A(x, u, w, p, A)
@@ -63,7 +24,7 @@ def test_full_A_and_C(p):
 
 
 def test_reduced_A_and_C(p):
-    xs, us, _ = _states(2)
+    xs, us, _ = random_states(2)
     for x, u in zip(xs, us):
         xi = x[[0, 2, 3, 5]].copy()
         A = np.empty((4, 4))
@@ -77,7 +38,7 @@ def test_reduced_A_and_C(p):
 
 
 def test_building_block_derivatives(p):
-    xs, us, _ = _states(3)
+    xs, us, _ = random_states(3)
     for x, u in zip(xs, us):
         q = x[:3].copy()
         J = np.empty((2, 3))
@@ -113,7 +74,7 @@ def test_building_block_derivatives(p):
 
 def test_q_of_r_solves_the_vertical_force_equation(p):
     """(14) is the exact solution of (13): dV_b/dq_y(q(r)) = tau_y."""
-    xs, _, _ = _states(4)
+    xs, _, _ = random_states(4)
     qr = np.empty(3)
     for x in xs:
         model.q_of_r(x[[0, 2]].copy(), p, qr)
@@ -124,7 +85,7 @@ def test_q_of_r_solves_the_vertical_force_equation(p):
 def test_reduced_model_is_the_constrained_full_model(p):
     """Lagrange with q = q(r): J_qr^T (M qdd - F(q, qd)) = 0 with qd = J_qr rd and
     qdd = J_qr rdd + (rd^T Hess(q_y) rd) e_y, where F = M full_f[3:] is the force of (12)."""
-    xs, us, _ = _states(5)
+    xs, us, _ = random_states(5)
     M = np.empty((3, 3))
     model.mass_matrix(p, M)
     for x, u in zip(xs, us):
