@@ -86,6 +86,34 @@ def _in_workspace(q0, q1, alpha, p):
             and abs(q0) < reach and abs(q1) < reach and abs(alpha) < _ALPHA_LIMIT)
 
 
+@njit(cache=True, inline='always')
+def _ros2_first_stage(x, f1, A, W, piv, k1, xs, h, gh, n):
+    """First stage of the ROS2 step shared by both models: W = I - gamma h A, k1 = W^-1 f(x),
+    xs = x + h k1 (where the caller evaluates f again). False when W is singular."""
+    for i in range(n):
+        for j in range(n):
+            W[i, j] = -gh * A[i, j]
+        W[i, i] += 1.0
+    if not _lu_factor(W, piv, n):
+        return False
+    for i in range(n):
+        k1[i] = f1[i]
+    _lu_apply(W, piv, k1, n)
+    for i in range(n):
+        xs[i] = x[i] + h * k1[i]
+    return True
+
+
+@njit(cache=True, inline='always')
+def _ros2_second_stage(x, f2, W, piv, k1, k2, h, n):
+    """Second stage and update: k2 = W^-1 (f(xs) - 2 k1), x += h (3/2 k1 + 1/2 k2)."""
+    for i in range(n):
+        k2[i] = f2[i] - 2.0 * k1[i]
+    _lu_apply(W, piv, k2, n)
+    for i in range(n):
+        x[i] += h * (1.5 * k1[i] + 0.5 * k2[i])
+
+
 @njit(cache=True)
 def simulate_full(x0, U, p, h, q_out):
     """Full model (12) from state ``x0`` (6,) over the grid: ``U`` (K, 2) [V^2] is the input
@@ -113,23 +141,10 @@ def simulate_full(x0, U, p, h, q_out):
         u[1] = U[k, 1]
         full_f(x, u, w, p, f1)
         full_A(x, u, w, p, A)
-        for i in range(n):
-            for j in range(n):
-                W[i, j] = -gh * A[i, j]
-            W[i, i] += 1.0
-        if not _lu_factor(W, piv, n):
+        if not _ros2_first_stage(x, f1, A, W, piv, k1, xs, h, gh, n):
             return k + 1
-        for i in range(n):
-            k1[i] = f1[i]
-        _lu_apply(W, piv, k1, n)
-        for i in range(n):
-            xs[i] = x[i] + h * k1[i]
         full_f(xs, u, w, p, f2)
-        for i in range(n):
-            k2[i] = f2[i] - 2.0 * k1[i]
-        _lu_apply(W, piv, k2, n)
-        for i in range(n):
-            x[i] += h * (1.5 * k1[i] + 0.5 * k2[i])
+        _ros2_second_stage(x, f2, W, piv, k1, k2, h, n)
         if not _in_workspace(x[0], x[1], x[2], p):
             return k + 1
         for i in range(3):
@@ -166,23 +181,10 @@ def simulate_reduced(xi0, U, p, h, q_out):
         u[1] = U[k, 1]
         reduced_f(x, u, p, f1)
         reduced_A(x, u, p, A)
-        for i in range(n):
-            for j in range(n):
-                W[i, j] = -gh * A[i, j]
-            W[i, i] += 1.0
-        if not _lu_factor(W, piv, n):
+        if not _ros2_first_stage(x, f1, A, W, piv, k1, xs, h, gh, n):
             return k + 1
-        for i in range(n):
-            k1[i] = f1[i]
-        _lu_apply(W, piv, k1, n)
-        for i in range(n):
-            xs[i] = x[i] + h * k1[i]
         reduced_f(xs, u, p, f2)
-        for i in range(n):
-            k2[i] = f2[i] - 2.0 * k1[i]
-        _lu_apply(W, piv, k2, n)
-        for i in range(n):
-            x[i] += h * (1.5 * k1[i] + 0.5 * k2[i])
+        _ros2_second_stage(x, f2, W, piv, k1, k2, h, n)
         r[0] = x[0]
         r[1] = x[1]
         q_of_r(r, p, q)
