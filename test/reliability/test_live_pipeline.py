@@ -216,7 +216,10 @@ def test_ekf_killed_and_restarted_reacquires(live):
 def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     pipe, monitor = live
     sim = pipe.nodes['amplifier_sim']
-    last_rls = monitor.snapshot().actuator[-1]
+    snap = monitor.snapshot()
+    last_rls = snap.actuator[-1]
+    rls_reports = statuses(snap.diagnostics, 'capacitance_estimator: input')
+    resumes_before = int(rls_reports[-1][4].get('resumes_total', 0)) if rls_reports else 0
     t_stop = _now_ns()
     os.kill(sim.pid, signal.SIGSTOP)
     try:
@@ -241,9 +244,14 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     # resume: RLS valid again and 'resumed' reported; EKF correct again
     assert monitor.wait_for(lambda: any(a[0] > t_cont and a[3] and a[4] for a in monitor.all.actuator),
                             timeout=30.0), 'RLS estimates not valid again'
+    # the report of the resume follows the first state after it: wait for it (a periodic report
+    # carries it too, and the counters outlive a lost report)
+    def resume_reports(diags):
+        return [d for d in statuses(diags, 'capacitance_estimator: input', t_cont)
+                if 'resumed' in d[3] or int(d[4].get('resumes_total', 0)) > resumes_before]
+    monitor.wait_for(lambda: resume_reports(monitor.all.diagnostics), timeout=10.0)
     snap = monitor.snapshot()
-    resumed = [d for d in statuses(snap.diagnostics, 'capacitance_estimator: input', t_cont)
-               if 'resumed' in d[3]]
+    resumed = resume_reports(snap.diagnostics)
     back_stamp, back_recv = _stamp_of_first_after(snap.actuator, t_cont)
     valid_stamp = next(a[1] for a in snap.actuator if a[0] > t_cont and a[3] and a[4])
     reacq_s, _ = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
@@ -262,5 +270,7 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
          f'none while stopped (the driver resumes where it stopped); RLS lost_samples_total '
          f'{rls_lost[-1] if rls_lost else "?"} (catch-up burst past the queue)')
     assert resumed, 'the RLS did not report that its input resumed'
+    silence = float(resumed[-1][4]['last_silence [s]'])
+    assert 1.0 <= silence < 60.0, f'RLS reported a silence of {silence} s for a 1.5 s stop'
     assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
     assert not math.isnan(float(rls_values['input_age [s]']))

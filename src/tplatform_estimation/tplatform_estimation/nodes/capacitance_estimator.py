@@ -12,7 +12,9 @@ Staleness: when no block arrives for STALE_BLOCK_PERIODS block periods (block_le
 sample_period, 3 ms at the defaults) a timer re-armed by every block fires, and every
 status on /diagnostics goes to STALE with the silence, published at once (unless another
 event went out less than EVENT_MIN_INTERVAL ago: a flapping stream must not flood
-/diagnostics); the first block after it reports 'resumed' with the length of the silence. The input queue
+/diagnostics); the first block after it reports 'resumed' with the length of the silence, in
+every report until a periodic one has carried it, and counts it in resumes_total and
+last_silence [s] (counters survive a lost or rate-limited report). The input queue
 holds INPUT_QUEUE_DEPTH blocks (best effort), so that a pause of the node of up to
 100 ms loses no samples; depth and reliability can be overridden by parameters
 (qos_overrides./tplatform/electrical.subscription.*).
@@ -125,6 +127,8 @@ class CapacitanceEstimatorNode(Node):
         self._stale_events = 0
         self._stale_note = ''
         self._resume_note = ''
+        self._resumes = 0
+        self._last_silence = math.nan
         self._last_arrival = math.nan
         self._stale_timer = self.create_timer(self._stale_timeout(), self._on_stale)
         self._stale_timer.cancel()        # armed by the first block
@@ -201,7 +205,9 @@ class CapacitanceEstimatorNode(Node):
         resumed = self._stale
         if resumed:
             self._stale = False
-            self._resume_note = f'input resumed after {(now - self._last_arrival) * 1e3:.1f} ms of silence'
+            self._resumes += 1
+            self._last_silence = now - self._last_arrival
+            self._resume_note = f'input resumed after {self._last_silence * 1e3:.1f} ms of silence'
         self._last_arrival = now
         timeout = self._stale_timeout(len(msg.voltage_1))
         if abs(self._stale_timer.timer_period_ns - timeout * 1e9) > 1.0:
@@ -310,8 +316,10 @@ class CapacitanceEstimatorNode(Node):
             st.message = f'{self._period_faulty} faulty blocks: ' + ' | '.join(self._recent_messages)
         else:
             st.level, st.message = DiagnosticStatus.OK, 'ok'
-        if self._resume_note and not self._stale:
-            st.message += '; ' + self._resume_note
+        if self._resume_note:
+            # kept until a periodic report has carried it: an event report may be rate-limited
+            # or lost, and a new silence must not hide that the last one ended
+            st.message += ('; earlier: ' if self._stale else '; ') + self._resume_note
         lat = np.array(self._period_latency) if self._period_latency else np.array([np.nan])
         values = {
             'block_rate [1/s]': self._period_blocks / elapsed,
@@ -326,6 +334,8 @@ class CapacitanceEstimatorNode(Node):
             'stale_timeout [s]': self._stale_timeout(),
             'input_age [s]': time.monotonic() - self._last_arrival,
             'stale_events_total': self._stale_events,
+            'resumes_total': self._resumes,
+            'last_silence [s]': self._last_silence,
             'length_map': str(self._map_path) if self._map_path else self._map_status,
         }
         for name, count in sorted(c.by_fault.items()):
