@@ -192,7 +192,9 @@ class PoseEstimatorNode(Node):
             self._origin_ns = stamp_ns
         t = (stamp_ns - self._origin_ns) * 1e-9
         v = np.asarray(msg.drive_voltage, dtype=np.float64)
-        rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), v * v,
+        with np.errstate(over='ignore', invalid='ignore'):
+            u = v * v       # u = V^2 of (12); a non-finite u is the estimator's to report
+        rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), u,
                                    [bool(b) for b in msg.valid])
         if rep.status is EstimatorStatus.BAD_TIMESTAMP:
             self._totals['dropped_timestamps'] += 1
