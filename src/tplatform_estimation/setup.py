@@ -54,6 +54,7 @@ setup(
             'calibrate = tplatform_estimation.cli.calibrate:main',
             'evaluate = tplatform_estimation.cli.evaluate:main',
             'benchmark = tplatform_estimation.cli.benchmark:main',
+            'warm_kernels = tplatform_estimation.cli.warm_kernels:main',
         ],
     },
 )

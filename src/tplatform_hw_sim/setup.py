@@ -21,6 +21,7 @@ setup(
         'console_scripts': [
             'amplifier_sim = tplatform_hw_sim.nodes.amplifier_sim:main',
             'simulate = tplatform_hw_sim.cli.simulate:main',
+            'warm_kernels = tplatform_hw_sim.cli.warm_kernels:main',
         ],
     },
 )

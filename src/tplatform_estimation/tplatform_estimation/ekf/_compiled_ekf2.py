@@ -39,18 +39,20 @@ m = 2
 SECOND_ORDER = True  # f = [r_dot; M_r^-1 (...)] (17)
 
 
-@njit(cache=True)
+# the wrappers are inlined (numba IR): a real call costs ~25 ns per array argument,
+# EKF2-RK4 makes four f + A calls a step
+@njit(cache=True, inline='always')
 def model_f(x, u, w, p, out):
     # (17) has no external-force input: w is ignored
     reduced_f(x, u, p, out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def model_A(x, u, w, p, out):
     reduced_A(x, u, p, out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def model_fA(x, u, w, p, f_out, A_out):
     # f and A at one point, one CSE (model/_generated.py)
     reduced_fA(x, u, p, f_out, A_out)
@@ -360,13 +362,15 @@ def monitor(nis, rows, cfg, ring, aux):
         return FLAG_NIS_ALARM
     return 0
 
-@njit(cache=CACHE, error_model='numpy')
-def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
-         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv,
-         ring, aux, info, innov):
-    """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
-
-    Returns the FLAG_* mask (also in info[INFO_FLAGS])."""
+@njit(cache=CACHE, error_model='numpy', inline='always')
+def step_inline(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg, ws, ring, aux, info, innov):
+    """:func:`step` with the scratch arrays kx..shv in one tuple ``ws`` (their order in step), inlined
+    into the loops of :func:`run` and :func:`advance`. Numba passes each array argument
+    of a real call as a struct and reference-counts it (about 25 ns an array here): the
+    35 arrays of ``step`` cost more than its update. The tuple keeps the call under
+    CPython's 30 positional arguments, above which it compiles to f(*args), which numba
+    cannot inline."""
+    kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv = ws
     flags, nsub = predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux)
     info[INFO_SUBSTEPS] = nsub
     info[INFO_NIS] = np.nan
@@ -401,6 +405,17 @@ def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
     return flags
 
 @njit(cache=CACHE, error_model='numpy')
+def step(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
+         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv,
+         ring, aux, info, innov):
+    """One filter step: predict over hfull [s] with u from u0 to u1, update with z [m].
+
+    Returns the FLAG_* mask (also in info[INFO_FLAGS])."""
+    return step_inline(x, P, hfull, u0, u1, w, z, zmask, Sf, Sh, p, cfg,
+                       (kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS,
+                        nu, sol, shv), ring, aux, info, innov)
+
+@njit(cache=CACHE, error_model='numpy')
 def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
         kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv,
         ring, aux, info, innov, X_out, P_out, info_out, innov_out):
@@ -419,6 +434,7 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
     u1 = np.empty(2)
     zk = np.empty(m)
     mk = np.empty(m)
+    ws = (kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv)
     for k in range(start, N):
         for i in range(2):
             u0[i] = U[k - 1, i]
@@ -426,9 +442,8 @@ def run(x, P, hfull, U, Z, M, w, Sf, Sh, p, cfg, start, stop_mask,
         for r in range(m):
             zk[r] = Z[k, r]
             mk[r] = M[k, r]
-        flags = step(x, P, hfull, u0, u1, w, zk, mk, Sf, Sh, p, cfg,
-                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS,
-                     nu, sol, shv, ring, aux, info, innov)
+        flags = step_inline(x, P, hfull, u0, u1, w, zk, mk, Sf, Sh, p, cfg, ws, ring, aux,
+                            info, innov)
         for i in range(n):
             X_out[k, i] = x[i]
         if keep_p:
@@ -463,6 +478,7 @@ def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_
     flags_all = 0
     t_last = np.nan
     t0 = aux[AUX_GRID_T0]
+    ws = (kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS, nu, sol, shv)
     while True:
         k = aux[AUX_GRID_K]
         tg = t0 + k * hgrid
@@ -478,9 +494,8 @@ def advance(x, P, hgrid, t_prev, u_prev, z_prev, m_prev, t_new, u_new, z_new, m_
             mi[r] = 1.0 if (ok_new and ok_prev) else 0.0
         for i in range(2):
             ui[i] = u_prev[i] + (u_new[i] - u_prev[i]) * frac
-        flags = step(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg,
-                     kx, kP, xs, Ps, fx, Ab, ubuf, Cbuf, hbuf, Kbuf, PCt, T, TCt, Lp, S, LS,
-                     nu, sol, shv, ring, aux, info, innov)
+        flags = step_inline(x, P, hgrid, u_last, ui, w, zi, mi, Sf, Sh, p, cfg, ws, ring, aux,
+                            info, innov)
         for i in range(2):
             u_last[i] = ui[i]
         aux[AUX_GRID_K] = k + 1.0

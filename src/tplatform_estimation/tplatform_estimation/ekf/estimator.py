@@ -239,6 +239,20 @@ class PoseEstimator:
         self.t = t_prev
         self._anchor_grid(t_prev)
 
+    def warm_up(self) -> None:
+        """Compile (or load from the numba cache) the kernels of the online and the offline
+        path now, on a scratch estimator with x0, so that no measurement waits for
+        compilation; this estimator's state is untouched."""
+        est = PoseEstimator(self.config.replace(initial_state='x0'), self.model)
+        z = np.zeros(est.model.m)
+        est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)     # h(x0) [m]
+        h = 1.0 / est.config.update_rate
+        est.step(0.0, z, (0.0, 0.0))
+        est.step(h, z, (0.0, 0.0))
+        est.estimate()
+        t = h * np.arange(3)
+        est.run_offline(t, np.tile(z, (3, 1)), np.zeros((3, 2)), x_init=est.x0)
+
     # -- state ---------------------------------------------------------------------------
     def reset(self) -> None:
         """Back to the start: x0/P0, no measurement seen; the next one initialises."""

@@ -45,18 +45,20 @@ m = 2
 SECOND_ORDER = True  # f = [r_dot; M_r^-1 (...)] (17)
 
 
-@njit(cache=True)
+# the wrappers are inlined (numba IR): a real call costs ~25 ns per array argument,
+# EKF2-RK4 makes four f + A calls a step
+@njit(cache=True, inline='always')
 def model_f(x, u, w, p, out):
     # (17) has no external-force input: w is ignored
     reduced_f(x, u, p, out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def model_A(x, u, w, p, out):
     reduced_A(x, u, p, out)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def model_fA(x, u, w, p, f_out, A_out):
     # f and A at one point, one CSE (model/_generated.py)
     reduced_fA(x, u, p, f_out, A_out)

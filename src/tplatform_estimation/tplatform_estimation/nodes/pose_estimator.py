@@ -142,13 +142,7 @@ class PoseEstimatorNode(Node):
     # ---------------------------------------------------------------------- set-up
     def _warm_up(self) -> None:
         """Load/compile the kernels before the first message, not during it."""
-        est = PoseEstimator(self._estimator.config.replace(initial_state='x0'),
-                            self._estimator.model)
-        z = np.zeros(est.model.m)
-        est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)
-        est.step(0.0, z, (0.0, 0.0))
-        est.step(1.0 / est.config.update_rate, z, (0.0, 0.0))
-        est.estimate()
+        self._estimator.warm_up()
 
     def _check_together(self, params: list[Parameter]) -> SetParametersResult:
         merged = dict(self._params.values)

@@ -1,0 +1,31 @@
+"""``warm_kernels``: compile the simulator's numba kernels (plant, electrical) into their cache.
+
+The first block after a build otherwise waits for the compiler. ``./tplatform bootstrap``
+runs it after every colcon build; on a robot PC run it once after ``colcon build``.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+EPILOG = """examples:
+  ros2 run tplatform_hw_sim warm_kernels
+  ./tplatform exec python -m tplatform_hw_sim.cli.warm_kernels
+"""
+
+
+def main(argv: list[str] | None = None) -> int:
+    argparse.ArgumentParser(
+        prog='warm_kernels', description=__doc__.split('\n\n')[0].split(': ', 1)[1],
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args(argv)
+    from tplatform_hw_sim.parameters import load_values
+    from tplatform_hw_sim.simulator import HardwareSimulator
+    t0 = time.perf_counter()
+    HardwareSimulator(load_values(None)).next_block()
+    print(f'warm_kernels: amplifier_sim ready ({time.perf_counter() - t0:.1f} s)', flush=True)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
