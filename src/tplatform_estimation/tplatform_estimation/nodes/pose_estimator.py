@@ -77,11 +77,16 @@ def _text(value) -> str:
     return str(value)
 
 
-def _ros_covariance(block: np.ndarray) -> np.ndarray:
-    """3x3 covariance of (q_x, q_y, alpha) [or rates] -> ROS 6x6, row-major (36,)."""
-    out = np.zeros((6, 6))
-    out[np.ix_(ROS_INDEX, ROS_INDEX)] = block
-    return out.ravel()
+# Flat (row-major) positions in a ROS 6x6 covariance of the 3x3 block over ROS_INDEX.
+_ROS_FLAT = np.array([6 * r + c for r in ROS_INDEX for c in ROS_INDEX], dtype=np.intp)
+
+
+def _ros_covariance(block: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """3x3 covariance of (q_x, q_y, alpha) [or rates] -> ROS 6x6, row-major (36,), into
+    ``out`` when given (its other entries must be zero)."""
+    out = np.zeros(36) if out is None else out
+    out[_ROS_FLAT] = block.ravel()
+    return out
 
 
 class PoseEstimatorNode(Node):
@@ -100,6 +105,11 @@ class PoseEstimatorNode(Node):
         self._warm_up()
         self._origin_ns: int | None = None   # stamps enter the core relative to the first one
 
+        self._out_state = PlatformState()
+        self._out_pose = PoseWithCovarianceStamped()
+        self._out_twist = TwistWithCovarianceStamped()
+        self._cov_pose = np.zeros(36)
+        self._cov_twist = np.zeros(36)
         self._state_pub = self.create_publisher(
             PlatformState, STATE_TOPIC, 10,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
@@ -210,18 +220,20 @@ class PoseEstimatorNode(Node):
             self._publish_estimate(self._estimator.estimate())
         self._latency.append(time.perf_counter() - t_cb)
 
-    def _stamp(self, t: float):
-        from builtin_interfaces.msg import Time  # noqa: PLC0415
-        ns = (self._origin_ns or 0) + int(round(t * 1e9))
-        sec, nanosec = divmod(ns, 1_000_000_000)
-        return Time(sec=sec, nanosec=nanosec)
+    def _stamp_ns(self, t: float) -> int:
+        """Header stamp [ns] of estimator time t [s] (relative to the first input stamp)."""
+        return (self._origin_ns or 0) + int(round(t * 1e9))
 
     def _publish_estimate(self, est: Estimate) -> None:
+        # the three messages are filled in place and reused: publish serialises at once,
+        # and building them anew costs more than the filter step (1 kHz path)
+        st, pose, twist = self._out_state, self._out_pose, self._out_twist
+        sec, nanosec = divmod(self._stamp_ns(est.t), 1_000_000_000)
         frame = self._estimator.config.frame_id
-        stamp = self._stamp(est.t)
-        st = PlatformState()
-        st.header.stamp = stamp
-        st.header.frame_id = frame
+        for header in (st.header, pose.header, twist.header):
+            header.stamp.sec = sec
+            header.stamp.nanosec = nanosec
+            header.frame_id = frame
         st.q = est.q            # numpy float64 arrays: no per-element checks
         st.q_dot = est.q_dot
         st.covariance = est.covariance.ravel()
@@ -230,20 +242,18 @@ class PoseEstimatorNode(Node):
         st.nis = float(est.nis)
         st.valid = bool(est.valid)
         self._state_pub.publish(st)
-        pose = PoseWithCovarianceStamped()
-        pose.header = st.header
-        pose.pose.pose.position.x = float(est.q[0])
-        pose.pose.pose.position.y = float(est.q[1])
-        pose.pose.pose.orientation.z = math.sin(0.5 * est.q[2])
-        pose.pose.pose.orientation.w = math.cos(0.5 * est.q[2])
-        pose.pose.covariance = _ros_covariance(est.covariance[:3, :3])
+        p = pose.pose.pose
+        p.position.x = float(est.q[0])
+        p.position.y = float(est.q[1])
+        p.orientation.z = math.sin(0.5 * est.q[2])
+        p.orientation.w = math.cos(0.5 * est.q[2])
+        pose.pose.covariance = _ros_covariance(est.covariance[:3, :3], self._cov_pose)
         self._pose_pub.publish(pose)
-        twist = TwistWithCovarianceStamped()
-        twist.header = st.header
-        twist.twist.twist.linear.x = float(est.q_dot[0])
-        twist.twist.twist.linear.y = float(est.q_dot[1])
-        twist.twist.twist.angular.z = float(est.q_dot[2])
-        twist.twist.covariance = _ros_covariance(est.covariance[3:, 3:])
+        v = twist.twist.twist
+        v.linear.x = float(est.q_dot[0])
+        v.linear.y = float(est.q_dot[1])
+        v.angular.z = float(est.q_dot[2])
+        twist.twist.covariance = _ros_covariance(est.covariance[3:, 3:], self._cov_twist)
         self._twist_pub.publish(twist)
         self._totals['estimates_published'] += 1
 
