@@ -6,11 +6,14 @@ recorder from the installed workspace, with the parameter files of config/, and 
 them from a monitor node in this process. Every minute it prints:
 
 * sequence gaps: of /tplatform/electrical as the RLS node counts them (its
-  ``lost_samples_total`` on /diagnostics), and of /tplatform/actuator_state (last_sequence)
-  as seen here; the RLS block rate and the driver's publishing lag p99 (its /diagnostics);
-* latency percentiles (p50/p99/max, ms): electrical block complete (its last sample stamp
-  + T_s) -> actuator_state received here, and actuator_state received -> the pose with the
-  same stamp received here (both on this host's clock);
+  ``lost_samples_total``), and of /tplatform/actuator_state as the EKF node counts them
+  from last_sequence (``input_missing_total``); the RLS block rate and the driver's
+  publishing lag p99;
+* latency (p50/p99/max, ms) from the measurement (the last sample of a block) to the
+  published actuator_state (RLS) and to the published pose (EKF), as the nodes measure it
+  on the node clock (``latency_*`` per diagnostics report; per interval the median p50 and
+  the largest p99 and maximum). All of it comes from /diagnostics: the monitor subscribes
+  to no 1 kHz topic, so it takes no CPU from the pipeline and adds no queueing of its own;
 * the resident set size (RSS, MB) of every process (psutil);
 * stale events and node errors on /diagnostics.
 
@@ -379,19 +382,17 @@ def percentiles_ms(values_ns: list[int] | np.ndarray) -> tuple[float, float, flo
     return float(np.percentile(a, 50)), float(np.percentile(a, 99)), float(a.max())
 
 
-def rls_latency_ns(actuator: list, sample_period_ns: int) -> np.ndarray:
-    """Block complete (last sample stamp + T_s) -> actuator_state received [ns]."""
-    if not actuator:
-        return np.zeros(0)
-    a = np.asarray([(r[0], r[1]) for r in actuator], dtype=np.int64)
-    return a[:, 0] - (a[:, 1] + sample_period_ns)
-
-
-def ekf_latency_ns(actuator: list, pose: list, bucket_ns: int = 100_000) -> np.ndarray:
-    """actuator_state received -> pose with the same stamp (to 0.1 ms) received [ns]."""
-    recv = {int(round(r[1] / bucket_ns)): r[0] for r in actuator}
-    out = [p[0] - recv[k] for p in pose if (k := int(round(p[1] / bucket_ns))) in recv]
-    return np.asarray(out, dtype=np.int64)
+def reported_latency_ms(reports: list[dict]) -> tuple[float, float, float]:
+    """(p50, p99, max) [ms] of an interval from a node's per-report latency percentiles:
+    the median of the p50s, the largest p99 and the largest maximum."""
+    def values(key: str) -> np.ndarray:
+        a = np.array([float(v.get(key, 'nan')) for v in reports], dtype=np.float64)
+        return a[np.isfinite(a)] * 1e3
+    p50, p99, mx = values('latency_p50 [s]'), values('latency_p99 [s]'), values('latency_max [s]')
+    if not p50.size:
+        return (math.nan, math.nan, math.nan)
+    return (float(np.median(p50)), float(p99.max()) if p99.size else math.nan,
+            float(mx.max()) if mx.size else math.nan)
 
 
 def cpu_seconds(pids: dict[str, int]) -> dict[str, float]:
@@ -489,7 +490,7 @@ class SoakRecorder:
         self.ts_ns = sample_period_ns
         self.intervals: list[Interval] = []
         self.rss_samples: list[tuple[float, dict[str, float]]] = []
-        self._last_act_seq: int | None = None
+        self._totals: dict[str, int] = {}
         self.t0 = time.monotonic()
         self._cpu_last = (time.monotonic(), self._cpu_now())
 
@@ -511,31 +512,41 @@ class SoakRecorder:
         return rss
 
     def interval(self, index: int) -> Interval:
+        """Figures of the interval from the nodes' own /diagnostics (counters, latency
+        percentiles per report): the monitor subscribes to nothing at 1 kHz, so that it
+        takes no CPU from the pipeline and its own queueing is not measured as latency."""
         rx = self.monitor.take()
-        lasts = [r[2] for r in rx.actuator]
-        if self._last_act_seq is not None and lasts:
-            lasts = [self._last_act_seq] + lasts
-        # actuator states cover blocks of 10 samples: a step of more than 10 is a gap
-        act_gaps = int(np.sum(np.diff(np.asarray(lasts, dtype=np.int64)) > 10)) if len(lasts) > 1 else 0
-        if rx.actuator:
-            self._last_act_seq = rx.actuator[-1][2]
+        rls = [d[4] for d in rx.diagnostics if 'capacitance_estimator: input' in d[1]]
+        ekf = [d[4] for d in rx.diagnostics if 'pose_estimator: filter' in d[1]]
         lost = latest_diag_value(rx.diagnostics, 'capacitance_estimator: input', 'lost_samples_total')
         stale = sum(1 for d in rx.diagnostics if d[2] == 3)
         errors = sum(1 for d in rx.diagnostics if d[2] == 2)
-        rates = [float(d[4]['block_rate [1/s]']) for d in rx.diagnostics
-                 if 'capacitance_estimator: input' in d[1] and 'block_rate [1/s]' in d[4]]
+        rates = [float(v['block_rate [1/s]']) for v in rls if 'block_rate [1/s]' in v]
         lags = [float(d[4]['lag_p99_ms']) for d in rx.diagnostics
                 if 'amplifier_sim' in d[1] and d[4].get('lag_p99_ms', 'nan') != 'nan']
+        states = self._delta('states', rls, 'states_published_total')
+        poses = self._delta('poses', ekf, 'estimates_published_total')
+        missing = self._delta('missing', ekf, 'input_missing_total')
         iv = Interval(index=index, t_end_s=time.monotonic() - self.t0,
                       rls_block_rate=float(np.median(rates)) if rates else math.nan,
-                      driver_lag_p99_ms=max(lags) if lags else math.nan, rls_lost_total=None if lost is None else int(lost),
-                      actuator_states=len(rx.actuator), actuator_gaps=act_gaps,
-                      poses=len(rx.pose), rls_latency=percentiles_ms(rls_latency_ns(rx.actuator, self.ts_ns)),
-                      ekf_latency=percentiles_ms(ekf_latency_ns(rx.actuator, rx.pose)),
+                      driver_lag_p99_ms=max(lags) if lags else math.nan,
+                      rls_lost_total=None if lost is None else int(lost),
+                      actuator_states=states, actuator_gaps=missing, poses=poses,
+                      rls_latency=reported_latency_ms(rls), ekf_latency=reported_latency_ms(ekf),
                       rss=self.sample_rss(), cpu=self.cpu_share(), stale_events=stale,
                       errors=errors)
         self.intervals.append(iv)
         return iv
+
+    def _delta(self, name: str, reports: list[dict], key: str) -> int:
+        """Growth of a node's running total over the interval (0 without a report)."""
+        values = [int(v[key]) for v in reports if key in v]
+        if not values:
+            return 0
+        last = self._totals.get(name)
+        self._totals[name] = values[-1]
+        # a restarted node counts from zero again
+        return values[-1] - (last if last is not None and last <= values[-1] else 0)
 
     def rss_growth(self, warmup_s: float) -> dict[str, float]:
         """Per process: RSS at the end minus the largest RSS seen during the warm-up [MB]."""
@@ -579,6 +590,8 @@ class SoakResult:
             out.append('the RLS node never reported lost_samples_total on /diagnostics')
         if self.bag_gaps:
             out.append(f'the bag has {self.bag_gaps} electrical gaps ({self.bag_missing} samples)')
+        if self.actuator_gaps:
+            out.append(f'the EKF missed {self.actuator_gaps} actuator states')
         if self.bag_blocks == 0:
             out.append('the bag has no electrical blocks')
         for name, growth in self.rss_growth.items():
@@ -591,15 +604,21 @@ class SoakResult:
         return out
 
 
-#: Parameters that make the 10 kHz stream reliable with deep queues end to end (driver ->
-#: RLS, driver -> recorder follows the publisher): with them, a CPU-starved machine makes the
-#: pipeline lag instead of dropping blocks, so sequence gaps measure the pipeline's own losses.
+#: Parameters that make the streams into the estimators reliable with deep queues end to end
+#: (driver -> RLS, RLS -> EKF; driver -> recorder follows the publisher): with them, a
+#: CPU-starved machine makes the pipeline lag instead of dropping messages, so sequence gaps
+#: measure the pipeline's own losses. 5000 messages = 5 s of stream at 1 kHz.
 RELIABLE_STREAM_PARAMS: dict[str, dict[str, str]] = {
     'amplifier_sim': {'qos_overrides./tplatform/electrical.publisher.reliability': 'reliable',
-                      'qos_overrides./tplatform/electrical.publisher.depth': '1000'},
+                      'qos_overrides./tplatform/electrical.publisher.depth': '5000'},
     'capacitance_estimator': {
         'qos_overrides./tplatform/electrical.subscription.reliability': 'reliable',
-        'qos_overrides./tplatform/electrical.subscription.depth': '1000'},
+        'qos_overrides./tplatform/electrical.subscription.depth': '5000',
+        'qos_overrides./tplatform/actuator_state.publisher.reliability': 'reliable',
+        'qos_overrides./tplatform/actuator_state.publisher.depth': '5000'},
+    'pose_estimator': {
+        'qos_overrides./tplatform/actuator_state.subscription.reliability': 'reliable',
+        'qos_overrides./tplatform/actuator_state.subscription.depth': '5000'},
 }
 
 
@@ -619,12 +638,17 @@ def run_soak(duration_s: float, workdir: Path, length_map: Path, *, report_every
              out=sys.stdout) -> SoakResult:
     """Start the pipeline, watch it for ``duration_s``, stop it; the caller runs rclpy.init."""
     pipe = Pipeline(workdir, length_map, scenario=scenario, seed=seed, ekf=ekf, params=params)
-    monitor = Monitor(keep_all=False, topics=('actuator', 'pose', 'diagnostics'))
+    monitor = Monitor(keep_all=False, topics=('diagnostics',))
     names = list(pipe.nodes)
     try:
         pipe.start()
         # wait until the whole chain delivers before the clock starts
-        ready = lambda: bool(monitor._rx.actuator) and (not pipe.has_ekf or bool(monitor._rx.pose))  # noqa: E731
+        def published(name_part: str, key: str) -> bool:
+            return any(name_part in d[1] and int(d[4].get(key, 0)) > 0 for d in monitor._rx.diagnostics)
+
+        def ready() -> bool:
+            return published('capacitance_estimator: input', 'states_published_total') and (
+                not pipe.has_ekf or published('pose_estimator: filter', 'estimates_published_total'))
         if not monitor.wait_for(ready, timeout=start_timeout_s):
             raise RuntimeError(f'the pipeline did not deliver within {start_timeout_s:g} s; logs in '
                                f'{workdir / "logs"}: {pipe.dead()} died')
@@ -677,8 +701,8 @@ def summary(result: SoakResult, rss_bound_mb: float, warmup_s: float) -> str:
     lines = ['', '=== soak summary ===']
     lines.append(f'sequence gaps: RLS node lost {result.rls_lost_total} samples; bag '
                  f'{result.bag_blocks} blocks, {result.bag_gaps} gaps ({result.bag_missing} samples); '
-                 f'actuator_state as received here (best effort, this process) '
-                 f'{result.actuator_gaps} gaps')
+                 f'actuator_state missing at the EKF input (its input_missing_total) '
+                 f'{result.actuator_gaps} states')
     for name in result.rss_last:
         lines.append(f'RSS {name:22s} start {result.rss_first.get(name, math.nan):7.1f} MB, end '
                      f'{result.rss_last[name]:7.1f} MB, growth after the {warmup_s:g} s warm-up '
@@ -714,6 +738,9 @@ def main(argv: list[str] | None = None) -> int:
                     help=f'allowed RSS growth per process after the warm-up [MB] (default {DEFAULT_RSS_BOUND_MB:g})')
     ap.add_argument('--scenario', default='sine', help='amplifier_sim scenario (default sine)')
     ap.add_argument('--no-ekf', action='store_true', help='run without pose_estimator')
+    ap.add_argument('--record', nargs='+', metavar='TOPIC',
+                    help="topics the recorder records (default: the recorder's own default, "
+                         'all system topics)')
     ap.add_argument('--transport', choices=('sensor_data', 'reliable'), default='sensor_data',
                     help='QoS of the 10 kHz stream: sensor_data (the default of the nodes: a '
                          'starved machine drops blocks) or reliable (deep reliable queues: a starved '
@@ -742,7 +769,9 @@ def main(argv: list[str] | None = None) -> int:
                           ekf=False if args.no_ekf else None,
                           params=merge_params(
                               RELIABLE_STREAM_PARAMS if args.transport == 'reliable' else None,
-                              {'pose_estimator': {'platform_file': args.ekf_platform}}))
+                              {'pose_estimator': {'platform_file': args.ekf_platform}},
+                              {'recorder': {'topics': '[' + ', '.join(
+                                  f"'{t}'" for t in args.record) + ']'}} if args.record else None))
     finally:
         rclpy.try_shutdown()
     print(summary(result, args.rss_bound, args.warmup), flush=True)

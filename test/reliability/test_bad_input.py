@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import copy
 import math
+import time
 
 import numpy as np
 import pytest
@@ -248,6 +249,65 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
     assert out[-1].valid and np.all(np.isfinite(out[-1].q))
     stamps = [m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for m in out]
     assert stamps == sorted(stamps)
+
+
+def test_ekf_counts_missing_actuator_states_from_last_sequence(ekf_node):
+    """Steps of last_sequence beyond the learnt block step are counted (input_gaps_total,
+    input_missing_total on /diagnostics); a restart of the RLS (sequence back to 0) is not."""
+    node, z = ekf_node
+    node._estimator.reset()
+    node._origin_ns = None
+    node._last_seq = node._seq_step = None
+    before = dict(node._totals)
+    v = np.array([500.0, 400.0])
+    seqs = [9, 19, 29, 59, 69, 79, 109, 9, 19]        # 2 missing, 2 missing, RLS restart
+    for k, seq in enumerate(seqs):
+        msg = actuator_state(STAMP0 + k * 1_000_000, z, v)
+        msg.last_sequence = seq
+        node._on_actuator_state(msg)
+    assert node._totals['input_gaps'] - before['input_gaps'] == 2
+    assert node._totals['input_missing'] - before['input_missing'] == 4
+    values = {kv.key: kv.value for kv in node._filter_status(time.monotonic(), 1.0, 0.0).values}
+    assert int(values['input_missing_total']) == node._totals['input_missing']
+    assert {'latency_p50 [s]', 'latency_p99 [s]', 'latency_max [s]'} <= set(values)
+
+
+def test_a_callback_drains_what_is_queued_behind_its_message(rclpy_context):
+    """ros.queued: one executor wake-up handles every message already waiting."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile
+    from std_msgs.msg import Int32
+
+    from tplatform_estimation.ros.queued import queued_messages
+
+    node = rclpy.create_node('queued_test')
+    got, wakeups = [], []
+
+    def on_msg(msg):
+        wakeups.append(msg.data)
+        got.append(msg.data)
+        got.extend(m.data for m in queued_messages(sub, limit=5))
+
+    sub = node.create_subscription(Int32, 'queued_test', on_msg, QoSProfile(depth=50))
+    pub = node.create_publisher(Int32, 'queued_test', QoSProfile(depth=50))
+    ex = SingleThreadedExecutor()
+    ex.add_node(node)
+    try:
+        deadline = time.monotonic() + 10.0
+        while pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+            ex.spin_once(timeout_sec=0.05)
+        for k in range(8):
+            pub.publish(Int32(data=k))
+        time.sleep(0.5)                                   # all eight queued before any spin
+        deadline = time.monotonic() + 10.0
+        while len(got) < 8 and time.monotonic() < deadline:
+            ex.spin_once(timeout_sec=0.05)
+        assert got == list(range(8))                      # in order, none lost, none twice
+        assert wakeups == [0, 6]                          # limit 5: one batch of 6, then 2
+    finally:
+        ex.remove_node(node)
+        node.destroy_node()
 
 
 # --------------------------------------------------------------------------- driver

@@ -1,10 +1,11 @@
 """The live pipeline (driver, RLS, EKF, recorder as separate processes) for 60 s: no sequence gap,
 RSS growth within a bound, every process alive and every stream flowing in every interval.
-Latency and lag are printed per 10 s, never asserted (machines are shared). The 10 kHz stream
-runs with reliable deep queues (RELIABLE_STREAM_PARAMS): on a CPU-starved machine best-effort
-transport drops blocks by design, which would make this a test of the machine's speed; with
-reliable transport a gap can only be a loss inside the pipeline. The 10-minute soak is the same
-code: ./tplatform exec python tools/soak.py --duration 600 [--transport reliable]."""
+Latency and lag are printed per 10 s, never asserted (machines are shared). The streams into
+the estimators run with reliable deep queues (RELIABLE_STREAM_PARAMS): on a CPU-starved machine
+best-effort transport drops messages by design, which would make this a test of the machine's
+speed; with reliable transport a gap can only be a loss inside the pipeline, so zero gaps is
+asserted on any machine. The 10-minute soak is the same code:
+./tplatform exec python tools/soak.py --duration 600 --transport reliable."""
 from __future__ import annotations
 
 import math
@@ -17,8 +18,7 @@ WARMUP_S = 20.0
 #: RSS growth allowed per process from the end of the warm-up to the end of the 60 s [MB].
 #: (The 10-minute soak states its own bound: 30 MB.)
 RSS_BOUND_MB = 20.0
-#: Driver publishing lag (p99 per interval) up to which the machine counts as keeping real time:
-#: the RLS input queue (100 blocks = 100 ms) absorbs bursts shorter than this [ms].
+#: Driver publishing lag (p99 per interval) beyond which the run is reported as CPU-starved [ms].
 LAG_LIMIT_MS = 50.0
 
 
@@ -39,15 +39,11 @@ def test_soak_60s_no_gaps_bounded_memory_all_alive(rclpy_context, length_map_fil
         assert iv.actuator_states > 0 and iv.poses > 0, f'a stream stopped in interval {iv.index}'
         assert all(not math.isnan(v) for v in iv.rss.values())
     assert result.bag_blocks > 0.5 * DURATION_S * 1000
-    # Zero gaps is asserted whenever the driver kept real time. When the machine starves the
-    # pipeline of CPU (driver p99 lag beyond LAG_LIMIT_MS in some interval) the queues overflow
-    # whatever the code does; the gaps are then printed with the lag as a measurement of the
-    # machine, like every other timing here, and tools/soak.py reports them per minute.
     if lags and max(lags) > LAG_LIMIT_MS:
-        print(f'soak: driver lag p99 up to {max(lags):.0f} ms > {LAG_LIMIT_MS:g} ms: CPU-starved run; '
-              f'RLS lost {result.rls_lost_total} samples, bag {result.bag_gaps} gaps (not asserted)')
-    else:
-        assert result.rls_lost_total == 0, f'RLS lost {result.rls_lost_total} samples{load_note}'
-        assert result.bag_gaps == 0, f'bag: {result.bag_gaps} gaps, {result.bag_missing} samples'
+        print(f'soak: driver lag p99 up to {max(lags):.0f} ms > {LAG_LIMIT_MS:g} ms: a CPU-starved '
+              'run; the reliable queues must absorb it')
+    assert result.rls_lost_total == 0, f'RLS lost {result.rls_lost_total} samples{load_note}'
+    assert result.bag_gaps == 0, f'bag: {result.bag_gaps} gaps, {result.bag_missing} samples'
+    assert result.actuator_gaps == 0, f'the EKF missed {result.actuator_gaps} actuator states'
     for name, growth in result.rss_growth.items():
         assert growth <= RSS_BOUND_MB, f'{name}: RSS grew {growth:.1f} MB after the warm-up'

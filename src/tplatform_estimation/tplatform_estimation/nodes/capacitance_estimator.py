@@ -5,7 +5,8 @@ QoS); for every accepted block publishes one /tplatform/actuator_state (Actuator
 stamped at the block's last sample: first stamp + (n-1) T_s) with the RLS capacitance and
 resistance of both DEAs, the drive voltage and the length from the calibrated map (25).
 /diagnostics carries one status per actuator and one for the input stream (fault
-counters, rate, processing time, CPU share), every diagnostics_period and when a fault
+counters, rate, processing time, latency from the block's last sample to the published
+state p50/p99/max, CPU share), every diagnostics_period and when a fault
 occurs. All numerics are in tplatform_estimation.rls; this node only translates.
 
 Staleness: when no block arrives for STALE_BLOCK_PERIODS block periods (block_length x
@@ -48,6 +49,7 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_estimation.ros.cli import run_node
+from tplatform_estimation.ros.queued import queued_messages
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DIAGNOSTICS_TOPIC = '/diagnostics'
@@ -108,7 +110,7 @@ class CapacitanceEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         self._sub = self.create_subscription(
-            ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
+            ElectricalSamples, ELECTRICAL_TOPIC, self._on_batch,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._last: BlockResult | None = None
@@ -117,6 +119,9 @@ class CapacitanceEstimatorNode(Node):
         self._period_blocks = 0
         self._period_faulty = 0
         self._period_latency: list[float] = []
+        # measurement time (the output's stamp: the block's last sample) -> actuator_state
+        # published, on the node clock [s]: driver, transport, queue and RLS together
+        self._period_age: list[float] = []
         self._published = 0
         self._last_event = 0.0
         self._period_start = time.monotonic()
@@ -199,6 +204,13 @@ class CapacitanceEstimatorNode(Node):
             self._last_event = now
             self._publish_diagnostics(event=True)
 
+    def _on_batch(self, msg: ElectricalSamples) -> None:
+        """The executor's message, then those queued behind it (ros.queued: one executor
+        wake-up per batch when this node falls behind)."""
+        self._on_samples(msg)
+        for queued in queued_messages(self._sub):
+            self._on_samples(queued)
+
     def _on_samples(self, msg: ElectricalSamples) -> None:
         t0 = time.perf_counter()
         now = time.monotonic()
@@ -223,6 +235,7 @@ class CapacitanceEstimatorNode(Node):
         if res.accepted:
             self._pub.publish(self._to_message(res, self._state_msg))
             self._published += 1
+            self._period_age.append((self.get_clock().now().nanoseconds - res.stamp_ns) * 1e-9)
         self._period_latency.append(time.perf_counter() - t0)
         self._period_blocks += 1
         self._last = res
@@ -266,6 +279,7 @@ class CapacitanceEstimatorNode(Node):
             self._period_blocks = 0
             self._period_faulty = 0
             self._period_latency = []
+            self._period_age = []
             self._resume_note = ''
 
     def _actuator_status(self, j: int) -> DiagnosticStatus:
@@ -321,6 +335,7 @@ class CapacitanceEstimatorNode(Node):
             # or lost, and a new silence must not hide that the last one ended
             st.message += ('; earlier: ' if self._stale else '; ') + self._resume_note
         lat = np.array(self._period_latency) if self._period_latency else np.array([np.nan])
+        age = np.array(self._period_age) if self._period_age else np.array([np.nan])
         values = {
             'block_rate [1/s]': self._period_blocks / elapsed,
             'blocks_total': c.blocks, 'blocks_rejected_total': c.blocks_rejected,
@@ -329,6 +344,9 @@ class CapacitanceEstimatorNode(Node):
             'invalid_samples_total': sum(c.invalid_samples),
             'processing_time_p50 [s]': float(np.median(lat)),
             'processing_time_max [s]': float(np.max(lat)),
+            'latency_p50 [s]': float(np.median(age)),
+            'latency_p99 [s]': float(np.percentile(age, 99)),
+            'latency_max [s]': float(np.max(age)),
             'cpu_share': cpu / elapsed,
             'stale': self._stale,
             'stale_timeout [s]': self._stale_timeout(),

@@ -12,7 +12,8 @@ x = [q; q_dot], stamped at the (interpolated) measurement time:
 * /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
 
 /diagnostics: input rate, staleness, NIS consistency (window mean against its
-chi-square band), recoveries, processing time and CPU share; every
+chi-square band), recoveries, missing inputs (from last_sequence), processing time,
+latency (measurement stamp -> pose published, p50/p99/max) and CPU share; every
 diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
 ~/set_state (tplatform_interfaces/SetState). Changing model, integrator, rate or
 platform file at run time re-initialises the filter cleanly. All numerics are in
@@ -48,6 +49,7 @@ from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, PoseEstimato
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_estimation.params import ParameterError, Value
 from tplatform_estimation.ros.cli import run_node
+from tplatform_estimation.ros.queued import queued_messages
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
@@ -119,7 +121,7 @@ class PoseEstimatorNode(Node):
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
         self._sub = self.create_subscription(
-            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
+            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_batch,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
@@ -127,10 +129,16 @@ class PoseEstimatorNode(Node):
 
         self._recent: deque[str] = deque(maxlen=5)
         self._latency: list[float] = []
+        # measurement time (actuator_state stamp: its block's last sample) -> pose published,
+        # on the node clock [s]: the latency of the whole pipeline up to here
+        self._age: list[float] = []
+        self._last_seq: int | None = None
+        self._seq_step: int | None = None     # learnt: the smallest forward step of last_sequence
         self._period_msgs = 0
         self._totals = {'messages': 0, 'estimates_published': 0, 'dropped_timestamps': 0,
                         'invalid_inputs': 0, 'partial_inputs': 0, 'no_valid_inputs': 0,
-                        'recoveries': 0, 'stale_events': 0}
+                        'recoveries': 0, 'stale_events': 0, 'input_gaps': 0,
+                        'input_missing': 0}
         self._last_arrival = math.nan
         self._last_event = 0.0
         self._stale_reported = False
@@ -184,6 +192,13 @@ class PoseEstimatorNode(Node):
         self._event(f'parameters {sorted(changed)} changed: {text}')
 
     # ---------------------------------------------------------------------- streaming
+    def _on_batch(self, msg: ActuatorState) -> None:
+        """The executor's message, then those queued behind it (ros.queued: one executor
+        wake-up per batch when this node falls behind)."""
+        self._on_actuator_state(msg)
+        for queued in queued_messages(self._sub):
+            self._on_actuator_state(queued)
+
     def _on_actuator_state(self, msg: ActuatorState) -> None:
         t_cb = time.perf_counter()
         self._last_arrival = time.monotonic()
@@ -192,6 +207,7 @@ class PoseEstimatorNode(Node):
         self._period_msgs += 1
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         self._rearm_stale_timer(stamp_ns)
+        self._count_gaps(int(msg.last_sequence))
         if self._origin_ns is None:
             self._origin_ns = stamp_ns
         t = (stamp_ns - self._origin_ns) * 1e-9
@@ -218,7 +234,21 @@ class PoseEstimatorNode(Node):
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):
             self._publish_estimate(self._estimator.estimate())
+            self._age.append((self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
         self._latency.append(time.perf_counter() - t_cb)
+
+    def _count_gaps(self, seq: int) -> None:
+        """Missing actuator states from last_sequence (electrical sample index of each
+        state's last sample; consecutive states differ by one block length, learnt)."""
+        last, self._last_seq = self._last_seq, seq
+        if last is None or seq <= last:
+            return              # first, restarted RLS or reordered: the timestamp checks report it
+        step = seq - last
+        if self._seq_step is None or step < self._seq_step:
+            self._seq_step = step
+        elif step > self._seq_step:
+            self._totals['input_gaps'] += 1
+            self._totals['input_missing'] += step // self._seq_step - 1
 
     def _stamp_ns(self, t: float) -> int:
         """Header stamp [ns] of estimator time t [s] (relative to the first input stamp)."""
@@ -334,6 +364,7 @@ class PoseEstimatorNode(Node):
             self._cpu_start = time.process_time()
             self._period_msgs = 0
             self._latency = []
+            self._age = []
             self._recent.clear()
 
     def _filter_status(self, now: float, elapsed: float, cpu: float) -> DiagnosticStatus:
@@ -365,6 +396,7 @@ class PoseEstimatorNode(Node):
         if self._recent:
             st.message += ' | ' + ' | '.join(self._recent)
         lat = np.array(self._latency) if self._latency else np.array([np.nan])
+        age = np.array(self._age) if self._age else np.array([np.nan])
         last = est.recoveries[-1] if est.recoveries else None
         values = {
             'status': est.status.value, 'model': est.model.name,
@@ -379,6 +411,9 @@ class PoseEstimatorNode(Node):
             'last_recovery': f'{last.reason} -> {last.source}' if last else 'none',
             'processing_time_p50 [s]': float(np.median(lat)),
             'processing_time_p99 [s]': float(np.percentile(lat, 99)),
+            'latency_p50 [s]': float(np.median(age)),
+            'latency_p99 [s]': float(np.percentile(age, 99)),
+            'latency_max [s]': float(np.max(age)),
             'cpu_share': cpu / elapsed,
         }
         for key, count in self._totals.items():

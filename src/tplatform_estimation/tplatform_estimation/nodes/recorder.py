@@ -23,6 +23,7 @@ from rosbags.rosbag2 import WriterError
 from tplatform_estimation import bagio
 from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
 from tplatform_estimation.ros.cli import run_node
+from tplatform_estimation.ros.queued import queued_messages
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DEFAULT_TOPICS = (
@@ -79,8 +80,15 @@ class Recorder(Node):
                 raw=True)
 
     def _store(self, topic: str, data: bytes) -> None:
-        self.bag.write_raw(topic, data, self.get_clock().now().nanoseconds)
-        self.counts[topic] += 1
+        """Write the executor's message and those already queued behind it (ros.queued: at
+        6 kHz of input, one executor wake-up per message is most of this node's CPU)."""
+        clock = self.get_clock()
+        self.bag.write_raw(topic, data, clock.now().nanoseconds)
+        n = 1
+        for queued in queued_messages(self._subs[topic]):
+            self.bag.write_raw(topic, queued, clock.now().nanoseconds)
+            n += 1
+        self.counts[topic] += n
 
     def close(self) -> None:
         self.bag.__exit__(None, None, None)
