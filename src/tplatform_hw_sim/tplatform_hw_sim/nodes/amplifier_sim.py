@@ -132,9 +132,12 @@ class AmplifierSim(Node):
 
     # -- commands ----------------------------------------------------------------------------
     def _on_command(self, msg: VoltageCommand) -> None:
-        now = self.get_clock().now().nanoseconds
         with self._lock:
-            report = self.sim.command(np.asarray(msg.voltage, dtype=np.float64), now)
+            # received at the amplifier's own time (its next sample), not the wall clock: the
+            # command timeout then counts the amplifier's time even while the simulation lags
+            # the wall clock on a starved machine (it used to fire late by the lag)
+            report = self.sim.command(np.asarray(msg.voltage, dtype=np.float64),
+                                      self.sim.time_ns)
             ignored = self.sim.values['scenario'] != 'external'
         if not report.accepted or report.clamped or report.rate_limited:
             text = ('rejected: ' if not report.accepted else '') + report.reason
