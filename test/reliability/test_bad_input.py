@@ -279,17 +279,12 @@ def test_a_callback_drains_what_is_queued_behind_its_message(rclpy_context):
     from rclpy.qos import QoSProfile
     from std_msgs.msg import Int32
 
-    from tplatform_estimation.ros.queued import queued_messages
+    from tplatform_estimation.ros.queued import create_draining_subscription
 
     node = rclpy.create_node('queued_test')
-    got, wakeups = [], []
-
-    def on_msg(msg):
-        wakeups.append(msg.data)
-        got.append(msg.data)
-        got.extend(m.data for m in queued_messages(sub, limit=5))
-
-    sub = node.create_subscription(Int32, 'queued_test', on_msg, QoSProfile(depth=50))
+    got = []
+    create_draining_subscription(node, Int32, 'queued_test', lambda msg: got.append(msg.data),
+                                 QoSProfile(depth=50), limit=5)
     pub = node.create_publisher(Int32, 'queued_test', QoSProfile(depth=50))
     ex = SingleThreadedExecutor()
     ex.add_node(node)
@@ -300,11 +295,15 @@ def test_a_callback_drains_what_is_queued_behind_its_message(rclpy_context):
         for k in range(8):
             pub.publish(Int32(data=k))
         time.sleep(0.5)                                   # all eight queued before any spin
+        batches = []
         deadline = time.monotonic() + 10.0
         while len(got) < 8 and time.monotonic() < deadline:
+            before = len(got)
             ex.spin_once(timeout_sec=0.05)
+            if len(got) > before:
+                batches.append(len(got) - before)
         assert got == list(range(8))                      # in order, none lost, none twice
-        assert wakeups == [0, 6]                          # limit 5: one batch of 6, then 2
+        assert batches == [6, 2]                          # limit 5: one wake-up for 6, then 2
     finally:
         ex.remove_node(node)
         node.destroy_node()

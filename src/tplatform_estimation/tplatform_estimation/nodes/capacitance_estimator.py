@@ -49,7 +49,7 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import queued_messages
+from tplatform_estimation.ros.queued import create_draining_subscription
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DIAGNOSTICS_TOPIC = '/diagnostics'
@@ -109,8 +109,9 @@ class CapacitanceEstimatorNode(Node):
             ActuatorState, ACTUATOR_STATE_TOPIC, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
-        self._sub = self.create_subscription(
-            ElectricalSamples, ELECTRICAL_TOPIC, self._on_batch,
+        # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
+        self._sub = create_draining_subscription(
+            self, ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._last: BlockResult | None = None
@@ -203,13 +204,6 @@ class CapacitanceEstimatorNode(Node):
         if now - self._last_event >= EVENT_MIN_INTERVAL:
             self._last_event = now
             self._publish_diagnostics(event=True)
-
-    def _on_batch(self, msg: ElectricalSamples) -> None:
-        """The executor's message, then those queued behind it (ros.queued: one executor
-        wake-up per batch when this node falls behind)."""
-        self._on_samples(msg)
-        for queued in queued_messages(self._sub):
-            self._on_samples(queued)
 
     def _on_samples(self, msg: ElectricalSamples) -> None:
         t0 = time.perf_counter()

@@ -49,7 +49,7 @@ from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, PoseEstimato
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_estimation.params import ParameterError, Value
 from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import queued_messages
+from tplatform_estimation.ros.queued import create_draining_subscription
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
@@ -67,6 +67,14 @@ INPUT_QUEUE_DEPTH = 100
 # q_x, q_y, alpha (resp. their rates).
 ROS_INDEX = (0, 1, 5)
 MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
+# Step outcomes that are counted on /diagnostics (<counter>_total) and reported as events.
+STATUS_COUNTERS = {
+    EstimatorStatus.BAD_TIMESTAMP: 'dropped_timestamps',
+    EstimatorStatus.RECOVERED: 'recoveries',
+    EstimatorStatus.INVALID_INPUT: 'invalid_inputs',
+    EstimatorStatus.PARTIAL_INPUT: 'partial_inputs',
+    EstimatorStatus.NO_VALID_INPUT: 'no_valid_inputs',
+}
 
 
 def _plain(value):
@@ -120,8 +128,9 @@ class PoseEstimatorNode(Node):
         self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
-        self._sub = self.create_subscription(
-            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_batch,
+        # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
+        self._sub = create_draining_subscription(
+            self, ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
@@ -192,13 +201,6 @@ class PoseEstimatorNode(Node):
         self._event(f'parameters {sorted(changed)} changed: {text}')
 
     # ---------------------------------------------------------------------- streaming
-    def _on_batch(self, msg: ActuatorState) -> None:
-        """The executor's message, then those queued behind it (ros.queued: one executor
-        wake-up per batch when this node falls behind)."""
-        self._on_actuator_state(msg)
-        for queued in queued_messages(self._sub):
-            self._on_actuator_state(queued)
-
     def _on_actuator_state(self, msg: ActuatorState) -> None:
         t_cb = time.perf_counter()
         self._last_arrival = time.monotonic()
@@ -216,20 +218,9 @@ class PoseEstimatorNode(Node):
             u = v * v       # u = V^2 of (12); a non-finite u is the estimator's to report
         rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), u,
                                    [bool(b) for b in msg.valid])
-        if rep.status is EstimatorStatus.BAD_TIMESTAMP:
-            self._totals['dropped_timestamps'] += 1
-            self._event(rep.text)
-        elif rep.status is EstimatorStatus.RECOVERED:
-            self._totals['recoveries'] += 1
-            self._event(rep.text)
-        elif rep.status is EstimatorStatus.INVALID_INPUT:
-            self._totals['invalid_inputs'] += 1
-            self._event(rep.text)
-        elif rep.status is EstimatorStatus.PARTIAL_INPUT:
-            self._totals['partial_inputs'] += 1
-            self._event(rep.text)
-        elif rep.status is EstimatorStatus.NO_VALID_INPUT:
-            self._totals['no_valid_inputs'] += 1
+        counter = STATUS_COUNTERS.get(rep.status)
+        if counter is not None:
+            self._totals[counter] += 1
             self._event(rep.text)
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):

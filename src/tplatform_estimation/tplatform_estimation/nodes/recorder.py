@@ -23,7 +23,7 @@ from rosbags.rosbag2 import WriterError
 from tplatform_estimation import bagio
 from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
 from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import queued_messages
+from tplatform_estimation.ros.queued import create_draining_subscription
 from tplatform_estimation.ros.parameters import DeclaredParameters
 
 DEFAULT_TOPICS = (
@@ -75,20 +75,15 @@ class Recorder(Node):
                              else ReliabilityPolicy.BEST_EFFORT)
             self.bag.add_topic(topic, msgtype, sensor_data=not reliable)
             self.counts[topic] = 0
-            self._subs[topic] = self.create_subscription(
-                import_message_type(msgtype), topic, lambda data, t=topic: self._store(t, data), qos,
-                raw=True)
+            # drains its queue (ros.queued): at 6 kHz of input the executor's wake-ups are
+            # most of this node's CPU
+            self._subs[topic] = create_draining_subscription(
+                self, import_message_type(msgtype), topic,
+                lambda data, t=topic: self._store(t, data), qos, raw=True)
 
     def _store(self, topic: str, data: bytes) -> None:
-        """Write the executor's message and those already queued behind it (ros.queued: at
-        6 kHz of input, one executor wake-up per message is most of this node's CPU)."""
-        clock = self.get_clock()
-        self.bag.write_raw(topic, data, clock.now().nanoseconds)
-        n = 1
-        for queued in queued_messages(self._subs[topic]):
-            self.bag.write_raw(topic, queued, clock.now().nanoseconds)
-            n += 1
-        self.counts[topic] += n
+        self.bag.write_raw(topic, data, self.get_clock().now().nanoseconds)
+        self.counts[topic] += 1
 
     def close(self) -> None:
         self.bag.__exit__(None, None, None)

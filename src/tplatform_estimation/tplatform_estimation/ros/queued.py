@@ -10,7 +10,7 @@ it costs one failed take (a few microseconds).
 """
 from __future__ import annotations
 
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator
 
 # Messages handled per executor wake-up at most, so that timers and services still run
 # (at 1 kHz input: 20 ms of stream).
@@ -27,3 +27,20 @@ def queued_messages(subscription: Any, limit: int = DEFAULT_BATCH_LIMIT) -> Iter
         if info is None:
             return
         yield info[0]
+
+
+def create_draining_subscription(node: Any, msg_type: type, topic: str,
+                                 handler: Callable[[Any], None], qos: Any, *,
+                                 limit: int = DEFAULT_BATCH_LIMIT, **kwargs: Any) -> Any:
+    """``node.create_subscription`` whose callback runs ``handler`` on the executor's message
+    and then on up to ``limit`` messages queued behind it (``kwargs``: raw,
+    qos_overriding_options, ...). Returns the subscription."""
+    subscription = None
+
+    def on_message(msg: Any) -> None:
+        handler(msg)
+        for queued in queued_messages(subscription, limit):
+            handler(queued)
+
+    subscription = node.create_subscription(msg_type, topic, on_message, qos, **kwargs)
+    return subscription
