@@ -225,7 +225,7 @@ class Received:
     pose: list = field(default_factory=list)             # (recv_ns, stamp_ns)
     ground_truth: list = field(default_factory=list)     # (stamp_ns, q_x, q_y, alpha)
     applied: list = field(default_factory=list)          # (recv_ns, stamp_ns, v1, v2)
-    diagnostics: list = field(default_factory=list)      # (recv_ns, name, level, message, values)
+    diagnostics: list = field(default_factory=list)      # (recv_ns, name, level, message, values, sent_ns)
 
 
 class Monitor:
@@ -323,10 +323,11 @@ class Monitor:
 
     def _on_diag(self, msg) -> None:
         now = time.time_ns()
+        sent = self._ns(msg.header.stamp)
         for st in msg.status:
             self._add('diagnostics', (now, st.name, int.from_bytes(st.level, 'little')
                                       if isinstance(st.level, bytes) else int(st.level),
-                                      st.message, {kv.key: kv.value for kv in st.values}))
+                                      st.message, {kv.key: kv.value for kv in st.values}, sent))
 
     def take(self) -> Received:
         """Everything received since the last call (and forget it here)."""

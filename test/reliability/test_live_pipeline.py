@@ -86,6 +86,18 @@ def _wait_reacquired(monitor, after_stamp_ns: int, bound_s: float):
     return None, check
 
 
+def _stale_reports(monitor, name_part: str, sent_from_ns: int, sent_to_ns: int,
+                   timeout: float = 15.0) -> list:
+    """STALE statuses of ``name_part`` that the node sent (its header stamp, this host's
+    clock) between the two times; waits for them, since this test process can receive
+    /diagnostics late on a loaded machine (it also takes two 1 kHz topics)."""
+    def found():
+        return [d for d in statuses(monitor.all.diagnostics, name_part)
+                if d[2] == DIAG_STALE and sent_from_ns <= d[5] <= sent_to_ns]
+    monitor.wait_for(lambda: bool(found()), timeout=timeout)
+    return found()
+
+
 def _row(fault, detection, recovery, lost):
     print(f'\nFAULT | {fault} | {detection} | {recovery} | {lost}')
 
@@ -166,14 +178,15 @@ def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
     t_kill = _now_ns()
     last_state = monitor.snapshot().actuator[-1]
     rls.kill()
-    time.sleep(1.0)
-    snap = monitor.snapshot()
-    stale = [d for d in statuses(snap.diagnostics, 'pose_estimator: filter', t_kill)
-             if d[2] == DIAG_STALE]
+    try:
+        time.sleep(1.0)
+        t_down = _now_ns()
+        stale = _stale_reports(monitor, 'pose_estimator: filter', t_kill, t_down)
+    finally:
+        t_restart = _now_ns()
+        rls.start()         # whatever happened: the later tests need the RLS
     assert stale, 'the EKF did not mark its output stale while its input was gone'
-    detect_ms = (stale[0][0] - last_state[0]) * 1e-6
-    t_restart = _now_ns()
-    rls.start()
+    detect_ms = (stale[0][5] - t_kill) * 1e-6
     assert monitor.wait_for(lambda: monitor.all.actuator and monitor.all.actuator[-1][0] > t_restart,
                             timeout=120.0), 'the restarted RLS publishes nothing:\n' + rls.log()[-3000:]
     snap = monitor.snapshot()
@@ -182,7 +195,7 @@ def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
     _alive(pipe)
     lost_blocks = (back_stamp - last_state[1]) / 1e6 - 1
     _row('RLS node SIGKILL, restarted 1 s later',
-         f'EKF /diagnostics STALE {detect_ms:.0f} ms after its last input',
+         f'EKF STALE on /diagnostics {detect_ms:.0f} ms after the kill (node clock)',
          f'RLS publishing {(back_recv - t_restart) * 1e-9:.1f} s after restart (process start); '
          f'EKF correct {reacq_s if reacq_s is None else round(reacq_s, 2)} s (stamp time) after '
          'its input returned',
@@ -217,7 +230,6 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     pipe, monitor = live
     sim = pipe.nodes['amplifier_sim']
     snap = monitor.snapshot()
-    last_rls = snap.actuator[-1]
     rls_reports = statuses(snap.diagnostics, 'capacitance_estimator: input')
     resumes_before = int(rls_reports[-1][4].get('resumes_total', 0)) if rls_reports else 0
     t_stop = _now_ns()
@@ -227,20 +239,17 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     finally:
         os.kill(sim.pid, signal.SIGCONT)
     t_cont = _now_ns()
+    rls_stale = _stale_reports(monitor, 'capacitance_estimator: input', t_stop, t_cont)
+    ekf_stale = _stale_reports(monitor, 'pose_estimator: filter', t_stop, t_cont)
     snap = monitor.snapshot()
-    rls_stale = [d for d in statuses(snap.diagnostics, 'capacitance_estimator: input', t_stop)
-                 if d[2] == DIAG_STALE and d[0] <= t_cont + 100_000_000]
-    ekf_stale = [d for d in statuses(snap.diagnostics, 'pose_estimator: filter', t_stop)
-                 if d[2] == DIAG_STALE and d[0] <= t_cont + 100_000_000]
     assert rls_stale, 'RLS did not mark its output stale'
     assert ekf_stale, 'EKF did not mark its output stale'
     rls_values, ekf_values = rls_stale[0][4], ekf_stale[0][4]
     # the stale timeouts are three input periods (1 ms blocks / 1 kHz actuator states)
     assert float(rls_values['stale_timeout [s]']) == pytest.approx(3e-3)
     assert float(ekf_values['stale_timeout [s]']) == pytest.approx(3e-3, rel=0.2)
-    last_ekf = [s for s in snap.state if s[0] < t_stop][-1]
-    rls_detect_ms = (rls_stale[0][0] - last_rls[0]) * 1e-6
-    ekf_detect_ms = (ekf_stale[0][0] - last_ekf[0]) * 1e-6
+    rls_detect_ms = (rls_stale[0][5] - t_stop) * 1e-6
+    ekf_detect_ms = (ekf_stale[0][5] - t_stop) * 1e-6
     # resume: RLS valid again and 'resumed' reported; EKF correct again
     assert monitor.wait_for(lambda: any(a[0] > t_cont and a[3] and a[4] for a in monitor.all.actuator),
                             timeout=30.0), 'RLS estimates not valid again'
@@ -263,7 +272,7 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     own_text = ', '.join(f'{who} {m.group(1)} ms' for who, m in zip(('RLS', 'EKF'), own) if m)
     _row('electrical stream stops 1.5 s (driver SIGSTOP/SIGCONT)',
          f'STALE on /diagnostics: RLS {rls_detect_ms:.0f} ms, EKF {ekf_detect_ms:.0f} ms after '
-         f'their last input as received here; silence measured by the nodes: {own_text} '
+         f'the stop (node clock); silence measured by the nodes: {own_text} '
          '(timeouts 3 input periods = 3 ms)',
          f'RLS valid {(valid_stamp - back_stamp) * 1e-6:.0f} ms after the stream returned, '
          f'EKF correct {reacq_s if reacq_s is None else round(reacq_s, 2)} s after',
