@@ -47,6 +47,9 @@ calibrate:
     # step 5: wall time aimed at per configuration [s]
     # default: 25.0; allowed: [0.1, 100000]
     tuning_time_budget: 25.0
+    # step 6: relative increase of the calibration alpha RMS error accepted when the velocity process noise is widened (0: no widening, the noise as tuned)
+    # default: 0.05; allowed: [0, 1]
+    widening_tolerance: 0.05
     # shortest bag accepted [s]
     # default: 8.0; allowed: [0.01, 100000]
     min_duration: 8.0

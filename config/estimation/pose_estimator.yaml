@@ -3,9 +3,15 @@ pose_estimator:
     # Estimator model: EKF3 = full model (12), 6 states; EKF2 = reduced model (17), 4 states
     # default: EKF2; allowed: one of 'EKF2', 'EKF3'
     model: EKF2
-    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, or adaptive Dormand-Prince RK45
-    # default: rk4; allowed: one of 'fwe', 'rk4', 'rk45'
-    integrator: rk4
+    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, adaptive Dormand-Prince RK45, or 'auto': the integrator of Table I for the model (EKF2: rk4, EKF3: rk45)
+    # default: auto; allowed: one of 'auto', 'fwe', 'rk4', 'rk45'
+    integrator: auto
+    # Accept a model, integrator and rate that is known to diverge (the calibration marks it diverged, or Fig. 8: EKF3 with fwe at any rate or rk4 below 25.6 kHz, EKF2 with fwe below 3.2 kHz); false refuses it
+    # default: false; allowed: any bool
+    allow_unstable: false
+    # Calibration folder (written by calibrate) that supplies the identified platform, the noise and the covariance scale of the running configuration: 'auto' = the installed config/calibration (share/tplatform_estimation, else the source tree), a folder path, or 'none' = run the parameters as given (uncalibrated appendix values unless set). A parameter given explicitly overrides the calibration
+    # default: auto; allowed: any str
+    calibration: auto
     # Filter update frequency; l_DE and u are interpolated linearly between measurements (above the measurement rate) or decimated (below it) [Hz]
     # default: 1000.0; allowed: [1, 1e+06]
     update_rate: 1000.0
@@ -22,17 +28,21 @@ pose_estimator:
     # default: 1.0e-14; allowed: [1e-30, 1]
     rk45_atol_P: 1.0e-14
     # RK45 bound on attempted substeps per update interval; at the bound the rest is taken in one step and flagged
-    # default: 64; allowed: [1, 100000]
-    rk45_max_substeps: 64
+    # default: 512; allowed: [1, 100000]
+    # normally from the calibration; uncomment to override it
+    # rk45_max_substeps: 512
     # Diagonal of the process noise S_f (20)-(21b) for EKF2, order [q_x, alpha, q_x_dot, alpha_dot] [SI^2/s]
     # default: [1.0e-10, 1.0e-08, 0.0001, 1000.0]; allowed: 4 numbers, each in [0, 1e+06]
-    S_f_ekf2: [1.0e-10, 1.0e-08, 0.0001, 1000.0]
+    # normally from the calibration; uncomment to override it
+    # S_f_ekf2: [1.0e-10, 1.0e-08, 0.0001, 1000.0]
     # Diagonal of the process noise S_f for EKF3, order [q; q_dot] [SI^2/s]
     # default: [1.0e-10, 1.0e-10, 1.0e-08, 0.001, 0.001, 1.0]; allowed: 6 numbers, each in [0, 1e+06]
-    S_f_ekf3: [1.0e-10, 1.0e-10, 1.0e-08, 0.001, 0.001, 1.0]
+    # normally from the calibration; uncomment to override it
+    # S_f_ekf3: [1.0e-10, 1.0e-10, 1.0e-08, 0.001, 0.001, 1.0]
     # Diagonal of the measurement noise S_h (20), (23) of [l_DE1, l_DE2] [m^2]
     # default: [1.0e-08, 1.0e-08]; allowed: 2 numbers, each in [1e-20, 1]
-    S_h: [1.0e-08, 1.0e-08]
+    # normally from the calibration; uncomment to override it
+    # S_h: [1.0e-08, 1.0e-08]
     # Start (and reset) state: 'x0' = the x0 parameter; 'kinematic' = purely kinematic inversion of the first valid measurement, (3) with (14), velocity zero; falls back to x0 if it fails
     # default: kinematic; allowed: one of 'x0', 'kinematic'
     initial_state: kinematic
@@ -44,10 +54,12 @@ pose_estimator:
     P0: [1.0e-06, 1.0e-08, 0.001, 0.0001, 1.0e-06, 0.1]
     # Platform parameter file; a relative name is looked up in config/platform (source tree or installed share folder)
     # default: paper_appendix.yaml; allowed: any str
-    platform_file: paper_appendix.yaml
+    # normally from the calibration; uncomment to override it
+    # platform_file: paper_appendix.yaml
     # Viscous damping d_y used by EKF2 (the appendix gives d_y = 0 for EKF2); negative keeps the value of the platform file [N s/m]
     # default: 0.0; allowed: [-1, 10000]
-    ekf2_d_y: 0.0
+    # normally from the calibration; uncomment to override it
+    # ekf2_d_y: 0.0
     # Input older than this is stale: the estimate is marked invalid, and a gap longer than this re-initialises the filter [s]
     # default: 0.05; allowed: [0.0001, 60]
     staleness_timeout: 0.05
@@ -69,6 +81,22 @@ pose_estimator:
     # Age of the saved last good state: a healthy state is kept as candidate for this long before it becomes the last good state [s]
     # default: 0.1; allowed: [0.001, 60]
     last_good_interval: 0.1
+    # Factors on the variances of [q; q_dot] in the published covariance (the filter's P scaled so that its errors are consistent with it; fitted by calibrate)
+    # default: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]; allowed: 6 numbers, each in [1e-06, 1e+06]
+    # normally from the calibration; uncomment to override it
+    # covariance_scale: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    # Level of the windowed mean of NIS/dof at which the published covariance is consistent (that of the calibration run; 1 = a consistent filter): beyond the upper edge of its chi-square band the published covariance is inflated by 1 + excess / covariance_nis_state_share (covariance matching, ekf/covariance.py; fitted by calibrate); 0 switches the inflation off
+    # default: 1.0; allowed: [0, 1e+06]
+    # normally from the calibration; uncomment to override it
+    # covariance_nis_reference: 1.0
+    # Part of covariance_nis_reference that the state error makes, tr(S^-1 C P^- C^T)/m with the published P (the rest is measurement noise): the NIS/dof rise per unit of covariance inflation (fitted by calibrate)
+    # default: 1.0; allowed: [1e-09, 1e+06]
+    # normally from the calibration; uncomment to override it
+    # covariance_nis_state_share: 1.0
+    # EKF2: variance of the error of the constraint (14), q_y - q_y(q_x, alpha), and of its rate, added to the published q_y, q_y_dot variances (the reduced model holds tau_y constant and cannot represent it; it makes the published covariance full rank). Fitted by calibrate on the identified full model; default (10 um)^2, (10 um/s)^2, the order measured on the calibration run [m^2, m^2/s^2]
+    # default: [1.0e-10, 1.0e-10]; allowed: 2 numbers, each in [1e-20, 0.0001]
+    # normally from the calibration; uncomment to override it
+    # ekf2_constraint_variance: [1.0e-10, 1.0e-10]
     # frame_id of the published messages
     # default: tplatform_base; allowed: any str
     frame_id: tplatform_base

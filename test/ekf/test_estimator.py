@@ -288,7 +288,7 @@ def test_config_file_validates_and_matches_the_table():
     cfg = PoseEstimatorConfig.from_yaml(path)
     assert cfg == PoseEstimatorConfig.from_values(POSE_ESTIMATOR_PARAMS.load_yaml(path))
     assert set(POSE_ESTIMATOR_PARAMS.load_yaml(path)) == set(POSE_ESTIMATOR_PARAMS.names())
-    assert path.read_text() == POSE_ESTIMATOR_PARAMS.to_yaml(cfg.as_dict())
+    assert path.read_text() == POSE_ESTIMATOR_PARAMS.to_yaml()
 
 
 def test_bad_parameter_values_name_the_key():

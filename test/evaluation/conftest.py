@@ -1,6 +1,6 @@
 """Shared, expensive preparation of the evaluation tests: the committed bags read once, the
-length map and the Table I estimator noise derived from the calibration run once (as
-``evaluate`` does it), for the whole session."""
+length map and the Table I estimator configurations of the committed calibration (as
+``evaluate`` and the nodes use them), for the whole session."""
 from __future__ import annotations
 
 import pytest
@@ -19,8 +19,8 @@ def committed_recordings():
 
 
 @pytest.fixture(scope='session')
-def prepared(committed_recordings):
+def prepared():
     """(inputs, length map, {label: NoiseChoice}) exactly as ``evaluate bags/*`` derives them."""
     inputs = load_inputs()
-    lmap, _, noise = prepare(inputs, committed_recordings, log=lambda s: None)
+    lmap, _, noise = prepare(inputs, log=lambda s: None)
     return inputs, lmap, noise

@@ -42,7 +42,8 @@ def test_sweep_point_covers_every_bag(signals):
 def test_unstable_integrator_is_reported_diverged(signals):
     """Forward Euler on the stiff full model at 400 Hz (paper Section V-E: no FWE EKF3)."""
     inputs, bags = signals
-    r = fig8.run_config(inputs.estimator('EKF3', 'fwe', 400.0), bags, 'untuned')
+    r = fig8.run_config(inputs.estimator('EKF3', 'fwe', 400.0, {'allow_unstable': True}), bags,
+                        'untuned')
     assert r.diverged and r.recoveries > fig8.PROBE_MAX_RECOVERIES
     table = fig8.format_table([r])
     assert 'DIVERGED' in table and 'EKF3  fwe' in table

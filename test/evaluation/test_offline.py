@@ -11,7 +11,7 @@ from tplatform_estimation import bagio
 from tplatform_estimation.cli import evaluate as evaluate_cli
 from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
 from tplatform_estimation.evaluation.chain import SelfSensingChain
-from tplatform_estimation.evaluation.inputs import InputsError, load_inputs, tuned_noise
+from tplatform_estimation.evaluation.inputs import InputsError, load_inputs
 from tplatform_estimation.evaluation.recording import (RecordingError, load_recording,
                                                        scenario_name, slice_bag)
 from tplatform_estimation.evaluation.run import evaluate_recording, fit_length_map_on
@@ -132,31 +132,66 @@ def test_bad_input_is_refused_with_a_clear_message(tmp_path, capsys, steps_slice
         load_recording(no_camera)
     assert evaluate_cli.main([str(no_camera), '--out', str(tmp_path / 'o')]) == 1
     assert 'no /tplatform/ground_truth topic' in capsys.readouterr().err
-    # no calibration length map and no sine bag to fit one on
+    # a calibration folder without a calibration
     empty_cal = tmp_path / 'cal'
     empty_cal.mkdir()
     assert evaluate_cli.main([str(steps_slice[0]), '--calibration', str(empty_cal),
                               '--out', str(tmp_path / 'o'), '--quiet']) == 1
-    assert 'no calibration bag' in capsys.readouterr().err
+    assert 'holds neither estimator_noise.yaml nor noise_tuning.yaml' in capsys.readouterr().err
+    # a calibration without a length map, and no bag to fit one on
+    (empty_cal / 'noise_tuning.yaml').write_text('configurations: []\n')
+    assert evaluate_cli.main([str(steps_slice[0]), '--calibration', str(empty_cal),
+                              '--out', str(tmp_path / 'o'), '--quiet']) == 1
+    assert 'no length_map.yaml' in capsys.readouterr().err
     with pytest.raises(InputsError, match='does not exist'):
         load_inputs(tmp_path / 'missing_cal')
 
 
-def test_tuned_noise_files_are_read_and_checked(tmp_path):
+def test_calibration_noise_files_are_read_and_checked(tmp_path):
+    """The noise files of a calibration folder, read by the code the node uses: the step 6
+    file wins over step 5's; diverged entries give no noise; bad values name the file."""
     (tmp_path / 'noise_tuning.yaml').write_text(
-        'tunings:\n'
-        '  - {model: EKF2, integrator: rk4, update_rate: 1000.0, status: ok,\n'
-        '     S_f: [1.0e-9, 1.0e-7, 1.0e-3, 10.0], S_h: [1.0e-9, 2.0e-9]}\n'
-        '  - {model: EKF3, integrator: fwe, update_rate: 400.0, status: diverged,\n'
-        '     S_f: [1, 1, 1, 1, 1, 1], S_h: [1, 1]}\n')
-    noise = tuned_noise(tmp_path)
-    assert noise == {'EKF2_rk4_1000Hz': {'S_f_ekf2': (1e-9, 1e-7, 1e-3, 10.0),
-                                         'S_h': (1e-9, 2e-9)}}
+        'configurations:\n'
+        '  - {model: EKF2, integrator: rk4, update_rate: 1000.0, diverged: false,\n'
+        '     S_f_ekf2: [1.0e-9, 1.0e-7, 1.0e-3, 10.0], S_h: [1.0e-9, 2.0e-9]}\n'
+        '  - {model: EKF3, integrator: fwe, update_rate: 400.0, diverged: true,\n'
+        '     S_f_ekf3: [1, 1, 1, 1, 1, 1], S_h: [1.0e-9, 1.0e-9]}\n')
     inputs = load_inputs(tmp_path)
     cfg = inputs.estimator('EKF2', 'rk4', 1000.0)
     assert cfg.S_f_ekf2 == (1e-9, 1e-7, 1e-3, 10.0) and inputs.has_tuned_noise('EKF2', 'rk4', 1000)
     assert not inputs.has_tuned_noise('EKF3', 'fwe', 400.0)
-    (tmp_path / 'noise_tuning.yaml').write_text(
-        'tunings:\n  - {model: EKF2, integrator: rk4, update_rate: 1000.0, S_h: [-1.0, 1.0]}\n')
-    with pytest.raises(InputsError, match='S_h'):
-        tuned_noise(tmp_path)
+    assert any('without the robust widening' in n for n in inputs.notes)
+    with pytest.raises(InputsError, match='diverged'):
+        inputs.estimator('EKF3', 'fwe', 400.0)
+    (tmp_path / 'estimator_noise.yaml').write_text(
+        'configurations:\n'
+        '  - {model: EKF2, integrator: rk4, update_rate: 1000.0, origin: widened,\n'
+        '     S_f_ekf2: [1.0e-9, 1.0e-7, 1.0e-2, 100.0], S_h: [1.0e-9, 2.0e-9]}\n')
+    inputs = load_inputs(tmp_path)
+    assert inputs.estimator('EKF2', 'rk4', 1000.0).S_f_ekf2 == (1e-9, 1e-7, 1e-2, 100.0)
+    (tmp_path / 'estimator_noise.yaml').write_text(
+        'configurations:\n  - {model: EKF2, integrator: rk4, update_rate: 1000.0, '
+        'S_h: [-1.0, 1.0]}\n')
+    with pytest.raises(InputsError, match="estimator_noise.yaml.*'S_h'"):
+        load_inputs(tmp_path)
+
+
+def test_a_bags_numbers_do_not_depend_on_the_other_bags(steps_slice, tmp_path):
+    """evaluate BAG gives the same numbers for BAG whatever other bags are on the line:
+    the noise and the length map are the calibration's (as the nodes run them), nothing is
+    re-tuned on a calibration bag among the inputs."""
+    from tplatform_estimation.evaluation.run import evaluate_bags
+    sine = tmp_path / 'sine'
+    slice_bag(BAGS / 'sine', sine, 2.5)
+    inputs = load_inputs()
+    alone = evaluate_bags([steps_slice[0]], inputs, log=lambda _s: None)
+    together = evaluate_bags([sine, steps_slice[0]], inputs, log=lambda _s: None)
+    rows_alone = [r for r in alone.records() if r['scenario'] == 'steps']
+    rows_together = [r for r in together.records() if r['scenario'] == 'steps']
+    keys = ('estimator', 'q_x_mm', 'q_y_mm', 'alpha_deg', 'samples')
+    assert [tuple(r[k] for k in keys) for r in rows_alone] == \
+        [tuple(r[k] for k in keys) for r in rows_together]
+    assert {r['estimator'] for r in rows_alone} >= {'Model', 'EKF3', 'EKF2'}
+    for label, choice in alone.noise.items():
+        assert choice.config == together.noise[label].config
+        assert choice.source.startswith(f'calibration {label}_')

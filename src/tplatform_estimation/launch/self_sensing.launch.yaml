@@ -44,9 +44,8 @@ launch:
     name: pose_estimator
     output: screen
     param:
+    # the node reads the installed calibration by itself (parameter calibration: auto)
     - from: $(find-pkg-share tplatform_estimation)/config/estimation/pose_estimator.yaml
-    # calibrated platform and noise (written by calibrate, issue 7) over the defaults
-    - from: $(find-pkg-share tplatform_estimation)/config/calibration/pose_estimator.yaml
     - name: model
       value: $(var model)
 - node:

@@ -49,6 +49,9 @@ class ParamSpec:
     length: int | None = None
     read_only: bool = False
     item: type = float
+    #: The value normally comes from a calibration (the node's file leaves it commented
+    #: out, so that a value given there or on the command line is an explicit override).
+    calibrated: bool = False
 
     def __post_init__(self) -> None:
         # A declaration must satisfy itself; this catches typos in tables.
@@ -189,7 +192,11 @@ class ParamTable:
             unit = '' if spec.unit in ('', '-') else f' [{spec.unit}]'
             lines.append(f'    # {spec.doc}{unit}')
             lines.append(f'    # default: {_yaml_scalar(spec.default)}; allowed: {spec.range_text()}')
-            lines.append(f'    {spec.name}: {_yaml_scalar(vals[spec.name])}')
+            if spec.calibrated and spec.name not in (values or {}):
+                lines.append('    # normally from the calibration; uncomment to override it')
+                lines.append(f'    # {spec.name}: {_yaml_scalar(vals[spec.name])}')
+            else:
+                lines.append(f'    {spec.name}: {_yaml_scalar(vals[spec.name])}')
         return '\n'.join(lines) + '\n'
 
 

@@ -34,6 +34,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from tplatform_estimation.calibration.dynamics import RESIDUAL_SCALE
+from tplatform_estimation.ekf.calibrated import config_key
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.models import EstimatorModel, ekf2_model, ekf3_model
@@ -188,11 +189,6 @@ class NoiseTuning:
                               'alpha_deg': float(self.rms[2])},
                 'recoveries': int(self.recoveries), 'evaluations': int(self.evaluations),
                 'seconds': round(float(self.seconds), 1), 'message': self.message}
-
-
-def config_key(model: str, integrator: str, update_rate: float) -> str:
-    """Name of a configuration, e.g. 'EKF2_rk4_1000Hz'."""
-    return f'{model}_{integrator}_{update_rate:g}Hz'
 
 
 def tune_noise(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_cam, *,

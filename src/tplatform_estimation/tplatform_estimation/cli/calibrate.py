@@ -17,10 +17,12 @@ EPILOG = """examples:
   calibrate bags/sine --steps 5 --models EKF2 --rates 1000 --out /tmp/cal
   calibrate bags/sine --params config/calibration/calibrate.yaml
 
-steps: 1 length_map, 2 kinematics, 3 dynamics, 4 reduced (tau_y), 5 noise (S_f, S_h).
+steps: 1 length_map, 2 kinematics, 3 dynamics, 4 reduced (tau_y), 5 noise (S_f, S_h),
+6 estimator_noise (the noise the estimators run: tuned, velocity noise widened).
 Standard set of step 5: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz.
 Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
-length_map.yaml, platform_identified.yaml, noise_tuning.yaml, pose_estimator_<config>.yaml.
+length_map.yaml, platform_identified.yaml, noise_tuning.yaml, estimator_noise.yaml (read by
+pose_estimator and evaluate).
 """
 
 

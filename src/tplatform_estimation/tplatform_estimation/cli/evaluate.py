@@ -20,12 +20,13 @@ EPILOG = """examples:
       bags/stairs bags/manual_pushing --calibration config/calibration --out results/table1
   evaluate bags/steps --max-duration 10 --out /tmp/eval --no-figures
 
-The length map comes from CALIBRATION/length_map.yaml; if there is none, it is
-fitted on the calibration bag (sine) among the bags, and the output says so. The
-estimators' parameters are config/estimation/pose_estimator.yaml, with the identified
-platform and the tuned noise of the calibration folder (tune_noise on the calibration
-bag where it has none), then the velocity process noise widened as far as the
-calibration error allows (5 %; --no-widening: as tuned). See docs/EVALUATION.md.
+Every estimator runs what the pose_estimator node runs for its configuration:
+config/estimation/pose_estimator.yaml, with the calibration (--calibration DIR, default
+the node's 'calibration' parameter: the installed config/calibration) supplying the
+identified platform, the length map and the noise (calibrate step 6: tuned, velocity
+noise widened). Each bag's numbers depend only on that bag and the calibration.
+--retune BAG re-tunes the Table I noise on a calibration bag instead (and fits a length
+map on it if the calibration has none); the output says so. See docs/EVALUATION.md.
 Exit status: 0 done, 1 bad input (message names the bag or file), 3 targets missed
 with --check.
 """
@@ -48,14 +49,13 @@ def build_parser() -> argparse.ArgumentParser:
                     help='evaluate only the first S seconds of each bag')
     ap.add_argument('--kinematic-stride', type=int, default=1, metavar='K',
                     help='kinematic inversion at every K-th camera frame (default 1)')
-    ap.add_argument('--no-widening', action='store_true',
-                    help='use the calibration noise as tuned (no robust widening of the '
-                         'velocity process noise, see evaluation/noise.py)')
+    ap.add_argument('--retune', type=Path, default=None, metavar='BAG',
+                    help='re-tune the Table I noise on this calibration bag (tune_noise, then '
+                         'the widening of calibrate step 6) instead of the calibration\'s')
     ap.add_argument('--tune-budget', type=int, default=30, metavar='N',
-                    help='filter passes for tune_noise where the calibration has no usable '
-                         'noise for a Table I estimator (default 30; 0: node parameters)')
+                    help='filter passes of tune_noise with --retune (default 30)')
     ap.add_argument('--no-figures', action='store_true', help='tables and JSON only')
-    ap.add_argument('--check', action='store_true', help='exit 3 if a target of issue 8 is missed')
+    ap.add_argument('--check', action='store_true', help='exit 3 if a Table I target is missed')
     ap.add_argument('--quiet', action='store_true', help='no progress bars')
     return ap
 
@@ -64,6 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from tplatform_estimation.bagio import BagError  # noqa: PLC0415
     from tplatform_estimation.evaluation.inputs import InputsError, load_inputs  # noqa: PLC0415
+    from tplatform_estimation.evaluation.metrics import CameraNoise  # noqa: PLC0415
     from tplatform_estimation.evaluation.recording import RecordingError  # noqa: PLC0415
     from tplatform_estimation.evaluation.report import (check_targets, table_markdown,  # noqa: PLC0415
                                                         write_tables)
@@ -81,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
         run = evaluate_bags(args.bags, inputs, progress=not args.quiet,
                             max_duration=args.max_duration,
                             kinematic_stride=args.kinematic_stride,
-                            robust=not args.no_widening, tune_budget=args.tune_budget,
+                            retune_on=args.retune, tune_budget=args.tune_budget,
                             log=lambda s: print(f'evaluate: {s}', flush=True))
     except (InputsError, RecordingError, BagError, LengthMapError, ValueError,
             FileNotFoundError) as exc:
@@ -94,10 +95,10 @@ def main(argv: list[str] | None = None) -> int:
             'notes': inputs.notes, 'simulated': True,
             'estimators': {label: {'noise': c.describe(), 'S_f': list(c.config.S_f),
                                    'S_h': list(c.config.S_h), 'source': c.source,
-                                   'velocity_noise_factors': list(c.factors),
                                    'config': c.config.as_dict()}
                            for label, c in run.noise.items()},
-            'max_duration_s': args.max_duration}
+            'max_duration_s': args.max_duration,
+            'camera_noise': CameraNoise().as_dict()}
     paths = write_tables(records, args.out, meta)
     if not args.no_figures:
         from tplatform_estimation.evaluation.figures import write_figures  # noqa: PLC0415

@@ -17,12 +17,27 @@ from tplatform_estimation.params import ParamSpec, ParamTable, Value
 
 MODELS = ('EKF2', 'EKF3')
 INTEGRATORS = ('fwe', 'rk4', 'rk45')
+#: The integrator of each model in Table I at 1 kHz (Section V-E): RK4 for the reduced
+#: model (17); the stiff full model (12) needs the adaptive RK45 there.
+TABLE_INTEGRATOR = {'EKF2': 'rk4', 'EKF3': 'rk45'}
 
 POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
     ParamSpec('model', 'EKF2', '-', 'Estimator model: EKF3 = full model (12), 6 states; '
               'EKF2 = reduced model (17), 4 states', choices=MODELS),
-    ParamSpec('integrator', 'rk4', '-', 'Integration of the prediction (21a)-(21b): forward '
-              'Euler, classic RK4, or adaptive Dormand-Prince RK45', choices=INTEGRATORS),
+    ParamSpec('integrator', 'auto', '-', "Integration of the prediction (21a)-(21b): "
+              "forward Euler, classic RK4, adaptive Dormand-Prince RK45, or 'auto': the "
+              'integrator of Table I for the model (EKF2: rk4, EKF3: rk45)',
+              choices=('auto',) + INTEGRATORS),
+    ParamSpec('allow_unstable', False, '-', 'Accept a model, integrator and rate that is '
+              'known to diverge (the calibration marks it diverged, or Fig. 8: EKF3 with '
+              'fwe at any rate or rk4 below 25.6 kHz, EKF2 with fwe below 3.2 kHz); '
+              'false refuses it'),
+    ParamSpec('calibration', 'auto', '-', "Calibration folder (written by calibrate) that "
+              "supplies the identified platform, the noise and the covariance scale of the "
+              "running configuration: 'auto' = the installed config/calibration "
+              "(share/tplatform_estimation, else the source tree), a folder path, or "
+              "'none' = run the parameters as given (uncalibrated appendix values unless "
+              'set). A parameter given explicitly overrides the calibration'),
     ParamSpec('update_rate', 1000.0, 'Hz', 'Filter update frequency; l_DE and u are '
               'interpolated linearly between measurements (above the measurement rate) or '
               'decimated (below it)', low=1.0, high=1.0e6),
@@ -34,17 +49,18 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
               low=1e-18, high=1.0),
     ParamSpec('rk45_atol_P', 1.0e-14, 'SI^2', 'RK45 absolute tolerance on the covariance '
               'entries', low=1e-30, high=1.0),
-    ParamSpec('rk45_max_substeps', 64, '-', 'RK45 bound on attempted substeps per update '
+    ParamSpec('rk45_max_substeps', 512, '-', 'RK45 bound on attempted substeps per update '
               'interval; at the bound the rest is taken in one step and flagged', low=1,
-              high=100000),
+              high=100000, calibrated=True),
     ParamSpec('S_f_ekf2', (1.0e-10, 1.0e-8, 1.0e-4, 1.0e3), 'SI^2/s', 'Diagonal of the '
               'process noise S_f (20)-(21b) for EKF2, order [q_x, alpha, q_x_dot, alpha_dot]',
-              low=0.0, high=1.0e6, length=4),
+              low=0.0, high=1.0e6, length=4, calibrated=True),
     ParamSpec('S_f_ekf3', (1.0e-10, 1.0e-10, 1.0e-8, 1.0e-3, 1.0e-3, 1.0), 'SI^2/s',
               'Diagonal of the process noise S_f for EKF3, order [q; q_dot]', low=0.0,
-              high=1.0e6, length=6),
+              high=1.0e6, length=6, calibrated=True),
     ParamSpec('S_h', (1.0e-8, 1.0e-8), 'm^2', 'Diagonal of the measurement noise S_h (20), '
-              '(23) of [l_DE1, l_DE2]', low=1e-20, high=1.0, length=2),
+              '(23) of [l_DE1, l_DE2]', low=1e-20, high=1.0, length=2,
+              calibrated=True),
     ParamSpec('initial_state', 'kinematic', '-', "Start (and reset) state: 'x0' = the x0 "
               "parameter; 'kinematic' = purely kinematic inversion of the first valid "
               'measurement, (3) with (14), velocity zero; falls back to x0 if it fails',
@@ -59,10 +75,10 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
               low=1e-24, high=1.0e3, length=6),
     ParamSpec('platform_file', 'paper_appendix.yaml', '-', 'Platform parameter file; a '
               'relative name is looked up in config/platform (source tree or installed '
-              'share folder)'),
+              'share folder)', calibrated=True),
     ParamSpec('ekf2_d_y', 0.0, 'N s/m', 'Viscous damping d_y used by EKF2 (the appendix '
               'gives d_y = 0 for EKF2); negative keeps the value of the platform file',
-              low=-1.0, high=1.0e4),
+              low=-1.0, high=1.0e4, calibrated=True),
     ParamSpec('staleness_timeout', 0.05, 's', 'Input older than this is stale: the estimate '
               'is marked invalid, and a gap longer than this re-initialises the filter',
               low=1e-4, high=60.0),
@@ -83,6 +99,27 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
     ParamSpec('last_good_interval', 0.1, 's', 'Age of the saved last good state: a '
               'healthy state is kept as candidate for this long before it becomes the '
               'last good state', low=1e-3, high=60.0),
+    ParamSpec('covariance_scale', (1.0, 1.0, 1.0, 1.0, 1.0, 1.0), '-', 'Factors on the '
+              'variances of [q; q_dot] in the published covariance (the filter\'s P scaled so '
+              'that its errors are consistent with it; fitted by calibrate)', low=1e-6,
+              high=1e6, length=6, calibrated=True),
+    ParamSpec('covariance_nis_reference', 1.0, '-', 'Level of the windowed mean of NIS/dof '
+              'at which the published covariance is consistent (that of the calibration '
+              'run; 1 = a consistent filter): beyond the upper edge of its chi-square band the '
+              'published covariance is inflated by 1 + excess / covariance_nis_state_share '
+              '(covariance matching, ekf/covariance.py; fitted by calibrate); 0 switches the '
+              'inflation off', low=0.0, high=1e6, calibrated=True),
+    ParamSpec('covariance_nis_state_share', 1.0, '-', 'Part of covariance_nis_reference '
+              'that the state error makes, tr(S^-1 C P^- C^T)/m with the published P (the '
+              'rest is measurement noise): the NIS/dof rise per unit of covariance '
+              'inflation (fitted by calibrate)', low=1e-9, high=1e6, calibrated=True),
+    ParamSpec('ekf2_constraint_variance', (1.0e-10, 1.0e-10), 'm^2, m^2/s^2', 'EKF2: '
+              'variance of the error of the constraint (14), q_y - q_y(q_x, alpha), and of '
+              'its rate, added to the published q_y, q_y_dot variances (the reduced model '
+              'holds tau_y constant and cannot represent it; it makes the published '
+              'covariance full rank). Fitted by calibrate on the identified full model; '
+              'default (10 um)^2, (10 um/s)^2, the order measured on the calibration run',
+              low=1e-20, high=1e-4, length=2, calibrated=True),
     ParamSpec('frame_id', 'tplatform_base', '-', 'frame_id of the published messages'),
     ParamSpec('diagnostics_period', 1.0, 's', 'Period of /diagnostics messages', low=0.05,
               high=60.0),
@@ -95,6 +132,8 @@ class PoseEstimatorConfig:
 
     model: str
     integrator: str
+    allow_unstable: bool
+    calibration: str
     update_rate: float
     substeps: int
     rk45_rtol: float
@@ -116,8 +155,16 @@ class PoseEstimatorConfig:
     nis_band_probability: float
     recovery: str
     last_good_interval: float
+    covariance_scale: tuple[float, ...]
+    covariance_nis_reference: float
+    covariance_nis_state_share: float
+    ekf2_constraint_variance: tuple[float, ...]
     frame_id: str
     diagnostics_period: float
+
+    def __post_init__(self) -> None:
+        if self.integrator == 'auto':
+            object.__setattr__(self, 'integrator', TABLE_INTEGRATOR[self.model])
 
     @classmethod
     def from_values(cls, values: Mapping[str, Any] | None = None) -> 'PoseEstimatorConfig':

@@ -125,7 +125,10 @@ def tuned_config(inputs: EvaluationInputs, model: str, integrator: str, rate: fl
     passes (:func:`~tplatform_estimation.evaluation.noise.noise_for`). RK45 may take up to
     RK45_MAX_SUBSTEPS substeps per step (as Table I's EKF3)."""
     from tplatform_estimation.evaluation.noise import noise_for  # noqa: PLC0415
-    extra = {'rk45_max_substeps': RK45_MAX_SUBSTEPS} if integrator == 'rk45' else None
+    # the sweep runs the configurations known to diverge on purpose (that is what it shows)
+    extra = {'allow_unstable': True}
+    if integrator == 'rk45':
+        extra['rk45_max_substeps'] = RK45_MAX_SUBSTEPS
     try:
         return noise_for(inputs, model, integrator, rate, calibration, budget, extra)
     except Exception as exc:  # noqa: BLE001 - a failed tuning is reported, not fatal

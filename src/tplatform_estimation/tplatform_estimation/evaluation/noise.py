@@ -1,67 +1,53 @@
-"""The noise of the Table I estimators, from the calibration run only (no evaluation bag is used).
+"""The noise of the evaluated estimators: the calibration's, or re-tuned when asked.
 
-1. Start: the calibration's tuned S_f, S_h for the configuration (step 5 of
-   ``calibrate``); where it has none that is usable (missing, or reported diverged),
-   ``calibration.tuning.tune_noise`` on the calibration bag's most active window with a
-   bounded budget; if that is unavailable too, the node's parameter file.
-2. Robust widening (``widen``): on a run without disturbances the tuning objective is flat
-   along the process noise of the velocity states (the identified model is good, so the
-   optimiser is free to trust it completely). Such a filter then cannot follow a force
-   the model does not know (manual pushing, Fig. 7 (d)). Among the S_f whose alpha RMS
-   error on the calibration run stays within ``tolerance`` (relative) of the start's and
-   that never need a recovery, the one with the largest velocity noise is taken: the
-   least model-trusting filter that is as accurate on the calibration data (searched greedily
-   by decades, alpha_dot first, on the whole calibration run: :func:`widen`). Velocity
-   entries: q_x_dot and alpha_dot (EKF2: xi[2], xi[3]; EKF3: x[3], x[5]; the stiff
-   q_y_dot of EKF3 is left as tuned).
+By default every estimator runs what the node runs for its configuration
+(:meth:`EvaluationInputs.resolved`: the calibration's ``estimator_noise.yaml``, i.e. the
+tuned noise with calibrate's robust widening), so a bag's result does not depend on the
+other bags evaluated with it. ``evaluate --retune BAG`` re-tunes the Table I estimators on
+a calibration bag instead (bounded ``tune_noise``, then the widening of calibrate step 6)
+and says so; Fig. 8 tunes the configurations the calibration has no noise for.
 
 No rclpy.
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
-import numpy as np
-
+from tplatform_estimation.calibration.tuning import TuningData, tune_noise
+from tplatform_estimation.calibration.widening import WIDEN_TOLERANCE, widen
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS, EvaluationInputs
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
-from tplatform_estimation.evaluation.signals import BagSignals, window
+from tplatform_estimation.evaluation.signals import BagSignals
 
-#: Relative increase of the calibration alpha RMS error accepted by the widening.
-WIDEN_TOLERANCE = 0.05
-#: Factors tried on the q_x_dot and alpha_dot entries of S_f (decades and half decades).
-QX_FACTORS = (1.0, 1e1, 1e2, 1e3, 1e4, 1e5)
-ALPHA_FACTORS = (1.0, 1e1, 1e2, 1e3, 1e4)
-#: Velocity entries of S_f per model: (q_x_dot, alpha_dot).
-VELOCITY_INDEX = {'EKF2': (2, 3), 'EKF3': (3, 5)}
-#: Calibration window for the (slower) EKF3 passes and for tune_noise [s].
-WINDOW_S = {'EKF2': None, 'EKF3': 12.0}
+#: Calibration window of tune_noise per model [s] (EKF3 passes are slower).
+TUNE_WINDOW_S = {'EKF2': 10.0, 'EKF3': 12.0}
 TUNE_BUDGET = 30
 
 
 @dataclass
 class NoiseChoice:
+    """An evaluated estimator's configuration and where its noise came from."""
+
     label: str
     config: PoseEstimatorConfig
-    source: str                       # where the start noise came from
-    factors: tuple[float, float]      # widening of (q_x_dot, alpha_dot) noise
-    calibration_alpha: tuple[float, float]  # alpha RMS [deg] on the calibration run: start, chosen
+    source: str
 
     def describe(self) -> str:
-        sf = self.config.S_f
-        widened = (f'velocity noise x{self.factors[0]:g} (q_x_dot), x{self.factors[1]:g} '
-                   f'(alpha_dot); calibration alpha RMS {self.calibration_alpha[0]:.3f} -> '
-                   f'{self.calibration_alpha[1]:.3f} deg'
-                   if np.all(np.isfinite(self.calibration_alpha)) else 'not widened')
-        return (f'{self.label}: noise from {self.source}; {widened}; '
-                f'S_f = [{", ".join(f"{x:.3g}" for x in sf)}], '
-                f'S_h = [{", ".join(f"{x:.3g}" for x in self.config.S_h)}]')
+        c = self.config
+        return (f'{self.label}: {c.model} {c.integrator} {c.update_rate:g} Hz, noise from '
+                f'{self.source}; S_f = [{", ".join(f"{x:.3g}" for x in c.S_f)}], '
+                f'S_h = [{", ".join(f"{x:.3g}" for x in c.S_h)}]')
 
 
-def _score(cfg: PoseEstimatorConfig, b: BagSignals) -> tuple[float, int]:
+def _tuning_data(b: BagSignals) -> TuningData:
+    return TuningData(b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q)
+
+
+def _alpha_rms(cfg: PoseEstimatorConfig, b: BagSignals) -> tuple[float, int]:
     """(alpha RMS [deg], recoveries) of the offline filter on ``b``."""
     try:
         out = PoseEstimator(cfg).run_offline(b.t, b.z, b.u, b.valid)
@@ -70,107 +56,62 @@ def _score(cfg: PoseEstimatorConfig, b: BagSignals) -> tuple[float, int]:
     return pose_rms_errors(b.truth_t, b.truth_q, out.t, out.q).alpha_deg, len(out.events)
 
 
-def _active_window(b: BagSignals, length: float | None) -> BagSignals:
-    if length is None or b.duration <= length:
-        return b
-    from tplatform_estimation.calibration.tuning import TuningData, most_active_window  # noqa: PLC0415
-    data = TuningData(b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q)
-    return window(b, *most_active_window(data, length))
-
-
-def start_noise(inputs: EvaluationInputs, label: str, calibration: BagSignals | None,
-                budget: int = TUNE_BUDGET) -> tuple[PoseEstimatorConfig, str]:
-    """Step 1 of the module docstring for Table I's estimator ``label``."""
-    spec = TABLE_ESTIMATORS[label]
-    extra = {k: v for k, v in spec.items() if k not in ('model', 'integrator', 'update_rate')}
-    return noise_for(inputs, spec['model'], spec['integrator'], spec['update_rate'],
-                     calibration, budget, extra)
+def tuned_here(cfg: PoseEstimatorConfig, calibration: BagSignals, budget: int
+               ) -> tuple[PoseEstimatorConfig, str]:
+    """Bounded ``tune_noise`` of ``cfg`` on the calibration bag; the start is kept when it is
+    as good on the calibration run (a bounded Nelder-Mead can end worse than it started)."""
+    b = calibration
+    res = tune_noise(cfg, b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q,
+                     max_evaluations=budget, window=TUNE_WINDOW_S[cfg.model])
+    if res.status != 'ok' or res.config is None:
+        return cfg, f'parameters (tune_noise: {res.status}, {res.message})'
+    tuned, _ = _alpha_rms(res.config, b)
+    untuned, rec = _alpha_rms(cfg, b)
+    if rec == 0 and untuned <= tuned:
+        return cfg, (f'parameters (better on {b.name} than tune_noise with {res.evaluations} '
+                     f'passes: {untuned:.3f} vs {tuned:.3f} deg)')
+    return res.config, f'tune_noise here ({res.evaluations} passes on {b.name})'
 
 
 def noise_for(inputs: EvaluationInputs, model: str, integrator: str, rate: float,
               calibration: BagSignals | None, budget: int = TUNE_BUDGET,
-              extra: dict | None = None) -> tuple[PoseEstimatorConfig, str]:
-    """(configuration, where its noise came from) for any (model, integrator, rate [Hz]):
-    the calibration's tuned noise, else bounded tune_noise on the calibration bag (kept
-    only if better there than the node file's), else the node file's."""
-    spec = {'model': model}
-    cfg = inputs.estimator(model, integrator, rate, extra)
-    if inputs.has_tuned_noise(model, integrator, rate):
-        return cfg, 'calibration (tuned)'
-    if calibration is None or budget <= 0:
-        return cfg, 'node parameter file (no tuned noise in the calibration)'
-    try:
-        from tplatform_estimation.calibration.tuning import tune_noise  # noqa: PLC0415
-    except ImportError:
-        return cfg, 'node parameter file (no tune_noise available)'
-    b = calibration
-    res = tune_noise(cfg, b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q,
-                     max_evaluations=budget, window=WINDOW_S[spec['model']] or 10.0)
-    if res.status != 'ok' or res.config is None:
-        return cfg, f'node parameter file (tune_noise: {res.status}, {res.message})'
-    # a bounded Nelder-Mead can end worse than where it started on the whole run: keep the
-    # better of the two on the calibration data
-    b = _active_window(calibration, WINDOW_S[spec['model']])
-    tuned, _ = _score(res.config, b)
-    untuned, rec = _score(cfg, b)
-    if rec == 0 and untuned <= tuned:
-        return cfg, (f'node parameter file (better on the calibration run than tune_noise with '
-                     f'{res.evaluations} passes: {untuned:.3f} vs {tuned:.3f} deg)')
-    return res.config, f'tune_noise here ({res.evaluations} passes on the calibration bag)'
+              extra: Mapping[str, Any] | None = None) -> tuple[PoseEstimatorConfig, str]:
+    """(configuration, where its noise came from) for (model, integrator, rate [Hz]): the
+    calibration's noise as the node runs it, else bounded tune_noise on ``calibration``."""
+    resolved = inputs.resolved(model, integrator, rate, extra)
+    if inputs.has_tuned_noise(model, integrator, rate) or calibration is None or budget <= 0:
+        return resolved.config, resolved.noise_source
+    return tuned_here(resolved.config, calibration, budget)
 
 
-def widen(cfg: PoseEstimatorConfig, calibration: BagSignals, *,
-          tolerance: float = WIDEN_TOLERANCE,
-          log: Callable[[str], None] | None = None) -> tuple[PoseEstimatorConfig,
-                                                             tuple[float, float],
-                                                             tuple[float, float]]:
-    """Step 2 of the module docstring: (config, factors, (alpha start, alpha chosen)).
-
-    Greedy by decades over the whole calibration run: first the alpha_dot noise is raised
-    while the calibration alpha RMS stays within ``tolerance`` of the start's (no
-    recovery), then the q_x_dot noise the same way."""
-    b = calibration
-    ix, ia = VELOCITY_INDEX[cfg.model]
+def retuned(inputs: EvaluationInputs, label: str, calibration: BagSignals, *,
+            budget: int = TUNE_BUDGET, tolerance: float = WIDEN_TOLERANCE,
+            log: Callable[[str], None] | None = None) -> NoiseChoice:
+    """Table I's estimator ``label`` re-tuned on ``calibration``: tune_noise, then the
+    widening of calibrate step 6."""
+    spec = TABLE_ESTIMATORS[label]
+    cfg = inputs.estimator(spec['model'], spec['integrator'], spec['update_rate'])
+    cfg, source = tuned_here(cfg, calibration, budget)
+    est = PoseEstimator(cfg)
+    w = widen(cfg, est.model, _tuning_data(calibration), cfg.S_f, cfg.S_h, tolerance=tolerance,
+              log=log)
     key = 'S_f_ekf2' if cfg.model == 'EKF2' else 'S_f_ekf3'
-    sf0 = np.array(getattr(cfg, key))
-    ref, rec = _score(cfg, b)
-    if not np.isfinite(ref) or rec:
-        return cfg, (1.0, 1.0), (ref, ref)
-    limit = ref * (1.0 + tolerance)
-    chosen = [1.0, 1.0]
-    best = (cfg, ref)
-    for axis, factors in ((1, ALPHA_FACTORS), (0, QX_FACTORS)):
-        for k in factors[1:]:
-            trial_f = list(chosen)
-            trial_f[axis] = k
-            sf = sf0.copy()
-            sf[ix] *= trial_f[0]
-            sf[ia] *= trial_f[1]
-            trial = cfg.replace(**{key: tuple(float(x) for x in sf)})
-            alpha, recoveries = _score(trial, b)
-            ok = recoveries == 0 and alpha <= limit
-            if log is not None:
-                log(f'  {cfg.model} q_x_dot x{trial_f[0]:g}, alpha_dot x{trial_f[1]:g}: '
-                    f'calibration alpha {alpha:.3f} deg (limit {limit:.3f}), {recoveries} '
-                    f'recoveries{"" if ok else ": stop"}')
-            if not ok:
-                break
-            chosen = trial_f
-            best = (trial, alpha)
-    return best[0], (chosen[0], chosen[1]), (ref, best[1])
+    return NoiseChoice(label, cfg.replace(**{key: w.S_f}),
+                       f'{source}, velocity noise widened x{w.factors[0]:g} (q_x_dot), '
+                       f'x{w.factors[1]:g} (alpha_dot) on {calibration.name}')
 
 
-def table_noise(inputs: EvaluationInputs, calibration: BagSignals | None, *,
-                robust: bool = True, budget: int = TUNE_BUDGET,
+def table_noise(inputs: EvaluationInputs, retune_on: BagSignals | None = None, *,
+                budget: int = TUNE_BUDGET,
                 log: Callable[[str], None] | None = None) -> dict[str, NoiseChoice]:
     """The configurations of Table I's EKF3 and EKF2 with their noise (module docstring)."""
     out = {}
-    for label in TABLE_ESTIMATORS:
-        cfg, source = start_noise(inputs, label, calibration, budget)
-        factors, alphas = (1.0, 1.0), (float('nan'), float('nan'))
-        if robust and calibration is not None:
-            cfg, factors, alphas = widen(cfg, calibration, log=log)
-        out[label] = NoiseChoice(label, cfg, source, factors, alphas)
+    for label, spec in TABLE_ESTIMATORS.items():
+        if retune_on is not None:
+            out[label] = retuned(inputs, label, retune_on, budget=budget, log=log)
+        else:
+            r = inputs.resolved(spec['model'], spec['integrator'], spec['update_rate'])
+            out[label] = NoiseChoice(label, r.config, r.noise_source)
         if log is not None:
             log(out[label].describe())
     return out
