@@ -1,12 +1,14 @@
 """The pipeline end to end on a short synthetic bag: records, assembled files, resume."""
 from __future__ import annotations
 
-import yaml
+import numpy as np
 import pytest
+import yaml
 
 from tplatform_estimation.calibration.pipeline import (NOISE_FILE, PLATFORM_FILE, RECORD_FILES,
                                                        CalibrationError, calibrated_config,
                                                        parse_steps, run_pipeline)
+from tplatform_estimation.ekf.calibrated import ESTIMATOR_NOISE_FILE
 from tplatform_estimation.model import load_platform
 
 #: Settings small enough for a test (the defaults are for the 40 s calibration bag).
@@ -43,19 +45,52 @@ def test_every_step_writes_its_record_and_the_files_the_nodes_read(calibrated, e
     assert (out / 'length_map.yaml').is_file()
     cfg = calibrated_config('EKF2', 'rk4', 1000.0, out)
     assert cfg.platform_file.endswith(PLATFORM_FILE) and cfg.ekf2_d_y == 0.0
-    # the pose estimator's parameter file for the default configuration is loadable
-    from tplatform_estimation.ekf.config import PoseEstimatorConfig
-    pose = PoseEstimatorConfig.from_yaml(out / 'pose_estimator_EKF2_rk4_1000Hz.yaml')
-    assert pose.S_f_ekf2 == cfg.S_f_ekf2 and pose.S_h == cfg.S_h
+    # the node's resolution of its defaults (EKF2, integrator auto) runs the same values
+    from tplatform_estimation.ekf.calibrated import load_calibration, resolve_config
+    cal = load_calibration(out)
+    node = resolve_config({}, (), cal)
+    assert node.config == cfg and node.calibration.files[-1].name == ESTIMATOR_NOISE_FILE
+    assert 'widened' in node.noise_source
 
 
-def test_evaluation_reads_the_tuned_noise(calibrated):
-    from tplatform_estimation.evaluation.inputs import tuned_noise
+def test_step6_writes_the_noise_the_estimators_run(calibrated):
     out, _ = calibrated
-    noise = tuned_noise(out)
-    assert 'EKF2_rk4_1000Hz' in noise and 'S_f_ekf2' in noise['EKF2_rk4_1000Hz']
-    doc = yaml.safe_load((out / NOISE_FILE).read_text())
-    assert doc['configurations'][0]['diverged'] is False
+    tuned = yaml.safe_load((out / NOISE_FILE).read_text())['configurations'][0]
+    final = yaml.safe_load((out / ESTIMATOR_NOISE_FILE).read_text())
+    entry = final['configurations'][0]
+    assert tuned['diverged'] is False and entry['diverged'] is False
+    assert entry['S_h'] == tuned['S_h']
+    w = entry['widening']
+    # the widened S_f is the tuned one times the chosen factors on the velocity entries
+    assert entry['S_f_ekf2'] == pytest.approx([tuned['S_f_ekf2'][0], tuned['S_f_ekf2'][1],
+                                               tuned['S_f_ekf2'][2] * w['velocity_noise_factors'][0],
+                                               tuned['S_f_ekf2'][3] * w['velocity_noise_factors'][1]])
+    assert w['alpha_rms_widened_deg'] <= w['alpha_rms_tuned_deg'] * 1.05 + 1e-12
+    from tplatform_estimation.ekf.calibrated import file_digest
+    assert final['calibration']['noise_tuning_sha256'] == file_digest(out / NOISE_FILE)
+
+
+def test_step6_fits_the_covariance_of_the_configuration_the_node_runs(calibrated,
+                                                                       experiment_bag):
+    """The covariance numbers of step 6 are those of the filter the node runs (widened S_f,
+    tuned S_h, identified platform): fitted again on the same signals with the node's own
+    resolution of the calibration, they come out the same."""
+    from tplatform_estimation.calibration.bagdata import load_calibration_bag
+    from tplatform_estimation.calibration.consistency import fit_covariance_scale
+    from tplatform_estimation.calibration.length_map_step import actuator_signals
+    from tplatform_estimation.ekf.calibrated import load_calibration, resolve_config
+    from tplatform_estimation.rls import LengthMap
+    out, _ = calibrated
+    node = resolve_config({}, (), load_calibration(out)).config
+    data = load_calibration_bag(experiment_bag, {'min_duration': 2.0, 'min_frames': 100,
+                                                 'min_alpha_span': 0.5})
+    sig = actuator_signals(data, LengthMap.load(out / 'length_map.yaml'))
+    z = sig.length.T.copy()
+    fit = fit_covariance_scale(node, sig.t, z, sig.drive_voltage.T ** 2,
+                               sig.valid.T & np.isfinite(z), data.t_camera, data.q_camera)
+    # (the platform went through its YAML file: last digits may differ)
+    assert fit.covariance_scale == pytest.approx(node.covariance_scale, rel=1e-4)
+    assert fit.covariance_nis_reference == pytest.approx(node.covariance_nis_reference, rel=1e-4)
 
 
 def test_resume_skips_valid_steps_and_redoes_invalidated_ones(calibrated, experiment_bag):
@@ -72,7 +107,7 @@ def test_resume_skips_valid_steps_and_redoes_invalidated_ones(calibrated, experi
     third = run_pipeline(experiment_bag, out, values=FAST, configs=CONFIGS, resume=True,
                          progress=False, log=lambda _m: None)
     computed = {s.name for s in third.steps if s.computed}
-    assert computed == {'reduced', 'noise'}
+    assert computed == {'reduced', 'noise', 'estimator_noise'}
 
 
 def test_selected_steps_load_their_inputs_and_leave_later_steps(calibrated, experiment_bag):
@@ -90,6 +125,7 @@ def test_a_step_without_its_inputs_is_refused(experiment_bag, tmp_path):
 
 def test_step_names_and_numbers():
     assert parse_steps(['5', 'kinematics', '1']) == ['length_map', 'kinematics', 'noise']
+    assert parse_steps(['6']) == ['estimator_noise']
     with pytest.raises(CalibrationError, match='unknown step'):
         parse_steps(['7'])
 

@@ -14,9 +14,15 @@ step  name         what                                                 record /
 4     reduced      tau_y (and the reduced model's d_y) so that (17)     step4_reduced.yaml,
                    matches (12)                                         platform_identified.yaml
 5     noise        S_f, S_h per estimator configuration                 step5_noise.yaml,
-                                                                        noise_tuning.yaml,
-                                                                        pose_estimator_*.yaml
+                                                                        noise_tuning.yaml
+6     estimator_   what the estimators run, per configuration: the      step6_estimator_noise
+      noise        tuned noise with the robust widening of the velocity .yaml,
+                   noise (:mod:`.widening`) and the numbers of the      estimator_noise.yaml
+                   published covariance (:mod:`.consistency`)
 ====  ===========  ===================================================  =======================
+
+The pose estimator node and ``evaluate`` read the folder through
+:mod:`tplatform_estimation.ekf.calibrated` (identified platform, estimator_noise.yaml).
 
 The model starts from the paper's appendix (``config/platform/paper_appendix.yaml``); the
 simulator's plant file is never read (a start file named ``plant_default.yaml`` is refused).
@@ -52,26 +58,25 @@ from tplatform_estimation.calibration.length_map_step import (ActuatorSignals, a
                                                               fit_length_map_step)
 from tplatform_estimation.calibration.reduced import fit_tau_y
 from tplatform_estimation.calibration.tuning import (STANDARD_SET, NoiseTuning, TuningData,
-                                                     config_key, estimator_model,
-                                                     most_active_window, tune_noise_on)
-from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig
+                                                     estimator_model, most_active_window,
+                                                     tune_noise_on)
+from tplatform_estimation.calibration.consistency import fit_covariance_scale
+from tplatform_estimation.calibration.widening import WIDEN_TOLERANCE, widen
+from tplatform_estimation.ekf.calibrated import (ESTIMATOR_NOISE_FILE, PLATFORM_FILE,
+                                                 TUNED_NOISE_FILE, config_key, file_digest)
+from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.model.platform_params import (PlatformParams, load_platform,
                                                         params_from_mapping)
 from tplatform_estimation.params import ParamSpec, ParamTable
 from tplatform_estimation.rls import LengthMap
 
-STEP_NAMES = ('length_map', 'kinematics', 'dynamics', 'reduced', 'noise')
+STEP_NAMES = ('length_map', 'kinematics', 'dynamics', 'reduced', 'noise', 'estimator_noise')
 RECORD_FILES = {name: f'step{k + 1}_{name}.yaml' for k, name in enumerate(STEP_NAMES)}
 UPSTREAM = {'length_map': (), 'kinematics': (), 'dynamics': ('kinematics',),
-            'reduced': ('dynamics',), 'noise': ('length_map', 'reduced')}
+            'reduced': ('dynamics',), 'noise': ('length_map', 'reduced'),
+            'estimator_noise': ('noise',)}
 LENGTH_MAP_FILE = 'length_map.yaml'
-PLATFORM_FILE = 'platform_identified.yaml'
-NOISE_FILE = 'noise_tuning.yaml'
-#: platform_file value that the pose estimator resolves to config/calibration/ (it looks
-#: names up in config/platform of the source tree or the installed share folder)
-PLATFORM_FILE_REF = '../calibration/' + PLATFORM_FILE
-#: Pose-estimator parameter files written for the nodes: (model, integrator, rate) each.
-NODE_CONFIGS = (('EKF2', 'rk4', 1000.0), ('EKF3', 'rk45', 1000.0))
+NOISE_FILE = TUNED_NOISE_FILE
 FORBIDDEN_START = 'plant_default.yaml'
 
 CALIBRATE_PARAMS = ParamTable('calibrate', (
@@ -110,6 +115,9 @@ CALIBRATE_PARAMS = ParamTable('calibrate', (
               'they exceed the time budget', low=2, high=100000),
     ParamSpec('tuning_time_budget', 25.0, 's', 'step 5: wall time aimed at per configuration',
               low=0.1, high=1e5),
+    ParamSpec('widening_tolerance', WIDEN_TOLERANCE, '-', 'step 6: relative increase of the '
+              'calibration alpha RMS error accepted when the velocity process noise is '
+              'widened (0: no widening, the noise as tuned)', low=0.0, high=1.0),
     ParamSpec('min_duration', 8.0, 's', 'shortest bag accepted', low=0.01, high=1e5),
     ParamSpec('min_frames', 200, '-', 'fewest camera frames accepted', low=10, high=10**8),
     ParamSpec('min_drive_span', 500.0, 'V', 'smallest drive range per actuator accepted',
@@ -124,7 +132,9 @@ _SETTINGS_OF = {
     'kinematics': ('start_file',),
     'dynamics': ('start_file', 'simulation_step', 'screen_points', 'starts', 'max_nfev', 'seed'),
     'reduced': ('simulation_step', 'tau_y_half_width', 'fit_reduced_d_y', 'reduced_d_y'),
-    'noise': ('rk45_max_substeps', 'tuning_window', 'tuning_max_steps', 'tuning_max_evals', 'tuning_min_evals', 'tuning_time_budget'),
+    'noise': ('rk45_max_substeps', 'tuning_window', 'tuning_max_steps', 'tuning_max_evals',
+              'tuning_min_evals', 'tuning_time_budget'),
+    'estimator_noise': ('rk45_max_substeps', 'tuning_max_steps', 'widening_tolerance'),
 }
 
 
@@ -212,6 +222,7 @@ class Pipeline:
         self.identified: PlatformParams | None = None
         self.reduced_d_y: float = float(self.values['reduced_d_y'])
         self.noise: list[NoiseTuning] = []
+        self.estimator_noise: list[dict] = []
 
     # -- records ---------------------------------------------------------------------------
     def record_path(self, step: str) -> Path:
@@ -419,7 +430,7 @@ class Pipeline:
             self.log('step 5: ' + text)
         if bar is not None:
             bar.close()
-        self.write_noise_files()
+        self.write_noise_file()
         spans = {config_key('', '', r).strip('_'): [float(d.t[0]), float(d.t[-1])]
                  for r, d in windows.items()}
         return ({'noise_file': NOISE_FILE, 'tuning_windows_s': spans,
@@ -432,30 +443,33 @@ class Pipeline:
 
     def load_noise(self, rec: dict) -> None:
         self.noise = [_tuning_from_dict(d) for d in rec['result']['configurations']]
-        self.reduced_d_y = float(self.reduced_d_y)
-        if not ((self.out / NOISE_FILE).is_file() and (self.out / 'pose_estimator.yaml').is_file()):
-            self.write_noise_files()      # outputs deleted or from an older version: rewrite
+        if not (self.out / NOISE_FILE).is_file():
+            self.write_noise_file()      # output deleted: rewrite it from the record
 
     def base_config(self, model: str, integrator: str, rate: float) -> PoseEstimatorConfig:
         return PoseEstimatorConfig.from_values({
             'model': model, 'integrator': integrator, 'update_rate': float(rate),
-            'platform_file': PLATFORM_FILE_REF, 'ekf2_d_y': float(self.reduced_d_y),
+            'platform_file': str((self.out / PLATFORM_FILE).resolve()),
+            'ekf2_d_y': float(self.reduced_d_y),
             'rk45_max_substeps': int(self.values['rk45_max_substeps'])})
 
-    def write_noise_files(self) -> list[Path]:
-        """noise_tuning.yaml (all configurations) and a pose-estimator parameter file for each
-        of :data:`NODE_CONFIGS` that was tuned without divergence."""
+    def _entry_base(self, r: NoiseTuning) -> dict[str, Any]:
+        e: dict[str, Any] = {'model': r.model, 'integrator': r.integrator,
+                             'update_rate': r.update_rate, 'diverged': r.status != 'ok'}
+        if r.model == 'EKF2':
+            e['ekf2_d_y'] = float(self.reduced_d_y)
+        if r.integrator == 'rk45':
+            e['rk45_max_substeps'] = int(self.values['rk45_max_substeps'])
+        return e
+
+    def write_noise_file(self) -> Path:
+        """noise_tuning.yaml: the tuned S_f, S_h of every configuration (step 5)."""
         entries = []
         for r in self.noise:
-            key = 'S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3'
-            e = {'model': r.model, 'integrator': r.integrator, 'update_rate': r.update_rate,
-                 'diverged': r.status != 'ok', key: list(r.S_f), 'S_h': list(r.S_h)}
-            if r.model == 'EKF2':
-                e['ekf2_d_y'] = float(self.reduced_d_y)
-            if r.integrator == 'rk45':
-                e['rk45_max_substeps'] = int(self.values['rk45_max_substeps'])
-            e.update({'rms_error': r.to_dict()['rms_error'], 'evaluations': r.evaluations,
-                      'message': r.message})
+            e = self._entry_base(r)
+            e.update({'S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3': list(r.S_f),
+                      'S_h': list(r.S_h), 'rms_error': r.to_dict()['rms_error'],
+                      'evaluations': r.evaluations, 'message': r.message})
             entries.append(_jsonable(e))
         doc = {'calibration': {'bag': self.data.name, 'bag_sha256': self.data.digest,
                                'date': _now(), 'platform_file': PLATFORM_FILE},
@@ -463,52 +477,95 @@ class Pipeline:
         head = ('# Tuned estimator noise per configuration (calibrate step 5). S_f: diagonal of '
                 'the\n# process noise of the model\'s states [SI^2/s]; S_h: measurement noise '
                 '[m^2];\n# rms_error on the calibration window (mm, mm, deg). diverged: no '
-                'usable tuning.\n')
+                'usable tuning.\n# The estimators run estimator_noise.yaml (step 6).\n')
         path = self.out / NOISE_FILE
         path.write_text(head + yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))
-        files = [path]
-        by_key = {(r.model, r.integrator, r.update_rate): r for r in self.noise}
-        for cfg_key in NODE_CONFIGS:
-            r = by_key.get(cfg_key)
-            if r is None or r.status != 'ok':
-                continue
-            files.append(self.write_pose_file(r))
-        files.append(self.write_pose_overlay([by_key.get(c) for c in NODE_CONFIGS]))
-        return files
-
-    def write_pose_overlay(self, tuned: list[NoiseTuning | None]) -> Path:
-        """pose_estimator.yaml: the calibrated values only (platform, noise of the node
-        configurations, ekf2_d_y, RK45 bound), loaded by the launch file after
-        config/estimation/pose_estimator.yaml so that the live node runs the calibration.
-        S_h is the EKF2 configuration's (the node has one S_h for both models)."""
-        values: dict[str, Any] = {'platform_file': PLATFORM_FILE_REF,
-                                  'ekf2_d_y': float(self.reduced_d_y),
-                                  'rk45_max_substeps': int(self.values['rk45_max_substeps'])}
-        for r in reversed([t for t in tuned if t is not None and t.status == 'ok']):
-            values['S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3'] = [float(x) for x in r.S_f]
-            values['S_h'] = [float(x) for x in r.S_h]
-        POSE_ESTIMATOR_PARAMS.validate(values, partial=True)
-        head = (f'# Calibrated pose-estimator values (calibrate, bag {self.data.name}, {_now()}),\n'
-                '# an overlay on config/estimation/pose_estimator.yaml (the launch file loads '
-                'both).\n# S_f_ekf2, S_h: EKF2 rk4 1 kHz; S_f_ekf3: EKF3 rk45 1 kHz '
-                '(noise_tuning.yaml has every configuration).\n')
-        path = self.out / 'pose_estimator.yaml'
-        path.write_text(head + yaml.safe_dump({'pose_estimator': {'ros__parameters': values}},
-                                              sort_keys=False, default_flow_style=None))
         return path
 
-    def write_pose_file(self, r: NoiseTuning) -> Path:
-        values = POSE_ESTIMATOR_PARAMS.defaults()
-        values.update({'model': r.model, 'integrator': r.integrator,
-                       'update_rate': r.update_rate, 'platform_file': PLATFORM_FILE_REF,
-                       'ekf2_d_y': float(self.reduced_d_y), 'S_h': tuple(r.S_h),
-                       'rk45_max_substeps': int(self.values['rk45_max_substeps']),
-                       'S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3': tuple(r.S_f)})
-        head = (f'# Pose estimator {r.key} calibrated by calibrate from bag {self.data.name} '
-                f'({_now()}).\n# ros2 run tplatform_estimation pose_estimator --ros-args '
-                '--params-file config/calibration/' + f'pose_estimator_{r.key}.yaml\n')
-        path = self.out / f'pose_estimator_{r.key}.yaml'
-        path.write_text(head + POSE_ESTIMATOR_PARAMS.to_yaml(values))
+    def widening_data(self, rate: float) -> TuningData:
+        """The whole calibration run, shortened to its most active tuning_max_steps filter
+        steps at high rates (as step 5's windows)."""
+        length = min(float(self.data.duration) + 1.0,
+                     float(self.values['tuning_max_steps']) / rate)
+        sig = self.ensure_signals()
+        z = sig.length.T.copy()
+        full = TuningData(sig.t, z, np.ascontiguousarray(sig.drive_voltage.T ** 2),
+                          sig.valid.T & np.isfinite(z), self.data.t_camera, self.data.q_camera)
+        return full.window(*most_active_window(full, length))
+
+    def step_estimator_noise(self) -> tuple[dict, dict, str]:
+        assert self.identified is not None
+        models = {name: estimator_model(self.identified, name, self.reduced_d_y)
+                  for name in {r.model for r in self.noise}}
+        tolerance = float(self.values['widening_tolerance'])
+        bar = _bar(len(self.noise), 'step 6 estimator noise', self.progress)
+        windows: dict[float, TuningData] = {}
+        self.estimator_noise = []
+        for r in self.noise:
+            e = self._entry_base(r)
+            key = 'S_f_ekf2' if r.model == 'EKF2' else 'S_f_ekf3'
+            if r.status != 'ok':
+                e['message'] = r.message or 'diverged in noise tuning (step 5)'
+            else:
+                if r.update_rate not in windows:
+                    windows[r.update_rate] = self.widening_data(r.update_rate)
+                base = self.base_config(r.model, r.integrator, r.update_rate)
+                if tolerance > 0.0:
+                    w = widen(base, models[r.model], windows[r.update_rate], r.S_f, r.S_h,
+                              tolerance=tolerance)
+                    e['origin'] = (f'tuned, velocity noise widened x{w.factors[0]:g} (q_x_dot), '
+                                   f'x{w.factors[1]:g} (alpha_dot)')
+                    e['widening'] = w.as_dict()
+                    sf = w.S_f
+                    text = (f'{r.key}: widened x{w.factors[0]:g}, x{w.factors[1]:g}; calibration '
+                            f'alpha {w.alpha_tuned:.3f} -> {w.alpha_widened:.3f} deg')
+                else:
+                    e['origin'] = 'tuned (widening_tolerance 0)'
+                    sf, text = r.S_f, f'{r.key}: as tuned'
+                e.update({key: list(sf), 'S_h': list(r.S_h)})
+                d = windows[r.update_rate]
+                # the configuration as the node runs it: widened S_f, tuned S_h
+                running = base.replace(**{key: tuple(sf), 'S_h': tuple(r.S_h)})
+                fit = fit_covariance_scale(running, d.t, d.z, d.u, d.valid, d.t_cam, d.q_cam)
+                e.update(fit.parameters())
+                e['covariance_fit'] = fit.report
+                scale = ', '.join(f'{x:.3g}' for x in fit.covariance_scale[:3])
+                text += f'; covariance scale (q) {scale}'
+                self.log('step 6: ' + text)
+            self.estimator_noise.append(_jsonable(e))
+            if bar is not None:
+                bar.update(1)
+        if bar is not None:
+            bar.close()
+        path = self.write_estimator_noise()
+        return ({'estimator_noise_file': path.name,
+                 'configurations': self.estimator_noise},
+                {'widened': [config_key(e['model'], e['integrator'], e['update_rate'])
+                             for e in self.estimator_noise if 'widening' in e]},
+                'Step 6: what the estimators run, per configuration: the tuned noise of step 5 '
+                'with\nthe velocity process noise widened as far as the calibration alpha RMS '
+                'allows\n(widening_tolerance), and the numbers of the published covariance '
+                'fitted on the\ncalibration run (covariance_fit); written to '
+                'estimator_noise.yaml.')
+
+    def load_estimator_noise(self, rec: dict) -> None:
+        self.estimator_noise = list(rec['result']['configurations'])
+        if not (self.out / ESTIMATOR_NOISE_FILE).is_file():
+            self.write_estimator_noise()
+
+    def write_estimator_noise(self) -> Path:
+        """estimator_noise.yaml: what the pose estimators run (ekf.calibrated reads it)."""
+        tuned = self.out / NOISE_FILE
+        doc = {'calibration': {'bag': self.data.name, 'bag_sha256': self.data.digest,
+                               'date': _now(), 'platform_file': PLATFORM_FILE,
+                               'noise_tuning_sha256': file_digest(tuned) if tuned.is_file()
+                               else None},
+               'configurations': self.estimator_noise}
+        head = ('# The noise the pose estimators run, per configuration (calibrate step 6), read '
+                'by the\n# pose_estimator node and by evaluate. S_f [SI^2/s], S_h [m^2]; origin '
+                'says how it was made.\n# diverged: refused by the node unless allow_unstable.\n')
+        path = self.out / ESTIMATOR_NOISE_FILE
+        path.write_text(head + yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))
         return path
 
 
@@ -618,32 +675,25 @@ def run_pipeline(bag: str | Path, out_dir: str | Path = 'config/calibration', *,
 def calibrated_config(model: str, integrator: str, update_rate: float,
                       calibration_dir: str | Path = 'config/calibration'
                       ) -> PoseEstimatorConfig:
-    """The pose-estimator configuration (model, integrator, rate [Hz]) with the identified
-    platform and the noise tuned for it in ``calibration_dir/noise_tuning.yaml``.
+    """The pose-estimator configuration (model, integrator, rate [Hz]) that a node runs with
+    the calibration in ``calibration_dir`` (:func:`~tplatform_estimation.ekf.calibrated.resolve_config`).
 
-    Raises :class:`CalibrationError` if that configuration was not tuned or diverged.
+    Raises :class:`CalibrationError` if that configuration has no usable calibrated noise.
     """
-    folder = Path(calibration_dir)
-    path = folder / NOISE_FILE
+    from tplatform_estimation.ekf.calibrated import (CalibrationFileError,  # noqa: PLC0415
+                                                     ConfigurationRefused, load_calibration,
+                                                     resolve_config)
     try:
-        doc = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise CalibrationError(f'cannot read {path}: {exc}') from None
-    for e in doc.get('configurations', []):
-        if (e['model'], e['integrator'], float(e['update_rate'])) == (model, integrator,
-                                                                      float(update_rate)):
-            if e.get('diverged'):
-                raise CalibrationError(f'{path}: {config_key(model, integrator, update_rate)} '
-                                       f'diverged in tuning: {e.get("message", "")}')
-            key = 'S_f_ekf2' if model == 'EKF2' else 'S_f_ekf3'
-            values = {'model': model, 'integrator': integrator, 'update_rate': float(update_rate),
-                      'platform_file': str((folder / PLATFORM_FILE).resolve()),
-                      key: tuple(e[key]), 'S_h': tuple(e['S_h'])}
-            for extra in ('ekf2_d_y', 'rk45_max_substeps'):
-                if extra in e:
-                    values[extra] = e[extra]
-            return PoseEstimatorConfig.from_values(values)
-    raise CalibrationError(f'{path}: no configuration {config_key(model, integrator, update_rate)}')
+        cal = load_calibration(calibration_dir)
+        entry = cal.entry(model, integrator, update_rate)
+        if entry is None or entry.diverged:
+            why = 'diverged in tuning: ' + entry.message if entry else 'not calibrated'
+            raise CalibrationError(f'{calibration_dir}: {config_key(model, integrator, update_rate)} '
+                                   f'{why}')
+        return resolve_config({'model': model, 'integrator': integrator,
+                               'update_rate': float(update_rate)}, (), cal).config
+    except (CalibrationFileError, ConfigurationRefused) as exc:
+        raise CalibrationError(str(exc)) from None
 
 
 def summary_json(result: PipelineResult) -> str:
