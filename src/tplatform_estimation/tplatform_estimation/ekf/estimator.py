@@ -24,6 +24,8 @@ import numpy as np
 
 from tplatform_estimation.ekf import kernels as kn
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
+from tplatform_estimation.ekf.covariance import (CovarianceSettings, ros_pose_covariance,
+                                                 ros_twist_covariance)
 from tplatform_estimation.ekf.models import EstimatorModel, build_model, full_trajectory
 
 
@@ -182,6 +184,8 @@ class PoseEstimator:
         self.x0 = self.model.state_from_full(np.asarray(cfg.x0))
         self.P0 = self.model.cov_from_full_diag(np.asarray(cfg.P0))
         self.nis_band = chi2_band(self.model.m, cfg.nis_window, cfg.nis_band_probability)
+        self.covariance_settings = CovarianceSettings.from_config(cfg, self.model.name,
+                                                                   self.nis_band[1])
 
     def _model_sf(self) -> tuple[float, ...]:
         if self.model.name in ('EKF2', 'EKF3'):
@@ -249,7 +253,10 @@ class PoseEstimator:
         h = 1.0 / est.config.update_rate
         est.step(0.0, z, (0.0, 0.0))
         est.step(h, z, (0.0, 0.0))
-        est.estimate()
+        cov = est.estimate().covariance
+        if cov.shape == (6, 6):   # the ROS layouts of the published covariance (node)
+            ros_pose_covariance(cov, np.empty(36))
+            ros_twist_covariance(cov, np.empty(36))
         t = h * np.arange(3)
         est.run_offline(t, np.tile(z, (3, 1)), np.zeros((3, 2)), x_init=est.x0)
 
@@ -309,9 +316,13 @@ class PoseEstimator:
         return True, 'ok' + note
 
     def estimate(self) -> Estimate:
-        """The current estimate as [q; q_dot] and 6x6 covariance."""
+        """The current estimate as [q; q_dot] [m, m, rad, m/s, m/s, rad/s] and the published
+        6x6 covariance [SI^2] (:mod:`tplatform_estimation.ekf.covariance`: the filter's P
+        mapped to [q; q_dot], scaled, inflated by the windowed NIS, EKF2's constraint
+        variance added)."""
         x6, P6 = self.model.to_full(self.x, self.P)
-        return Estimate(t=self.t, q=x6[:3].copy(), q_dot=x6[3:6].copy(), covariance=P6,
+        cov = self.covariance_settings.apply(P6, self.nis_mean)
+        return Estimate(t=self.t, q=x6[:3].copy(), q_dot=x6[3:6].copy(), covariance=cov,
                         model=self.model.name, innovation=self.ws.innov.copy(),
                         nis=float(self.ws.info[kn.INFO_NIS]),
                         valid=self.initialised and self.status.valid)

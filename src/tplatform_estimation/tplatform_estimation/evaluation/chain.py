@@ -78,6 +78,9 @@ class EstimateTrace:
     q: np.ndarray               # (K, 3) [m, m, rad]
     q_dot: np.ndarray           # (K, 3) [m/s, m/s, rad/s]
     valid: np.ndarray           # (K,) bool
+    #: (K, 3, 3) published covariance of q = [q_x, q_y, alpha] [m^2, m rad, rad^2]
+    #: (Estimate.covariance[:3, :3], the block the node puts in /tplatform/pose)
+    pose_covariance: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3)))
     status: list[str] = field(default_factory=list)
     recoveries: list[RecoveryEvent] = field(default_factory=list)
     compute_s: float = 0.0      # time spent in the estimator's step calls [s]
@@ -117,6 +120,7 @@ class SelfSensingChain:
         self._act_stamp = _Growing(1, dtype=np.int64)
         self._rejected = 0
         self._est = {label: (_Growing(7), _Growing(1, dtype=bool), []) for label in self.pose}
+        self._pose_cov = {label: _Growing(9) for label in self.pose}
         self._compute = {label: 0.0 for label in self.pose}
         self._stamp_ns = {label: _Growing(1, dtype=np.int64) for label in self.pose}
         self.origin_ns: int | None = None
@@ -153,6 +157,7 @@ class SelfSensingChain:
                 rows, valids, status = self._est[label]
                 self._stamp_ns[label].append(estimate_stamp_ns(e.t, self.origin_ns))
                 rows.append((e.t, *e.q, *e.q_dot))
+                self._pose_cov[label].append(e.covariance[:3, :3].ravel())
                 valids.append(e.valid)
                 status.append(report.status.value)
 
@@ -183,5 +188,6 @@ class SelfSensingChain:
         return EstimateTrace(model=self.pose[label].model.name, stamp_ns=stamp_ns,
                              stamp=stamp_ns.astype(np.float64) * 1e-9, q=a[:, 1:4],
                              q_dot=a[:, 4:7], valid=valids.array().reshape(-1),
+                             pose_covariance=self._pose_cov[label].array().reshape(-1, 3, 3),
                              status=list(status), recoveries=list(self.pose[label].recoveries),
                              compute_s=self._compute[label])

@@ -1,8 +1,14 @@
 """Table I (RMS prediction errors) as Markdown and CSV, and the records as JSON. No rclpy.
 
 Layout as in the paper: per scenario three rows (q_x [mm], q_y [mm], alpha [deg]),
-columns Model (open loop), EKF3, EKF2. Acceptance targets of the project (issue 8)
+columns Model (open loop), EKF3, EKF2. The targets of Table I
 are checked by :func:`check_targets`.
+
+Records that carry the consistency of the published covariance
+(:meth:`~tplatform_estimation.evaluation.metrics.PoseConsistency.as_dict`: 2-sigma
+coverage per DoF, mean NEES over (q_x, q_y, alpha)) get a second table
+(:func:`consistency_markdown`, ``consistency.csv``) and its checks against
+:data:`COVERAGE_BAND` and :data:`NEES_BAND` (:func:`check_consistency`).
 """
 from __future__ import annotations
 
@@ -121,7 +127,7 @@ class Target:
     limit: float
 
 
-#: Project targets (issue 8): alpha EKF3 <= 0.5 / EKF2 <= 0.6 deg undisturbed, 0.8 / 0.9 deg
+#: Table I targets: alpha EKF3 <= 0.5 / EKF2 <= 0.6 deg undisturbed, 0.8 / 0.9 deg
 #: under manual pushing; q_x <= 0.6 mm and q_y <= 0.3 mm for both filters on the undisturbed
 #: runs (the paper's own q_x under pushing is ~1 mm, so the q limits are read as undisturbed).
 TARGETS = (
@@ -155,8 +161,81 @@ def check_targets(records: Sequence[dict]) -> list[tuple[str, bool]]:
     return out
 
 
+# -- consistency of the published covariance ---------------------------------------------------
+#: Record fields of the consistency table: (key, column title).
+CONSISTENCY_COLUMNS = (('coverage_q_x', '2-sigma q_x (%)'), ('coverage_q_y', '2-sigma q_y (%)'),
+                       ('coverage_alpha', '2-sigma alpha (%)'), ('nees_mean', 'mean NEES'))
+#: Accepted 2-sigma coverage per DoF [-] (a consistent Gaussian covariance gives 95.4 %).
+COVERAGE_BAND = (0.93, 0.98)
+#: Accepted mean NEES over (q_x, q_y, alpha) [-] (consistent: 3, the chi-square mean).
+NEES_BAND = (2.0, 4.0)
+
+
+def _consistency_records(records: Sequence[dict]) -> list[dict]:
+    rank = {c: i for i, c in enumerate(COLUMNS)}
+    order = {s: i for i, s in enumerate(_sorted_scenarios(records))}
+    rows = [r for r in records if all(k in r for k, _ in CONSISTENCY_COLUMNS)]
+    return sorted(rows, key=lambda r: (order[r['scenario']],
+                                       rank.get(r['estimator'], len(rank)), r['estimator']))
+
+
+def _cell(key: str, value) -> str:
+    if value is None or not math.isfinite(value):
+        return 'n/a'
+    return f'{100.0 * value:.1f}' if key.startswith('coverage') else f'{value:.2f}'
+
+
+def consistency_markdown(records: Sequence[dict]) -> str:
+    """The consistency table (one row per scenario and estimator that has the fields), or ''."""
+    rows = _consistency_records(records)
+    if not rows:
+        return ''
+    lines = ['Consistency of the published covariance against the camera (2-sigma coverage '
+             f'per DoF, target {100 * COVERAGE_BAND[0]:.0f}-{100 * COVERAGE_BAND[1]:.0f} %; '
+             f'mean NEES over (q_x, q_y, alpha), target {NEES_BAND[0]:g}-{NEES_BAND[1]:g}; '
+             "the camera's noise added to the predicted variance)", '',
+             '| Scenario | Estimator | ' + ' | '.join(t for _, t in CONSISTENCY_COLUMNS) + ' |',
+             '|' + '---|' * (2 + len(CONSISTENCY_COLUMNS))]
+    last = None
+    for r in rows:
+        title = SCENARIO_TITLES.get(r['scenario'], r['scenario']) if r['scenario'] != last else ''
+        last = r['scenario']
+        lines.append(f'| {title} | {r["estimator"]} | '
+                     + ' | '.join(_cell(k, r[k]) for k, _ in CONSISTENCY_COLUMNS) + ' |')
+    return '\n'.join(lines) + '\n'
+
+
+def consistency_csv(records: Sequence[dict]) -> str:
+    """The consistency table as CSV: scenario, estimator, coverage_q_x, coverage_q_y,
+    coverage_alpha (fractions), nees_mean (empty when missing)."""
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(['scenario', 'estimator'] + [k for k, _ in CONSISTENCY_COLUMNS])
+    for r in _consistency_records(records):
+        w.writerow([r['scenario'], r['estimator']] + [
+            '' if r[k] is None or not math.isfinite(r[k]) else f'{r[k]:.4f}'
+            for k, _ in CONSISTENCY_COLUMNS])
+    return buf.getvalue()
+
+
+def check_consistency(records: Sequence[dict]) -> list[tuple[str, bool]]:
+    """(description, met) per record with consistency fields: each coverage within
+    :data:`COVERAGE_BAND`, the mean NEES within :data:`NEES_BAND` (NaN never counts as met)."""
+    out = []
+    for r in _consistency_records(records):
+        for key, _ in CONSISTENCY_COLUMNS:
+            lo, hi = NEES_BAND if key == 'nees_mean' else COVERAGE_BAND
+            v = r[key]
+            ok = v is not None and math.isfinite(v) and lo <= v <= hi
+            text = (f'{_cell(key, v)} in [{lo:g}, {hi:g}]' if key == 'nees_mean'
+                    else f'{_cell(key, v)} % in [{100 * lo:.0f}, {100 * hi:.0f}] %')
+            out.append((f'{r["scenario"]} {r["estimator"]} {key} = {text}', ok))
+    return out
+
+
 def write_tables(records: Sequence[dict], out: Path, meta: dict | None = None) -> dict[str, Path]:
-    """table1.md, table1.csv, results.json in ``out``; returns their paths."""
+    """table1.md, table1.csv, results.json in ``out`` (and consistency.csv when the records
+    carry the consistency of the covariance); returns their paths."""
     out.mkdir(parents=True, exist_ok=True)
     paths = {'markdown': out / 'table1.md', 'csv': out / 'table1.csv', 'json': out / 'results.json'}
     checks = check_targets(records)
@@ -164,6 +243,12 @@ def write_tables(records: Sequence[dict], out: Path, meta: dict | None = None) -
     if checks:
         md += '\nTargets:\n\n' + '\n'.join(f'- [{"x" if ok else " "}] {text}'
                                            for text, ok in checks) + '\n'
+    consistency = consistency_markdown(records)
+    if consistency:
+        md += '\n' + consistency + '\nConsistency targets:\n\n' + '\n'.join(
+            f'- [{"x" if ok else " "}] {text}' for text, ok in check_consistency(records)) + '\n'
+        paths['consistency_csv'] = out / 'consistency.csv'
+        paths['consistency_csv'].write_text(consistency_csv(records))
     paths['markdown'].write_text(md)
     paths['csv'].write_text(table_csv(records))
     paths['json'].write_text(records_json(records, meta))

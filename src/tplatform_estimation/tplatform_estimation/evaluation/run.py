@@ -23,7 +23,8 @@ from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.models import platform_p
 from tplatform_estimation.evaluation.chain import ActuatorTrace, EstimateTrace, SelfSensingChain
 from tplatform_estimation.evaluation.inputs import EvaluationInputs
-from tplatform_estimation.evaluation.metrics import PoseErrors, align_to, pose_rms_errors
+from tplatform_estimation.evaluation.metrics import (CameraNoise, PoseConsistency, PoseErrors,
+                                                     align_to, pose_consistency, pose_rms_errors)
 from tplatform_estimation.evaluation.recording import Recording, load_recording
 from tplatform_estimation.evaluation.signals import estimator_inputs
 from tplatform_estimation.rls import LengthMap, align_to_stamps, fit_length_map
@@ -59,6 +60,8 @@ class BagEvaluation:
     kinematic: KinematicTrace | None = None
     kinematic_errors: dict[str, PoseErrors] = field(default_factory=dict)
     open_loop_compute_s: float = 0.0
+    #: per estimator: how well its published covariance predicts its errors
+    consistency: dict[str, PoseConsistency] = field(default_factory=dict)
 
     def records(self) -> list[dict]:
         """One JSON record per estimator with the RMS errors (Table I's units)."""
@@ -79,6 +82,8 @@ class BagEvaluation:
             if est is not None:
                 row['recoveries'] = len(est.recoveries)
                 row['messages'] = int(est.stamp.shape[0])
+            if label in self.consistency:
+                row.update(self.consistency[label].as_dict())
             out.append(row)
         return out
 
@@ -112,7 +117,8 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
                        kinematic: bool = False, kinematic_stride: int = 1,
                        progress: bool = False,
                        estimators: dict[str, PoseEstimatorConfig] | None = None,
-                       open_loop: bool = True) -> BagEvaluation:
+                       open_loop: bool = True,
+                       camera_noise: CameraNoise = CameraNoise()) -> BagEvaluation:
     """Run the chain and the baselines on one recording (see the module docstring)."""
     configs = estimators if estimators is not None else inputs.table_estimators()
     chain = SelfSensingChain(inputs.rls, length_map, configs)
@@ -139,12 +145,17 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
         ol_compute = time.perf_counter() - t0
         ol_t, ol_q = res.t, res.q
         errors[MODEL_LABEL] = pose_rms_errors(rec.truth_t, rec.truth_q, ol_t, ol_q)
+    consistency = {}
     for label, est in estimates.items():
         errors[label] = pose_rms_errors(rec.truth_t, rec.truth_q, est.stamp, est.q)
+        consistency[label] = pose_consistency(rec.truth_t, rec.truth_q, est.stamp, est.q,
+                                              est.pose_covariance, valid=est.valid,
+                                              camera_noise=camera_noise)
     length_rms = _length_rms(act, rec)
     ev = BagEvaluation(recording=rec, actuator=act, estimates=estimates, open_loop_t=ol_t,
                        open_loop_q=ol_q, errors=errors, configs=all_configs,
-                       length_rms=length_rms, open_loop_compute_s=ol_compute)
+                       length_rms=length_rms, open_loop_compute_s=ol_compute,
+                       consistency=consistency)
     if kinematic:
         ev.kinematic = kinematic_inversion(rec, act, inputs, stride=kinematic_stride,
                                            progress=progress)
@@ -216,56 +227,48 @@ class EvaluationRun:
         return [r for b in self.bags for r in b.records()]
 
 
-def prepare(inputs: EvaluationInputs, recs: Sequence[Recording], *, robust: bool = True,
+def prepare(inputs: EvaluationInputs, retune_on: str | Path | None = None, *,
             tune_budget: int = 30, progress: bool = False,
             log: Callable[[str], None] = print) -> tuple[LengthMap, str, dict]:
-    """(length map, its source, {label: NoiseChoice}) from the calibration folder and the
-    calibration bag (scenario 'sine') among ``recs``, loaded whole if it was sliced."""
+    """(length map, its source, {label: NoiseChoice}): the calibration's, as the nodes run
+    them; with ``retune_on`` (a calibration bag) the noise is re-tuned on that bag, and the
+    length map fitted on it if the calibration has none."""
     from tplatform_estimation.evaluation.noise import table_noise  # noqa: PLC0415
     from tplatform_estimation.evaluation.signals import bag_signals  # noqa: PLC0415
 
-    cal = next((r for r in recs if r.name == CALIBRATION_SCENARIO), None)
-    if cal is not None and cal.duration < load_recording_duration(cal) - 0.5:
-        cal = load_recording(cal.path)   # the fits need the whole run (both actuators driven)
+    cal = load_recording(retune_on) if retune_on is not None else None
     length_map = inputs.length_map
     source = str(inputs.calibration_dir / 'length_map.yaml') if length_map is not None else ''
     if length_map is None:
         if cal is None:
-            raise ValueError('no length map in the calibration folder and no calibration bag '
-                             f"(scenario '{CALIBRATION_SCENARIO}') among the bags to fit one on")
+            raise ValueError('the calibration has no length_map.yaml: run calibrate, or give '
+                             '--retune BAG to fit one on a calibration bag')
         length_map = fit_length_map_on(cal, inputs, progress=progress)
         source = f'fitted on {cal.path} (no length_map.yaml in the calibration folder)'
         log(f'length map {source}: residual RMS '
             f'{length_map.residual_rms[0] * 1e6:.1f} / {length_map.residual_rms[1] * 1e6:.1f} um')
     signals = bag_signals(cal, inputs, length_map) if cal is not None else None
-    if signals is None:
-        log('no calibration bag among the bags: the calibration\'s noise is used as it is')
-    noise = table_noise(inputs, signals, robust=robust, budget=tune_budget, log=log)
+    if signals is not None:
+        log(f're-tuning the Table I noise on {cal.path} (--retune); the nodes run the '
+            'calibration\'s noise, not this one')
+    noise = table_noise(inputs, signals, budget=tune_budget, log=log)
     return length_map, source, noise
-
-
-def load_recording_duration(rec: Recording) -> float:
-    """Duration of the whole bag behind ``rec`` [s] (from its metadata)."""
-    import yaml  # noqa: PLC0415
-    meta = rec.path / 'metadata.yaml'
-    if not meta.is_file():
-        return rec.duration
-    info = yaml.safe_load(meta.read_text()).get('rosbag2_bagfile_information', {})
-    return float(info.get('duration', {}).get('nanoseconds', 0)) * 1e-9
 
 
 def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
                   progress: bool = False, max_duration: float | None = None,
-                  kinematic_stride: int = 1, robust: bool = True, tune_budget: int = 30,
+                  kinematic_stride: int = 1, retune_on: str | Path | None = None,
+                  tune_budget: int = 30,
                   log: Callable[[str], None] = print) -> EvaluationRun:
-    """Evaluate each bag with :func:`prepare`'s length map and estimator noise."""
+    """Evaluate each bag with :func:`prepare`'s length map and estimator noise; each bag's
+    numbers depend on that bag and the calibration only."""
     recs = []
     for path in paths:
         t0 = time.perf_counter()
         recs.append(load_recording(path, max_duration=max_duration))
         log(f'read {path}: {recs[-1].blocks} blocks, {recs[-1].truth_t.shape[0]} camera frames '
             f'({time.perf_counter() - t0:.1f} s)')
-    length_map, source, noise = prepare(inputs, recs, robust=robust, tune_budget=tune_budget,
+    length_map, source, noise = prepare(inputs, retune_on, tune_budget=tune_budget,
                                         progress=progress, log=log)
     estimators = {label: choice.config for label, choice in noise.items()}
     bags = []
