@@ -9,8 +9,7 @@ notes: |
   - Eq. (9)'s "eta_2 Omega_1" is read as eta_2 Omega_2 (the two are equal here).
   - d_y = 100 N s/m is the EKF3 (full model) value; the appendix gives d_y = 0 for EKF2.
   - L_1 is the appendix's L_11 = L_12 (axial length), L_3 its L_31 = L_32 (thickness).
-  Static analysis of this file (equilibria CLI / model.statics) CONFIRMS the finding of
-  issue 3: alpha in [-75, +75] deg holds a single equilibrium at 0 V, stable, at
+  Static analysis of this file (equilibria CLI / model.statics): alpha in [-75, +75] deg holds a single equilibrium at 0 V, stable, at
   q = (-11.961 mm, -2.953 mm, +29.82 deg); at 2.9 kV on DEA 1 it moves to +26.35 deg,
   on DEA 2 to +30.70 deg; the calibration cycle stays within +26.35 .. +30.70 deg
   (q_x range 1.07 mm) with no snap-through. The platform is not bistable as printed.

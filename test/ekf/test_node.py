@@ -31,6 +31,8 @@ def node_proc(repo_root, start_node):
         pytest.fail(f'{exe} is missing: build the workspace (./tplatform exec ...)')
     return start_node('tplatform_estimation', 'pose_estimator', '--ros-args', '--params-file',
                       str(repo_root / 'config/estimation/pose_estimator.yaml'),
+                      # the synthetic run is of the appendix platform, not the calibrated one
+                      '-p', 'calibration:=none',
                       '-p', 'diagnostics_period:=0.2', '-p', 'staleness_timeout:=0.1')
 
 
@@ -116,6 +118,9 @@ def test_node_estimates_publishes_and_serves(rclpy_context, node_proc, sim):
         # best effort: sensor-data QoS drops messages when the shared machine is loaded
         assert len(states) > 0.25 * len(sent)
         assert len(poses) > 0.25 * len(sent) and len(twists) > 0.25 * len(sent)
+        # an invalid estimate (here the initialisation) is on /tplatform/state only
+        invalid = {stamp_ns(st.header) for st in states if not st.valid}
+        assert invalid and not invalid & {stamp_ns(p.header) for p in poses}
         for st in states:                             # stamped at measurement times
             assert stamp_ns(st.header) in sent
             assert st.header.frame_id == 'tplatform_base'
@@ -183,8 +188,9 @@ def test_node_estimates_publishes_and_serves(rclpy_context, node_proc, sim):
         assert not r.successful and 'integrator' in r.reason
         r = set_param('platform_file', 'no_such_platform.yaml')
         assert not r.successful and 'platform_file' in r.reason
-        assert set_param('model', 'EKF3').successful
-        assert set_param('integrator', 'rk45').successful
+        assert set_param('model', 'EKF3').successful      # integrator auto: rk45
+        r = set_param('integrator', 'rk4')
+        assert not r.successful and 'diverges below 25.6 kHz' in r.reason, r.reason
         # after the reset the first message initialises (kinematic inversion, which is
         # ill-conditioned, Fig. 6), then EKF3 converges
         states.clear()
@@ -195,6 +201,12 @@ def test_node_estimates_publishes_and_serves(rclpy_context, node_proc, sim):
                           == STAMP0 + (sim.t.shape[0] - 1) * 1_000_000, timeout=10.0)
         assert states[-1].model == 'EKF3'
         assert abs(states[-1].q[2] - sim.x[-1, 2]) < 1.0 * DEG
+        diags.clear()
+        assert spin_until(node, lambda: any(s.name == 'pose_estimator: filter'
+                                            for arr in diags for s in arr.status), timeout=10.0)
+        kv = {v.key: v.value for arr in diags for s in arr.status for v in s.values}
+        assert kv['model'] == 'EKF3' and kv['integrator'] == 'rk45', kv
+        assert kv['calibration'] == 'none' and 'uncalibrated' in kv['configuration_warnings']
     finally:
         node.destroy_node()
     out = node_proc.stop()
@@ -216,3 +228,69 @@ def test_node_help_has_example(repo_root):
     proc = subprocess.run([str(exe), '--help'], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0
     assert 'Example:' in proc.stdout and '--params-file' in proc.stdout
+
+
+def _start_log(exe, *args: str, until: str, timeout: float = 180.0) -> tuple[str, int | None]:
+    """Start the node, read its output until a line contains ``until`` (or it exits), stop
+    it with SIGINT; (output, exit code if it exited by itself)."""
+    import os
+    import queue
+    import signal
+    proc = subprocess.Popen([str(exe), *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, env=dict(os.environ))
+    lines: queue.Queue[str | None] = queue.Queue()
+    threading.Thread(target=lambda: ([lines.put(ln) for ln in proc.stdout], lines.put(None)),
+                     daemon=True).start()
+    out: list[str] = []
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            line = lines.get(timeout=1.0)
+        except queue.Empty:
+            continue
+        if line is None:
+            break
+        out.append(line)
+        if until in line:
+            break
+    exited = proc.poll()
+    if exited is None:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(30)
+    return ''.join(out), exited
+
+
+@pytest.mark.parametrize('args, expected', [
+    ((), ('EKF2, rk4 at 1000 Hz; noise: calibration EKF2_rk4_1000Hz (tuned, velocity',
+          'estimator_noise.yaml', 'platform_identified.yaml')),
+    (('--ros-args', '--params-file', 'config/estimation/pose_estimator.yaml', '-p',
+      'model:=EKF3'), ('EKF3, rk45 at 1000 Hz; noise: calibration EKF3_rk45_1000Hz',
+                       'estimator_noise.yaml')),
+], ids=['no parameter file', 'node file, model EKF3'])
+def test_node_runs_the_installed_calibration_by_default(repo_root, args, expected):
+    """With no parameter file or with only its own, the node runs the installed calibration
+    (the launch file loads the same node file), and its first line names the files."""
+    from tplatform_testing import installed_executable
+    exe = installed_executable('tplatform_estimation', 'pose_estimator')
+    args = tuple(str(repo_root / a) if a.endswith('.yaml') else a for a in args)
+    out, exited = _start_log(exe, *args, until='estimating [q; q_dot] with')
+    assert exited is None, out
+    line = next(ln for ln in out.splitlines() if 'estimating [q; q_dot] with' in ln)
+    for text in expected:
+        assert text in line, line
+    assert 'uncalibrated' not in out and 'WARN' not in out, out
+
+
+def test_node_warns_when_uncalibrated_and_refuses_a_diverging_choice(repo_root):
+    from tplatform_testing import installed_executable
+    exe = installed_executable('tplatform_estimation', 'pose_estimator')
+    out, exited = _start_log(exe, '--ros-args', '-p', 'calibration:=none',
+                             until='uncalibrated paper appendix')
+    assert exited is None and 'WARN' in out and 'uncalibrated paper appendix platform' in out, out
+    proc = subprocess.run([str(exe), '--ros-args', '-p', 'model:=EKF3', '-p', 'integrator:=rk4'],
+                          capture_output=True, text=True, timeout=180)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    err = proc.stderr
+    assert 'EKF3_rk4_1000Hz refused: the calibration marks EKF3_rk4_1000Hz diverged' in err, err
+    assert 'RK4 on the stiff full model (12) diverges below 25.6 kHz' in err, err
+    assert 'allow_unstable' in err, err

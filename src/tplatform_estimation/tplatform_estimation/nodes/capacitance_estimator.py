@@ -56,7 +56,7 @@ DIAGNOSTICS_TOPIC = '/diagnostics'
 PACKAGE = 'tplatform_estimation'
 # A burst of bad blocks is reported at most this often on /diagnostics [s].
 EVENT_MIN_INTERVAL = 0.1
-# The input is stale after this many block periods without a block (issue 9).
+# The input is stale after this many block periods without a block.
 STALE_BLOCK_PERIODS = 3
 # Blocks the input queue holds: 100 ms at 1 kHz. sensor-data QoS keeps 5, and a 5 ms
 # pause of this process (GC, a busy CPU) then loses samples and restarts the regression.

@@ -5,11 +5,24 @@ Subscribes /tplatform/actuator_state (ActuatorState, sensor-data QoS): the lengt
 every update-grid step that a message completes it publishes the estimate of
 x = [q; q_dot], stamped at the (interpolated) measurement time:
 
-* /tplatform/state (PlatformState): q, q_dot, 6x6 covariance, innovation, NIS, validity;
+* /tplatform/state (PlatformState): q, q_dot, 6x6 covariance, innovation, NIS, validity
+  (published for every estimate, valid or not);
 * /tplatform/pose (PoseWithCovarianceStamped, frame tplatform_base): position (q_x, q_y, 0),
-  orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z) with
-  the planar entries z, rot x, rot y fixed at zero variance;
+  orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z), full
+  rank (ekf.covariance: the filter's covariance made consistent by the calibration; z, rot x,
+  rot y, which the planar platform does not move in, with a large documented variance);
 * /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
+Pose and twist are published only while the estimate is valid (initialised, not
+diverged, input not stale): a consumer never receives a diverged estimate as a pose.
+Every valid -> invalid -> valid transition is logged with its cause and counted.
+
+What runs is resolved by tplatform_estimation.ekf.calibrated: the calibration folder
+(parameter 'calibration', default the installed one) supplies the identified platform,
+the noise and the covariance scale of the running model, integrator and rate, unless a
+parameter is given explicitly; 'integrator: auto' is the model's Table I integrator;
+a configuration known to diverge is refused unless allow_unstable. The first log line
+names the configuration and the calibration files; a WARN says when the values are
+uncalibrated.
 
 /diagnostics: input rate, staleness, NIS consistency (window mean against its
 chi-square band), recoveries, missing inputs (from last_sequence), processing time,
@@ -21,7 +34,7 @@ tplatform_estimation.ekf; this node only translates.
 
 Example:
     ros2 run tplatform_estimation pose_estimator --ros-args \\
-        --params-file config/estimation/pose_estimator.yaml -p model:=EKF3 -p integrator:=rk45
+        --params-file config/estimation/pose_estimator.yaml -p model:=EKF3
 """
 from __future__ import annotations
 
@@ -44,8 +57,12 @@ from tplatform_interfaces.srv import SetState
 
 from tplatform_estimation.bagio import (ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC,
                                         TWIST_TOPIC)
-from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig,
-                                             resolve_platform_file)
+from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileError,
+                                                 ConfigurationRefused, ResolvedConfig,
+                                                 find_calibration, load_calibration,
+                                                 resolve_config)
+from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, resolve_platform_file
+from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_covariance
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_estimation.params import ParameterError, Value
 from tplatform_estimation.ros.cli import run_node
@@ -56,16 +73,13 @@ NODE_NAME = 'pose_estimator'
 DIAGNOSTICS_TOPIC = '/diagnostics'
 # Events are reported on /diagnostics at most this often [s].
 EVENT_MIN_INTERVAL = 0.1
-# The input is stale after this many input periods without a message (issue 9); the input
+# The input is stale after this many input periods without a message; the input
 # period is learnt from the message stamps. staleness_timeout (re-initialise on a longer
 # gap) is a separate, longer limit.
 STALE_INPUT_PERIODS = 3
 # Messages the input queue holds (best effort): 100 ms at 1 kHz; sensor-data QoS keeps 5,
 # and a 5 ms pause of this process then loses measurements.
 INPUT_QUEUE_DEPTH = 100
-# Entries of a ROS 6x6 pose/twist covariance (x, y, z, rot x, rot y, rot z) that hold
-# q_x, q_y, alpha (resp. their rates).
-ROS_INDEX = (0, 1, 5)
 MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
 # Step outcomes that are counted on /diagnostics (<counter>_total) and reported as events.
 STATUS_COUNTERS = {
@@ -87,18 +101,6 @@ def _text(value) -> str:
     return str(value)
 
 
-# Flat (row-major) positions in a ROS 6x6 covariance of the 3x3 block over ROS_INDEX.
-_ROS_FLAT = np.array([6 * r + c for r in ROS_INDEX for c in ROS_INDEX], dtype=np.intp)
-
-
-def _ros_covariance(block: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
-    """3x3 covariance of (q_x, q_y, alpha) [or rates] -> ROS 6x6, row-major (36,), into
-    ``out`` when given (its other entries must be zero)."""
-    out = np.zeros(36) if out is None else out
-    out[_ROS_FLAT] = block.ravel()
-    return out
-
-
 class PoseEstimatorNode(Node):
     """Thin adapter: ActuatorState -> PoseEstimator.step -> PlatformState, pose, twist."""
 
@@ -106,11 +108,13 @@ class PoseEstimatorNode(Node):
         super().__init__(NODE_NAME)
         self._params = DeclaredParameters(self, POSE_ESTIMATOR_PARAMS, self._on_change)
         self.add_on_set_parameters_callback(self._check_together)
-        config = PoseEstimatorConfig.from_values(self._params.values)
+        self._explicit = set(self._params.given)   # keys given: they override the calibration
+        self._calibrations: dict[str, Calibration | None] = {}
         try:
-            resolve_platform_file(config.platform_file)
-        except FileNotFoundError as exc:
+            self._resolved = self._resolve(self._params.values)
+        except ValueError as exc:
             raise ParameterError(f'{NODE_NAME}: {exc}') from None
+        config = self._resolved.config
         self._estimator = PoseEstimator(config)
         self._warm_up()
         self._origin_ns: int | None = None   # stamps enter the core relative to the first one
@@ -144,10 +148,12 @@ class PoseEstimatorNode(Node):
         self._last_seq: int | None = None
         self._seq_step: int | None = None     # learnt: the smallest forward step of last_sequence
         self._period_msgs = 0
-        self._totals = {'messages': 0, 'estimates_published': 0, 'dropped_timestamps': 0,
-                        'invalid_inputs': 0, 'partial_inputs': 0, 'no_valid_inputs': 0,
-                        'recoveries': 0, 'stale_events': 0, 'input_gaps': 0,
-                        'input_missing': 0}
+        self._totals = {'messages': 0, 'estimates_published': 0, 'poses_published': 0,
+                        'dropped_timestamps': 0, 'invalid_inputs': 0, 'partial_inputs': 0,
+                        'no_valid_inputs': 0, 'recoveries': 0, 'stale_events': 0,
+                        'input_gaps': 0, 'input_missing': 0, 'became_invalid': 0,
+                        'became_valid': 0}
+        self._valid = False            # validity of the last published estimate
         self._last_arrival = math.nan
         self._last_event = 0.0
         self._stale_reported = False
@@ -161,15 +167,36 @@ class PoseEstimatorNode(Node):
         self._fast_stale_timer = self.create_timer(STALE_INPUT_PERIODS * self._input_period,
                                                    self._on_fast_stale)
         self._fast_stale_timer.cancel()                    # armed by the first message
-        self.get_logger().info(
-            f'estimating [q; q_dot] with {config.model}, {config.integrator} at '
-            f'{config.update_rate:g} Hz from {ACTUATOR_STATE_TOPIC} '
-            f'(platform {config.platform_file})')
+        self.get_logger().info(f'estimating [q; q_dot] with {self._resolved.describe()}; '
+                               f'input {ACTUATOR_STATE_TOPIC}')
+        self._log_warnings(self._resolved)
 
     # ---------------------------------------------------------------------- set-up
     def _warm_up(self) -> None:
         """Load/compile the kernels before the first message, not during it."""
         self._estimator.warm_up()
+
+    def _calibration(self, spec: str) -> Calibration | None:
+        """The calibration named by the 'calibration' parameter (read once per value)."""
+        if spec not in self._calibrations:
+            folder = find_calibration(spec)
+            self._calibrations[spec] = load_calibration(folder) if folder is not None else None
+        return self._calibrations[spec]
+
+    def _resolve(self, values: dict[str, Value], explicit: set[str] | None = None
+                 ) -> ResolvedConfig:
+        """What runs for these parameter values (ValueError: refused, with the reason)."""
+        try:
+            resolved = resolve_config(values, self._explicit if explicit is None else explicit,
+                                      self._calibration(str(values['calibration'])))
+            resolve_platform_file(resolved.config.platform_file)
+        except (ConfigurationRefused, CalibrationFileError, FileNotFoundError) as exc:
+            raise ValueError(str(exc)) from None
+        return resolved
+
+    def _log_warnings(self, resolved: ResolvedConfig) -> None:
+        for text in resolved.warnings:
+            self.get_logger().warning(text)
 
     def _check_together(self, params: list[Parameter]) -> SetParametersResult:
         merged = dict(self._params.values)
@@ -177,8 +204,8 @@ class PoseEstimatorNode(Node):
             for p in params:
                 if p.name in POSE_ESTIMATOR_PARAMS:
                     merged[p.name] = POSE_ESTIMATOR_PARAMS[p.name].validate(_plain(p.value))
-            resolve_platform_file(str(merged['platform_file']))
-        except (ParameterError, FileNotFoundError) as exc:
+            self._resolve(merged, self._explicit | {p.name for p in params})
+        except (ParameterError, ValueError) as exc:
             return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
 
@@ -188,16 +215,18 @@ class PoseEstimatorNode(Node):
             self.destroy_timer(self._diag_timer)
             self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
                                                  self._publish_diagnostics)
-        new = self._estimator.config.replace(**changed)
+        self._explicit |= set(changed)
         try:
-            text = self._estimator.reconfigure(new)
+            self._resolved = self._resolve(self._params.values)
+            self._log_warnings(self._resolved)
+            text = self._estimator.reconfigure(self._resolved.config)
         except Exception as exc:  # noqa: BLE001 - a model that cannot be built: keep running
             self.get_logger().error(f'reconfiguration failed ({exc}); filter reset')
             self._estimator.reset()
             return
         if any(k in changed for k in MODEL_KEYS):
             self._warm_up()
-        self.get_logger().info(f'{sorted(changed)}: {text}')
+        self.get_logger().info(f'{sorted(changed)}: {text}; now {self._resolved.describe()}')
         self._event(f'parameters {sorted(changed)} changed: {text}')
 
     # ---------------------------------------------------------------------- streaming
@@ -224,7 +253,7 @@ class PoseEstimatorNode(Node):
             self._event(rep.text)
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):
-            self._publish_estimate(self._estimator.estimate())
+            self._publish_estimate(self._estimator.estimate(), rep.text)
             self._age.append((self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
         self._latency.append(time.perf_counter() - t_cb)
 
@@ -245,7 +274,29 @@ class PoseEstimatorNode(Node):
         """Header stamp [ns] of estimator time t [s] (relative to the first input stamp)."""
         return (self._origin_ns or 0) + int(round(t * 1e9))
 
-    def _publish_estimate(self, est: Estimate) -> None:
+    def _track_validity(self, valid: bool, cause: str) -> None:
+        """Log and count every change of validity of the published estimate."""
+        if valid == self._valid:
+            return
+        self._valid = valid
+        status = self._estimator.status.value
+        # the counters are exact; the log lines at most one a second each (a flapping
+        # input would flood the log), with the count so far
+        if valid:
+            self._totals['became_valid'] += 1
+            n = self._totals['became_valid']
+            self.get_logger().info(f'estimate valid ({status}): pose and twist published '
+                                   f'[{n} times so far]', throttle_duration_sec=1.0)
+            self._event(f'estimate valid ({status})')
+        else:
+            self._totals['became_invalid'] += 1
+            n = self._totals['became_invalid']
+            self.get_logger().warning(f'estimate invalid ({status}: {cause}): pose and twist '
+                                      f'not published until it recovers [{n} times so far]',
+                                      throttle_duration_sec=1.0)
+            self._event(f'estimate invalid ({status}: {cause})')
+
+    def _publish_estimate(self, est: Estimate, cause: str = '') -> None:
         # the three messages are filled in place and reused: publish serialises at once,
         # and building them anew costs more than the filter step (1 kHz path)
         st, pose, twist = self._out_state, self._out_pose, self._out_twist
@@ -263,20 +314,26 @@ class PoseEstimatorNode(Node):
         st.nis = float(est.nis)
         st.valid = bool(est.valid)
         self._state_pub.publish(st)
+        self._totals['estimates_published'] += 1
+        self._track_validity(bool(est.valid), cause or self._estimator.status_text)
+        if not est.valid:
+            return
         p = pose.pose.pose
         p.position.x = float(est.q[0])
         p.position.y = float(est.q[1])
         p.orientation.z = math.sin(0.5 * est.q[2])
         p.orientation.w = math.cos(0.5 * est.q[2])
-        pose.pose.covariance = _ros_covariance(est.covariance[:3, :3], self._cov_pose)
+        ros_pose_covariance(est.covariance, self._cov_pose)
+        pose.pose.covariance = self._cov_pose
         self._pose_pub.publish(pose)
         v = twist.twist.twist
         v.linear.x = float(est.q_dot[0])
         v.linear.y = float(est.q_dot[1])
         v.angular.z = float(est.q_dot[2])
-        twist.twist.covariance = _ros_covariance(est.covariance[3:, 3:], self._cov_twist)
+        ros_twist_covariance(est.covariance, self._cov_twist)
+        twist.twist.covariance = self._cov_twist
         self._twist_pub.publish(twist)
-        self._totals['estimates_published'] += 1
+        self._totals['poses_published'] += 1
 
     # ---------------------------------------------------------------------- services
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response):
@@ -392,6 +449,14 @@ class PoseEstimatorNode(Node):
         values = {
             'status': est.status.value, 'model': est.model.name,
             'integrator': cfg.integrator, 'update_rate [Hz]': cfg.update_rate,
+            'valid': self._valid,
+            'calibration': (str(self._resolved.calibration.folder)
+                            if self._resolved.calibration else 'none'),
+            'calibration_files': (', '.join(str(f) for f in self._resolved.calibration.files)
+                                  if self._resolved.calibration else 'none'),
+            'noise_source': self._resolved.noise_source,
+            'platform_file': cfg.platform_file,
+            'configuration_warnings': ' | '.join(self._resolved.warnings) or 'none',
             'input_rate [1/s]': self._period_msgs / elapsed,
             'staleness [s]': staleness,
             'stale': self._stale_reported,

@@ -30,6 +30,7 @@ DEFAULT_TOPICS = (
     bagio.ELECTRICAL_TOPIC, bagio.APPLIED_VOLTAGE_TOPIC, bagio.GROUND_TRUTH_TOPIC,
     bagio.VOLTAGE_COMMAND_TOPIC, bagio.ACTUATOR_STATE_TOPIC, bagio.STATE_TOPIC,
     bagio.POSE_TOPIC, bagio.TWIST_TOPIC,
+    '/diagnostics',     # what the nodes ran and reported (the demo reads it)
 )
 
 RECORDER_PARAMS = ParamTable('recorder', (

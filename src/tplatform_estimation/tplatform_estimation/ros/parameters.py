@@ -63,6 +63,8 @@ class DeclaredParameters:
         self._on_change = on_change
         self.values: dict[str, Value] = {}
         given = getattr(node, '_parameter_overrides', {}) or {}
+        #: the table's keys given at start-up (parameter file, -p): explicit values
+        self.given = frozenset(name for name in given if name in table)
         for spec in table.specs:
             try:
                 param = node.declare_parameter(spec.name, _ros_value(spec, spec.default),
