@@ -426,8 +426,11 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     # Arguments after these subcommands belong to the program they start (pytest, the
     # demo, the executable), options included; argparse's REMAINDER drops leading options.
+    # A leading -h/--help is tplatform's own for test and exec, the demo's for demo.
     passthrough = {'test': 'pytest_args', 'demo': 'demo_args', 'exec': 'command'}
-    if argv and argv[0] in passthrough and not {'-h', '--help'} & set(argv[1:2]):
+    own_help = {'test', 'exec'}
+    if argv and argv[0] in passthrough and not (argv[0] in own_help and
+                                                {'-h', '--help'} & set(argv[1:2])):
         args = parser().parse_args(argv[:1])
         setattr(args, passthrough[argv[0]], argv[1:])
     elif len(argv) >= 3 and argv[0] == 'run' and not argv[1].startswith('-'):

@@ -100,3 +100,14 @@ def test_missing_compiler_fails_the_build_step_with_advice(tmp_path):
     assert res.returncode == 2
     assert 'bootstrap step "check build tools" failed' in res.stderr
     assert 'C compiler' in res.stderr and 'apt-get install build-essential cmake' in res.stderr
+
+
+def test_demo_help_is_the_demos_own():
+    for flag in ('--help', '-h'):
+        res = subprocess.run([TPLATFORM, 'demo', flag], capture_output=True, text=True, timeout=600)
+        assert res.returncode == 0, res.stderr
+        assert res.stdout.startswith('usage: tplatform demo'), res.stdout
+        for option in ('--scenario', '--model', '--duration', '--out', '--launch', 'example:'):
+            assert option in res.stdout, res.stdout
+    res = subprocess.run([TPLATFORM, 'test', '--help'], capture_output=True, text=True)
+    assert res.returncode == 0 and 'pytest_args' in res.stdout, res.stdout   # tplatform's own

@@ -2,9 +2,12 @@
 
 Starts the simulated amplifier, the RLS node, the EKF node and a recorder as
 separate processes (read from the installed launch file, so ``ros2 launch`` on a
-robot PC runs the very same set), lets them run, stops them, and prints the pose
-RMS error of the live estimate against the simulated camera, with the paths of
-the bag and the plot it wrote.
+robot PC runs the very same set), lets them run, stops them, and prints what
+pose_estimator ran (model, integrator, update rate, noise source and calibration,
+as the node reports them), the messages the bag holds, and the pose RMS error of
+the live estimate against the simulated camera, with the paths of the bag and the
+plot it wrote. A run without a valid estimate says why (a node that died, an input
+that never arrived, the filter's last diagnostics) and exits with code 1.
 """
 from __future__ import annotations
 
@@ -14,19 +17,53 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
+from tplatform_estimation import bagio
+from tplatform_estimation.bagio import (ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC,
+                                        POSE_TOPIC, STATE_TOPIC)
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
 
 LAUNCH_FILE = 'self_sensing.launch.yaml'
+DIAGNOSTICS_TOPIC = '/diagnostics'
 
+POSE_NODE = 'pose_estimator'
+RLS_NODE = 'capacitance_estimator'
+FILTER_STATUS = f'{POSE_NODE}: filter'
+STARTUP_LINE = 'estimating [q; q_dot] with'
+STARTED_MARK = '[INFO]'
+NOT_REPORTED = 'not reported'
+LEVEL_NAMES = {0: 'OK', 1: 'WARN', 2: 'ERROR', 3: 'STALE'}
+# What pose_estimator ran: (label, key of its filter status on /diagnostics).
+RAN_KEYS = (
+    ('model', 'model'),
+    ('integrator', 'integrator'),
+    ('update rate [Hz]', 'update_rate [Hz]'),
+    ('noise source', 'noise_source'),
+    ('calibration', 'calibration'),
+    ('calibration files', 'calibration_files'),
+    ('configuration warnings', 'configuration_warnings'),
+)
+LOG_TAIL_LINES = 15
+POLL_PERIOD = 0.5       # how often the demo looks for a node that died [s]
+PROGRESS_PERIOD = 5.0   # how often it says how long is left [s]
+
+
+# --------------------------------------------------------------------------- processes
 
 @dataclass
 class Running:
     action: NodeAction
     proc: subprocess.Popen
     log: Path
+    died: bool = False      # exited before the demo stopped it
+
+    @property
+    def node(self) -> str:
+        return self.action.name or self.action.executable
 
 
 def executable_path(action: NodeAction) -> Path:
@@ -35,8 +72,12 @@ def executable_path(action: NodeAction) -> Path:
     return share.parent.parent / 'lib' / action.package / action.executable
 
 
+def read_log(path: Path) -> str:
+    return path.read_text(errors='replace') if path.exists() else ''
+
+
 def not_built_reason(run: Running) -> str | None:
-    text = run.log.read_text(errors='replace') if run.log.exists() else ''
+    text = read_log(run.log)
     if 'ModuleNotFoundError' in text and 'tplatform' in text:
         line = next((ln for ln in text.splitlines() if 'ModuleNotFoundError' in ln), '')
         return f'{run.action.package}/{run.action.executable} is not built yet ({line.strip()})'
@@ -76,40 +117,319 @@ def stop(runs: list[Running], timeout: float = 15.0) -> None:
             run.proc.wait()
 
 
-def summarise(bag: Path, out: Path) -> int:
-    """Pose RMS error of /tplatform/state against /tplatform/ground_truth, and a plot."""
+def run_for(runs: list[Running], duration: float) -> list[Running]:
+    """Let the nodes run for ``duration`` [s]; the nodes that died (then at once)."""
+    t_end = time.monotonic() + duration
+    next_progress = time.monotonic() + PROGRESS_PERIOD
+    while (left := t_end - time.monotonic()) > 0.0:
+        time.sleep(min(POLL_PERIOD, left))
+        dead = [r for r in runs if r.proc.poll() is not None]
+        if dead:
+            for r in dead:
+                r.died = True
+            return dead
+        if time.monotonic() >= next_progress and t_end - time.monotonic() > 0.5:
+            next_progress += PROGRESS_PERIOD
+            print(f'demo: running, {t_end - time.monotonic():.0f} s left', flush=True)
+    return []
+
+
+# --------------------------------------------------------------------------- what a run left
+
+@dataclass(frozen=True)
+class Status:
+    """One DiagnosticStatus: level 0 OK, 1 WARN, 2 ERROR, 3 STALE; values as KeyValue text."""
+
+    name: str
+    level: int
+    message: str
+    values: Mapping[str, str] = field(default_factory=dict)
+
+    @property
+    def level_name(self) -> str:
+        return LEVEL_NAMES.get(self.level, f'level {self.level}')
+
+    def value(self, key: str) -> str:
+        return self.values.get(key, NOT_REPORTED)
+
+
+@dataclass(frozen=True)
+class NodeExit:
+    """How a node ended: ``code`` None while it still runs; ``died`` before the demo stopped it."""
+
+    node: str
+    code: int | None
+    died: bool
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """What a demo run left behind, as the summary and the explanation read it."""
+
+    counts: Mapping[str, int]            # messages per topic in the bag
+    valid_states: int                    # /tplatform/state messages with valid true
+    statuses: Mapping[str, Status]       # the last diagnostics status of each name
+    exits: Sequence[NodeExit] = ()
+    logs: Mapping[str, str] = field(default_factory=dict)   # node -> its log text
+    bag_problems: Sequence[str] = ()     # the bag is missing or partly unreadable
+
+    def count(self, topic: str) -> int:
+        return int(self.counts.get(topic, 0))
+
+    @property
+    def filter_status(self) -> Status | None:
+        return self.statuses.get(FILTER_STATUS)
+
+    def started(self, node: str) -> bool:
+        """Whether the node got as far as logging (its first INFO line comes once it runs)."""
+        return STARTED_MARK in self.logs.get(node, '')
+
+
+def status_from_msg(msg: Any) -> Status:
+    """A diagnostic_msgs/DiagnosticStatus (rclpy or rosbags object) -> Status."""
+    return Status(str(msg.name), int(msg.level), str(msg.message),
+                  {str(kv.key): str(kv.value) for kv in msg.values})
+
+
+def last_statuses(arrays: Iterable[Any]) -> dict[str, Status]:
+    """The last status of each name in a sequence of DiagnosticArray messages."""
+    out: dict[str, Status] = {}
+    for arr in arrays:
+        for st in arr.status:
+            status = status_from_msg(st)
+            out[status.name] = status
+    return out
+
+
+def startup_line(log: str) -> str | None:
+    """pose_estimator's start-up INFO line, from 'estimating [q; q_dot] with' on."""
+    for line in log.splitlines():
+        at = line.find(STARTUP_LINE)
+        if at >= 0:
+            return line[at:].strip()
+    return None
+
+
+def log_tail(text: str, lines: int = LOG_TAIL_LINES) -> list[str]:
+    return text.rstrip().splitlines()[-lines:] if text.strip() else []
+
+
+def to_int(text: str | None) -> int | None:
+    try:
+        return int(float(text)) if text is not None else None
+    except ValueError:
+        return None
+
+
+# --------------------------------------------------------------------------- what it ran
+
+def ran_lines(rec: RunRecord) -> list[str]:
+    """What pose_estimator ran, from its filter status on /diagnostics and its start-up line."""
+    status = rec.filter_status
+    source = ('its /diagnostics' if status is not None else
+              'no /diagnostics in the bag' if DIAGNOSTICS_TOPIC not in rec.counts else
+              'no filter status on /diagnostics')
+    lines = [f'{POSE_NODE} ran ({source}):']
+    width = max(len(label) for label, _ in RAN_KEYS) + 1
+    for label, key in RAN_KEYS:
+        value = status.value(key) if status is not None else NOT_REPORTED
+        lines.append(f'  {label + ":":<{width}} {value if value.strip() else "none"}')
+    line = startup_line(rec.logs.get(POSE_NODE, ''))
+    lines.append(f'  {"log:":<{width}} {line or NOT_REPORTED}')
+    return lines
+
+
+def counts_line(rec: RunRecord) -> str:
+    return (f'messages: {STATE_TOPIC} {rec.count(STATE_TOPIC)} ({rec.valid_states} valid), '
+            f'{POSE_TOPIC} {rec.count(POSE_TOPIC)}, {ACTUATOR_STATE_TOPIC} '
+            f'{rec.count(ACTUATOR_STATE_TOPIC)}, camera frames {rec.count(GROUND_TRUTH_TOPIC)}')
+
+
+# --------------------------------------------------------------------------- why no estimate
+
+def exit_lines(rec: RunRecord) -> list[str]:
+    """The nodes that died during the run, with the last lines of their logs."""
+    lines = []
+    for ex in rec.exits:
+        if not ex.died:
+            continue
+        lines.append(f'{ex.node} died during the run (exit code {ex.code}); the end of its log:')
+        lines += [f'    {ln}' for ln in log_tail(rec.logs.get(ex.node, ''))] or ['    (empty)']
+    return lines
+
+
+def not_started_lines(rec: RunRecord) -> list[str]:
+    """The nodes that were still starting (no INFO line yet) when the demo stopped them."""
+    slow = [ex.node for ex in rec.exits if not ex.died and not rec.started(ex.node)]
+    if not slow:
+        return []
+    return [f'{", ".join(slow)} had not finished starting when stopped (no INFO line in '
+            f'{"their logs" if len(slow) > 1 else "its log"}); a longer --duration gives them time']
+
+
+def rls_lines(rec: RunRecord) -> list[str]:
+    """Why no /tplatform/actuator_state arrived: capacitance_estimator's last statuses."""
+    rls = [s for name, s in sorted(rec.statuses.items()) if name.startswith(f'{RLS_NODE}:')]
+    if rls:
+        return [f'  {s.name}: {s.level_name}: {s.message}' for s in rls]
+    if DIAGNOSTICS_TOPIC not in rec.counts:
+        return [f'  ({RLS_NODE}\'s diagnostics are not in the bag)']
+    return [f'  {RLS_NODE} reported no diagnostics']
+
+
+def received_input(rec: RunRecord) -> bool:
+    """Whether pose_estimator got /tplatform/actuator_state: its own count when it reported
+    one, else the bag's."""
+    status = rec.filter_status
+    received = to_int(status.values.get('messages_total')) if status is not None else None
+    return received > 0 if received is not None else rec.count(ACTUATOR_STATE_TOPIC) > 0
+
+
+def ran(rec: RunRecord, node: str) -> bool:
+    """The node started and did not die."""
+    return rec.started(node) and not any(ex.died for ex in rec.exits if ex.node == node)
+
+
+def input_lines(rec: RunRecord) -> list[str]:
+    """When pose_estimator ran but got no input: what capacitance_estimator reported."""
+    if not ran(rec, POSE_NODE) or received_input(rec):
+        return []
+    lines = [f'{POSE_NODE} never received {ACTUATOR_STATE_TOPIC}; {RLS_NODE} reported:']
+    lines += rls_lines(rec)
+    if rec.counts and rec.count(ELECTRICAL_TOPIC) == 0:
+        lines.append(f'  the bag has no {ELECTRICAL_TOPIC} either: amplifier_sim published nothing')
+    return lines
+
+
+def filter_lines(rec: RunRecord) -> list[str]:
+    """pose_estimator's last diagnostics, or the end of its log when there are none."""
+    status = rec.filter_status
+    if status is None and not rec.started(POSE_NODE):
+        return []
+    if status is None:
+        where = ('the bag has no /diagnostics (the recorder did not record it)'
+                 if DIAGNOSTICS_TOPIC not in rec.counts else
+                 f'{POSE_NODE} published no filter status on /diagnostics')
+        tail = log_tail(rec.logs.get(POSE_NODE, ''), 5)
+        return [f'{where}; the end of its log:'] + ([f'    {ln}' for ln in tail] or ['    (empty)'])
+    return [f'{POSE_NODE}\'s last status: {status.level_name}: {status.message}',
+            f'  recoveries_total: {status.value("recoveries_total")}, '
+            f'last_recovery: {status.value("last_recovery")}']
+
+
+def explain_no_estimate(rec: RunRecord) -> list[str]:
+    """Why a run published no valid estimate: dead nodes, a missing input, the filter's
+    last report. Plain text lines, most telling first."""
+    lines = [f'no valid estimate: {rec.count(STATE_TOPIC)} {STATE_TOPIC} messages, '
+             f'{rec.valid_states} of them valid; {rec.count(POSE_TOPIC)} {POSE_TOPIC} messages']
+    lines += [f'bag: {p}' for p in rec.bag_problems]
+    lines += exit_lines(rec)
+    lines += not_started_lines(rec)
+    lines += input_lines(rec)
+    lines += filter_lines(rec)
+    return lines
+
+
+def stop_notes(rec: RunRecord) -> list[str]:
+    """Nodes that ran, then ended with an error when the demo stopped them."""
+    return [f'note: {ex.node} exited with code {ex.code} when stopped (see its log)'
+            for ex in rec.exits if not ex.died and ex.code not in (0, None) and rec.started(ex.node)]
+
+
+# --------------------------------------------------------------------------- the bag
+
+@dataclass
+class BagContent:
+    counts: dict[str, int] = field(default_factory=dict)
+    valid_states: int = 0
+    statuses: dict[str, Status] = field(default_factory=dict)
+    t_cam: list[float] = field(default_factory=list)
+    q_cam: list[Any] = field(default_factory=list)
+    t_est: list[float] = field(default_factory=list)
+    q_est: list[Any] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)
+
+
+def bag_topic_counts(bag: Path) -> dict[str, int] | None:
+    """Messages per topic from the bag's index; None when it cannot be read."""
+    from rosbags.highlevel import AnyReader
+
+    try:
+        with AnyReader([bag], default_typestore=bagio.typestore()) as reader:
+            counts: dict[str, int] = {}
+            for conn in reader.connections:
+                counts[conn.topic] = counts.get(conn.topic, 0) + int(conn.msgcount)
+            return counts
+    except Exception:  # noqa: BLE001 - rosbags raises several unrelated types on bad files
+        return None
+
+
+def read_bag(bag: Path) -> BagContent:
+    """Message counts, valid states, camera and estimated poses, last diagnostics."""
     import numpy as np
 
-    from tplatform_estimation import bagio
+    content = BagContent()
+    if not bag.exists():
+        content.problems.append(f'{bag} was not written (see the recorder\'s log)')
+        return content
+    indexed = bag_topic_counts(bag)
+    decoded = (GROUND_TRUTH_TOPIC, STATE_TOPIC, DIAGNOSTICS_TOPIC)
+    topics = None if indexed is None else [t for t in decoded if t in indexed]
+    counts: dict[str, int] = {}
+    arrays = []
+    try:
+        for rec in bagio.read_messages(bag, topics=topics, problems=content.problems):
+            counts[rec.topic] = counts.get(rec.topic, 0) + 1
+            if rec.topic == DIAGNOSTICS_TOPIC:
+                arrays.append(rec.msg)
+                continue
+            if rec.topic not in (GROUND_TRUTH_TOPIC, STATE_TOPIC):
+                continue
+            t = bagio.stamp_ns(rec.msg.header.stamp) * 1e-9
+            if rec.topic == GROUND_TRUTH_TOPIC:
+                content.t_cam.append(t)
+                content.q_cam.append(np.asarray(rec.msg.q))
+            elif rec.msg.valid:
+                content.t_est.append(t)
+                content.q_est.append(np.asarray(rec.msg.q))
+    except bagio.BagError as exc:
+        content.problems.append(str(exc))
+    content.counts = indexed if indexed is not None else counts
+    content.valid_states = len(content.t_est)
+    content.statuses = last_statuses(arrays)
+    return content
+
+
+# --------------------------------------------------------------------------- the summary
+
+def pose_error_lines(content: BagContent, out: Path) -> list[str]:
+    """Pose RMS error of the valid /tplatform/state against /tplatform/ground_truth; writes the plot."""
+    import numpy as np
+
     from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
-    t_cam, q_cam, t_est, q_est = [], [], [], []
-    for rec in bagio.read_messages(bag, topics=[bagio.GROUND_TRUTH_TOPIC, bagio.STATE_TOPIC]):
-        t = bagio.stamp_ns(rec.msg.header.stamp) * 1e-9
-        if rec.topic == bagio.GROUND_TRUTH_TOPIC:
-            t_cam.append(t)
-            q_cam.append(np.asarray(rec.msg.q))
-        elif rec.msg.valid:
-            t_est.append(t)
-            q_est.append(np.asarray(rec.msg.q))
-    if not t_est or not t_cam:
-        print(f'demo: the bag {bag} has {len(t_cam)} camera frames and {len(t_est)} valid estimates; '
-              'nothing to compare (see the node logs)')
-        return 1
-    order = np.argsort(t_est)
-    t_est_a, q_est_a = np.asarray(t_est)[order], np.asarray(q_est)[order]
-    t_cam_a, q_cam_a = np.asarray(t_cam), np.asarray(q_cam)
-    err = pose_rms_errors(t_cam_a, q_cam_a, t_est_a, q_est_a, skip_s=1.0)
+    order = np.argsort(content.t_est)
+    t_est, q_est = np.asarray(content.t_est)[order], np.asarray(content.q_est)[order]
+    t_cam, q_cam = np.asarray(content.t_cam), np.asarray(content.q_cam)
+    err = pose_rms_errors(t_cam, q_cam, t_est, q_est, skip_s=1.0)
+    png = plot_poses(t_cam, q_cam, t_est, q_est, err, out)
+    return [f'compared: {err.samples} camera frames',
+            f'pose RMS error vs simulated camera: q_x {err.q_x_mm:.3f} mm, q_y {err.q_y_mm:.3f} mm, '
+            f'alpha {err.alpha_deg:.3f} deg',
+            f'plot: {png}']
 
+
+def plot_poses(t_cam: Any, q_cam: Any, t_est: Any, q_est: Any, err: Any, out: Path) -> Path:
     import matplotlib
+    import numpy as np
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-    t0 = t_cam_a[0]
+    t0 = t_cam[0]
     scale = (1e3, 1e3, np.degrees(1.0))
     for ax, j, label in zip(axes, range(3), ('q_x [mm]', 'q_y [mm]', 'alpha [deg]')):
-        ax.plot(t_cam_a - t0, q_cam_a[:, j] * scale[j], 'k--', lw=1, label='camera')
-        ax.plot(t_est_a - t0, q_est_a[:, j] * scale[j], lw=1, label='self-sensing (live)')
+        ax.plot(t_cam - t0, q_cam[:, j] * scale[j], 'k--', lw=1, label='camera')
+        ax.plot(t_est - t0, q_est[:, j] * scale[j], lw=1, label='self-sensing (live)')
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0].legend(loc='best')
@@ -119,18 +439,40 @@ def summarise(bag: Path, out: Path) -> int:
     fig.tight_layout()
     png = out / 'demo_pose.png'
     fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return png
+
+
+def summarise(bag: Path, out: Path, runs: Sequence[Running]) -> int:
+    """Print what ran, the message counts and the pose error (or why there is none);
+    0 when valid estimates were compared with the camera and no node died."""
+    content = read_bag(bag)
+    rec = RunRecord(content.counts, content.valid_states, content.statuses,
+                    [NodeExit(r.node, r.proc.poll(), r.died) for r in runs],
+                    {r.node: read_log(r.log) for r in runs}, content.problems)
     print('\n=== T-Platform self-sensing demo ===')
-    print(f'camera frames: {len(t_cam)}, pose estimates: {len(t_est)}, compared: {err.samples}')
-    print(f'pose RMS error vs simulated camera: q_x {err.q_x_mm:.3f} mm, q_y {err.q_y_mm:.3f} mm, '
-          f'alpha {err.alpha_deg:.3f} deg')
+    for line in ran_lines(rec) + [counts_line(rec)] + stop_notes(rec):
+        print(line)
+    if not content.t_est:
+        for line in explain_no_estimate(rec):
+            print(f'demo: {line}')
+        print(f'bag:  {bag}\nlogs: {out / "logs"}')
+        return 1
+    if not content.t_cam:
+        print(f'demo: the simulated camera published no {GROUND_TRUTH_TOPIC}: nothing to compare')
+        print(f'bag:  {bag}')
+        return 1
+    for line in pose_error_lines(content, out) + exit_lines(rec):
+        print(line)
     print(f'bag:  {bag}')
-    print(f'plot: {png}')
-    return 0
+    return 1 if any(ex.died for ex in rec.exits) else 0
 
 
-def main(argv: list[str] | None = None) -> int:
+# --------------------------------------------------------------------------- command line
+
+def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
-        prog='tplatform demo', description=__doc__.split('\n\n')[0],
+        prog='tplatform demo', description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog='example:\n  ./tplatform demo --scenario steps --duration 40 --model EKF3')
     ap.add_argument('--scenario', default=None, help='amplifier_sim scenario (default: the launch file\'s)')
@@ -138,8 +480,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--duration', type=float, default=30.0, help='seconds to run (default 30)')
     ap.add_argument('--out', type=Path, default=None, help='output folder (default out/demo_<time>)')
     ap.add_argument('--launch', type=Path, default=None, help='launch file (default: the installed one)')
-    args = ap.parse_args(argv)
+    return ap
 
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
     out = (args.out or Path('out') / time.strftime('demo_%Y%m%d_%H%M%S')).resolve()
     (out / 'logs').mkdir(parents=True, exist_ok=True)
     bag = out / 'bag'
@@ -163,21 +508,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         for action in order:
             runs.append(start(action, out / 'logs'))
-        t_end = time.monotonic() + args.duration
-        while time.monotonic() < t_end:
-            time.sleep(min(5.0, max(0.0, t_end - time.monotonic())))
-            dead = [r for r in runs if r.proc.poll() is not None]
-            if dead:
-                for r in dead:
-                    reason = not_built_reason(r)
-                    tail = '\n'.join(r.log.read_text(errors='replace').splitlines()[-15:])
-                    print(f'demo: {reason}' if reason else
-                          f'demo: {r.action.executable} exited with code {r.proc.returncode}:\n{tail}',
-                          file=sys.stderr)
-                stop(runs)
-                return 3 if any(not_built_reason(r) for r in dead) else 1
-            left = max(0.0, t_end - time.monotonic())
-            print(f'demo: running, {left:.0f} s left', flush=True)
+        for r in run_for(runs, args.duration):
+            print(f'demo: {not_built_reason(r) or f"{r.node} exited with code {r.proc.returncode}"}; '
+                  'stopping', file=sys.stderr)
     except KeyboardInterrupt:
         print('demo: interrupted, stopping', file=sys.stderr)
     finally:
@@ -185,7 +518,9 @@ def main(argv: list[str] | None = None) -> int:
         stop([r for r in runs if r not in recorder])
         time.sleep(0.5)
         stop(recorder)
-    return summarise(bag, out)
+    if any(r.died and not_built_reason(r) for r in runs):
+        return 3
+    return summarise(bag, out, runs)
 
 
 if __name__ == '__main__':

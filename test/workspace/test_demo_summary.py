@@ -1,0 +1,180 @@
+"""The demo's summary: what pose_estimator ran (from its own reports), and why a run without a
+valid estimate had none, on synthetic runs (no live system)."""
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from tplatform_estimation import bagio
+from tplatform_estimation.cli import demo
+from tplatform_estimation.cli.demo import NodeExit, RunRecord, Status
+
+STARTUP = ('[INFO] [1.0] [pose_estimator]: estimating [q; q_dot] with EKF3, rk4 at 1000 Hz; '
+           'noise: parameters (uncalibrated appendix values)')
+RAN_VALUES = {
+    'model': 'EKF3', 'integrator': 'rk4', 'update_rate [Hz]': '1000',
+    'calibration': 'config/calibration', 'calibration_files': 'a.yaml,b.yaml',
+    'noise_source': 'calibration EKF2_rk4_1000Hz (tuned, widened)', 'configuration_warnings': '',
+}
+NODES = ('amplifier_sim', 'capacitance_estimator', 'pose_estimator', 'recorder')
+ALL_TOPICS = (bagio.ELECTRICAL_TOPIC, bagio.ACTUATOR_STATE_TOPIC, bagio.STATE_TOPIC,
+              bagio.POSE_TOPIC, bagio.GROUND_TRUTH_TOPIC, demo.DIAGNOSTICS_TOPIC)
+
+
+def _logs(**override: str) -> dict[str, str]:
+    logs = {n: f'[INFO] [1.0] [{n}]: running' for n in NODES}
+    logs['pose_estimator'] = STARTUP
+    logs.update(override)
+    return logs
+
+
+def _exits(**died: int) -> list[NodeExit]:
+    return [NodeExit(n, died.get(n, 0), n in died) for n in NODES]
+
+
+def _record(statuses=(), counts=None, valid=0, exits=None, logs=None) -> RunRecord:
+    counts = {t: 100 for t in ALL_TOPICS} if counts is None else counts
+    return RunRecord(counts, valid, {s.name: s for s in statuses},
+                     _exits() if exits is None else exits, _logs() if logs is None else logs)
+
+
+def _filter(level: int, message: str, **values: str) -> Status:
+    return Status('pose_estimator: filter', level, message, {**RAN_VALUES, **values})
+
+
+def _text(lines: list[str]) -> str:
+    return '\n'.join(lines)
+
+
+def test_what_ran_comes_from_the_filter_status_and_the_startup_line():
+    text = _text(demo.ran_lines(_record([_filter(0, 'ok')], valid=10)))
+    assert 'its /diagnostics' in text
+    for value in ('EKF3', 'rk4', '1000', 'config/calibration', 'a.yaml,b.yaml',
+                  'calibration EKF2_rk4_1000Hz (tuned, widened)'):
+        assert value in text
+    assert 'configuration warnings: none' in text     # reported empty
+    assert 'estimating [q; q_dot] with EKF3, rk4 at 1000 Hz' in text
+    assert '[INFO]' not in text
+
+
+def test_missing_keys_and_missing_diagnostics_say_not_reported():
+    partial = Status('pose_estimator: filter', 0, 'ok', {'model': 'EKF2'})
+    lines = demo.ran_lines(_record([partial]))
+    assert 'EKF2' in lines[1] and all(demo.NOT_REPORTED in ln for ln in lines[2:-1])
+    counts = {t: 1 for t in ALL_TOPICS if t != demo.DIAGNOSTICS_TOPIC}
+    lines = demo.ran_lines(_record(counts=counts, logs=_logs(pose_estimator='')))
+    assert 'no /diagnostics in the bag' in lines[0]
+    assert all(demo.NOT_REPORTED in ln for ln in lines[1:])
+
+
+def test_invalid_filter_is_explained_by_its_last_status_and_recoveries():
+    status = _filter(1, 'diverged: NIS above limit', recoveries_total='4',
+                     last_recovery='divergence -> length map', messages_total='5000')
+    rec = _record([status], counts={**{t: 100 for t in ALL_TOPICS}, bagio.POSE_TOPIC: 0})
+    text = _text(demo.explain_no_estimate(rec))
+    assert '100 /tplatform/state messages, 0 of them valid; 0 /tplatform/pose messages' in text
+    assert "pose_estimator's last status: WARN: diverged: NIS above limit" in text
+    assert 'recoveries_total: 4' in text and 'last_recovery: divergence -> length map' in text
+    assert 'never received' not in text and 'died' not in text
+
+
+def test_missing_input_is_explained_by_the_capacitance_estimator():
+    statuses = [_filter(1, 'not initialised', messages_total='0'),
+                Status('capacitance_estimator: input /tplatform/electrical', 2, 'no input for 9 s'),
+                Status('capacitance_estimator: actuator 1', 1, 'excitation too small')]
+    counts = {**{t: 100 for t in ALL_TOPICS}, bagio.ACTUATOR_STATE_TOPIC: 0}
+    text = _text(demo.explain_no_estimate(_record(statuses, counts=counts)))
+    assert 'pose_estimator never received /tplatform/actuator_state' in text
+    assert 'capacitance_estimator: input /tplatform/electrical: ERROR: no input for 9 s' in text
+    assert 'capacitance_estimator: actuator 1: WARN: excitation too small' in text
+    assert 'amplifier_sim published nothing' not in text
+
+
+def test_missing_input_without_diagnostics_uses_the_bag_counts():
+    counts = {bagio.STATE_TOPIC: 0, bagio.ACTUATOR_STATE_TOPIC: 0, bagio.ELECTRICAL_TOPIC: 0}
+    text = _text(demo.explain_no_estimate(_record(counts=counts)))
+    assert 'never received /tplatform/actuator_state' in text
+    assert "capacitance_estimator's diagnostics are not in the bag" in text
+    assert 'amplifier_sim published nothing' in text
+    assert 'the bag has no /diagnostics' in text and 'estimating [q; q_dot]' in text   # log tail
+
+
+def test_a_node_that_died_is_named_with_its_exit_code_and_log():
+    log = '[INFO] [1.0] [capacitance_estimator]: running\nTraceback (most recent call last):\n' \
+          'RuntimeError: length map is not monotonic'
+    rec = _record([_filter(1, 'not initialised', messages_total='0')],
+                  exits=_exits(capacitance_estimator=1), logs=_logs(capacitance_estimator=log))
+    lines = demo.explain_no_estimate(rec)
+    text = _text(lines)
+    assert 'capacitance_estimator died during the run (exit code 1)' in text
+    assert 'RuntimeError: length map is not monotonic' in text
+    assert text.index('died during the run') < text.index("pose_estimator's last status")
+
+
+def test_nodes_still_starting_are_named_not_blamed():
+    logs = _logs(pose_estimator='Traceback\nKeyboardInterrupt', capacitance_estimator='')
+    rec = _record(counts={t: 0 for t in ALL_TOPICS}, exits=_exits(), logs=logs)
+    text = _text(demo.explain_no_estimate(rec))
+    assert 'capacitance_estimator, pose_estimator had not finished starting' in text
+    assert 'never received' not in text
+    assert demo.stop_notes(RunRecord({}, 0, {}, [NodeExit('pose_estimator', -2, False)], logs)) == []
+
+
+def test_stop_notes_name_nodes_that_failed_on_stop():
+    rec = _record(exits=[NodeExit('capacitance_estimator', 1, False), NodeExit('recorder', 0, False)])
+    assert demo.stop_notes(rec) == ['note: capacitance_estimator exited with code 1 when stopped '
+                                    '(see its log)']
+
+
+def test_startup_line_and_last_statuses():
+    assert demo.startup_line('x\n' + STARTUP + '\n[INFO] later') == STARTUP[STARTUP.index('estimating'):]
+    assert demo.startup_line('[INFO] nothing') is None
+    kv = SimpleNamespace
+    arrays = [SimpleNamespace(status=[kv(name='pose_estimator: filter', level=b'\x01'[0],
+                                         message='first', values=[kv(key='model', value='EKF2')])]),
+              SimpleNamespace(status=[kv(name='pose_estimator: filter', level=0, message='second',
+                                         values=[kv(key='model', value='EKF3')])])]
+    last = demo.last_statuses(arrays)
+    assert last['pose_estimator: filter'] == Status('pose_estimator: filter', 0, 'second', {'model': 'EKF3'})
+
+
+def _diagnostics(store, stamp: int, level: int, message: str):
+    types = store.types
+    status = types['diagnostic_msgs/msg/DiagnosticStatus'](
+        level=level, name='pose_estimator: filter', message=message, hardware_id='tplatform',
+        values=[types['diagnostic_msgs/msg/KeyValue'](key='model', value='EKF3'),
+                types['diagnostic_msgs/msg/KeyValue'](key='messages_total', value='3')])
+    return types['diagnostic_msgs/msg/DiagnosticArray'](header=bagio.header_msg(stamp), status=[status])
+
+
+def _state(store, stamp: int, valid: bool):
+    return store.types['tplatform_interfaces/msg/PlatformState'](
+        header=bagio.header_msg(stamp, 'tplatform_base'), q=np.zeros(3), q_dot=np.zeros(3),
+        covariance=np.zeros(36), model='EKF3', innovation=np.zeros(2), nis=float('nan'), valid=valid)
+
+
+def test_read_bag_counts_states_and_keeps_the_last_diagnostics(tmp_path):
+    store = bagio.typestore()
+    path = tmp_path / 'bag'
+    with bagio.BagWriter(path) as bag:
+        bag.add_topic(bagio.STATE_TOPIC, 'tplatform_interfaces/msg/PlatformState')
+        bag.add_topic(demo.DIAGNOSTICS_TOPIC, 'diagnostic_msgs/msg/DiagnosticArray')
+        for k in range(3):
+            bag.write(bagio.STATE_TOPIC, _state(store, 10**9 + k, valid=k == 2), 10**9 + k)
+        bag.write(demo.DIAGNOSTICS_TOPIC, _diagnostics(store, 10**9, 1, 'initialising'), 10**9)
+        bag.write(demo.DIAGNOSTICS_TOPIC, _diagnostics(store, 2 * 10**9, 1, 'diverged'), 2 * 10**9)
+    content = demo.read_bag(path)
+    assert content.counts == {bagio.STATE_TOPIC: 3, demo.DIAGNOSTICS_TOPIC: 2}
+    assert content.valid_states == 1 and not content.t_cam and not content.problems
+    assert content.statuses['pose_estimator: filter'].message == 'diverged'
+    assert content.statuses['pose_estimator: filter'].value('model') == 'EKF3'
+
+
+def test_read_bag_of_a_run_that_wrote_none(tmp_path):
+    content = demo.read_bag(tmp_path / 'bag')
+    assert content.counts == {} and content.valid_states == 0
+    assert 'was not written' in content.problems[0]
+    text = _text(demo.explain_no_estimate(RunRecord(content.counts, 0, {}, _exits(), _logs(),
+                                                    content.problems)))
+    assert 'bag: ' in text and 'was not written' in text
