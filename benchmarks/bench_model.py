@@ -21,10 +21,10 @@ from numba import njit
 
 REPO = Path(__file__).resolve().parent.parent
 try:
-    from tplatform_estimation import model
+    from tplatform_core import model
 except ImportError:
     sys.path.insert(0, str(REPO / 'src' / 'tplatform_estimation'))
-    from tplatform_estimation import model
+    from tplatform_core import model
 
 
 @njit(cache=True)

@@ -52,7 +52,7 @@ def main() -> int:
     parser.add_argument('--skip-table', action='store_true')
     args = parser.parse_args()
     from tplatform_estimation.calibration.holdout import evaluate_on_bags, format_rows
-    from tplatform_estimation.model import load_platform
+    from tplatform_core.model import load_platform
     from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS
     cal = Path(args.calibration)
     if not args.skip_table:

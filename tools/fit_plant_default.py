@@ -40,12 +40,12 @@ from scipy.optimize import differential_evolution, minimize
 
 REPO = Path(__file__).resolve().parent.parent
 try:
-    from tplatform_estimation.model.platform_params import PlatformParams, load_platform
+    from tplatform_core.model.platform_params import PlatformParams, load_platform
 except ImportError:  # run from a source checkout without the workspace on the path
     sys.path.insert(0, str(REPO / 'src' / 'tplatform_estimation'))
-    from tplatform_estimation.model.platform_params import PlatformParams, load_platform
-from tplatform_estimation.model import statics  # noqa: E402
-from tplatform_estimation.model._generated import beam_vertical_force  # noqa: E402
+    from tplatform_core.model.platform_params import PlatformParams, load_platform
+from tplatform_core.model import statics  # noqa: E402
+from tplatform_core.model._generated import beam_vertical_force  # noqa: E402
 
 # Targets of Section V-B (Fig. 5): (value, tolerance used as the misfit scale).
 TARGETS = {

@@ -166,7 +166,7 @@ class Probe:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-        from tplatform_estimation.ros.queued import create_draining_subscription
+        from tplatform_core.ros.queued import create_draining_subscription
         from tplatform_interfaces.msg import CameraMeasurement
 
         self.streams = Streams()

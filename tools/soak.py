@@ -245,7 +245,8 @@ class Monitor:
         from tplatform_interfaces.msg import (ActuatorState, CameraMeasurement,
                                               ElectricalSamples, PlatformState, VoltageCommand)
 
-        from tplatform_estimation import bagio
+        from tplatform_core import bagio
+        from tplatform_core import topics
 
         self.node = rclpy.create_node(node_name)
         self._lock = threading.Lock()
@@ -255,18 +256,18 @@ class Monitor:
         best = QoSProfile(depth=200, reliability=ReliabilityPolicy.BEST_EFFORT)
         rel = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
         table = {
-            'electrical': (ElectricalSamples, bagio.ELECTRICAL_TOPIC, self._on_electrical, best),
-            'actuator': (ActuatorState, bagio.ACTUATOR_STATE_TOPIC, self._on_actuator, best),
-            'state': (PlatformState, bagio.STATE_TOPIC, self._on_state, rel),
-            'pose': (PoseWithCovarianceStamped, bagio.POSE_TOPIC, self._on_pose, rel),
-            'ground_truth': (CameraMeasurement, bagio.GROUND_TRUTH_TOPIC, self._on_truth, best),
-            'applied': (VoltageCommand, bagio.APPLIED_VOLTAGE_TOPIC, self._on_applied, best),
+            'electrical': (ElectricalSamples, topics.ELECTRICAL_TOPIC, self._on_electrical, best),
+            'actuator': (ActuatorState, topics.ACTUATOR_STATE_TOPIC, self._on_actuator, best),
+            'state': (PlatformState, topics.STATE_TOPIC, self._on_state, rel),
+            'pose': (PoseWithCovarianceStamped, topics.POSE_TOPIC, self._on_pose, rel),
+            'ground_truth': (CameraMeasurement, topics.GROUND_TRUTH_TOPIC, self._on_truth, best),
+            'applied': (VoltageCommand, topics.APPLIED_VOLTAGE_TOPIC, self._on_applied, best),
             'diagnostics': (DiagnosticArray, '/diagnostics', self._on_diag, rel),
         }
         for name in topics:
             self.node.create_subscription(*table[name])
         self.command_pub = self.node.create_publisher(
-            VoltageCommand, bagio.VOLTAGE_COMMAND_TOPIC,
+            VoltageCommand, topics.VOLTAGE_COMMAND_TOPIC,
             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._executor = SingleThreadedExecutor()
         self._executor.add_node(self.node)
@@ -429,9 +430,9 @@ def latest_diag_value(diags: list, name_part: str, key: str) -> str | None:
 
 def bag_gaps(bag: Path) -> tuple[int, int, int]:
     """(electrical blocks, gaps, samples missing) in the recorder's bag."""
-    from tplatform_estimation import bagio
+    from tplatform_core import bagio
     firsts, lengths = [], []
-    for rec in bagio.read_messages(bag, topics=[bagio.ELECTRICAL_TOPIC]):
+    for rec in bagio.read_messages(bag, topics=[topics.ELECTRICAL_TOPIC]):
         firsts.append(int(rec.msg.first_sequence))
         lengths.append(len(rec.msg.voltage_1))
     order = np.argsort(firsts, kind='stable')

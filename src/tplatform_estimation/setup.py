@@ -1,8 +1,9 @@
 """ament_python package tplatform_estimation.
 
-The repository-level ``config/`` folder is the one source of parameter files;
-it is installed into this package's share folder so that an installed launch
-file finds it with ``$(find-pkg-share tplatform_estimation)/config/...``.
+The repository-level ``config/`` folder is the one source of parameter files; each package
+installs its own part of it into its share folder: this one ``config/estimation`` (the
+estimator nodes' files) and ``config/calibration`` (the calibration the nodes run), found by
+an installed launch file with ``$(find-pkg-share tplatform_estimation)/config/...``.
 """
 import os
 from glob import glob
@@ -15,10 +16,10 @@ HERE = Path(__file__).resolve().parent
 CONFIG = HERE.parent.parent / 'config'
 
 
-def config_data_files():
-    """(install folder, [files]) pairs for every YAML below the repo's config/."""
+def config_data_files(*folders: str):
+    """(install folder, [files]) pairs for the YAML files of the given config/ subfolders."""
     pairs = {}
-    for path in sorted(CONFIG.rglob('*.yaml')):
+    for path in sorted(p for folder in folders for p in (CONFIG / folder).rglob('*.yaml')):
         rel = path.relative_to(CONFIG).parent
         dest = str(Path('share') / PACKAGE / 'config' / rel)
         # colcon wants data_files relative to the package folder.
@@ -34,7 +35,7 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
         ('share/' + PACKAGE, ['package.xml']),
         ('share/' + PACKAGE + '/launch', glob('launch/*.launch.yaml')),
-        *config_data_files(),
+        *config_data_files('estimation', 'calibration'),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -13,7 +13,7 @@
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>tplatform_interfaces</exec_depend>
-  <exec_depend>tplatform_estimation</exec_depend>
+  <exec_depend>tplatform_core</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

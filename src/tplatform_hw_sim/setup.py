@@ -1,7 +1,26 @@
-"""ament_python package tplatform_hw_sim."""
+"""ament_python package tplatform_hw_sim.
+
+Installs its part of the repository's ``config/``: ``config/hw_sim`` (the amplifier_sim
+node's parameter file) into its share folder. The plant's platform file is tplatform_core's.
+"""
+import os
+from pathlib import Path
+
 from setuptools import find_packages, setup
 
 PACKAGE = 'tplatform_hw_sim'
+HERE = Path(__file__).resolve().parent
+CONFIG = HERE.parent.parent / 'config'
+
+
+def config_data_files(folder: str):
+    """(install folder, [files]) pairs for the YAML files of config/<folder>."""
+    pairs = {}
+    for path in sorted((CONFIG / folder).rglob('*.yaml')):
+        dest = str(Path('share') / PACKAGE / 'config' / path.relative_to(CONFIG).parent)
+        pairs.setdefault(dest, []).append(os.path.relpath(path, HERE))
+    return sorted(pairs.items())
+
 
 setup(
     name=PACKAGE,
@@ -10,6 +29,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
         ('share/' + PACKAGE, ['package.xml']),
+        *config_data_files('hw_sim'),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tplatform_estimation.model import full_h, load_platform
-from tplatform_estimation.model.platform_params import PlatformParams
+from tplatform_core.model import full_h, load_platform
+from tplatform_core.model.platform_params import PlatformParams
 
 ROOT = Path(__file__).resolve().parents[2]
 APPENDIX = ROOT / 'config' / 'platform' / 'paper_appendix.yaml'
@@ -64,7 +64,7 @@ def simulate_experiment(params: PlatformParams, duration: float, frequency: floa
     (compiled ROS2 at T_s = 100 us, ten times finer than the fits' 1 ms; its accuracy is
     checked against Radau in test_simulate.py), camera frames with noise."""
     from tplatform_estimation.calibration.simulate import simulate_full
-    from tplatform_estimation.model.statics import minimum_from
+    from tplatform_core.model.statics import minimum_from
     rng = np.random.default_rng(seed)
     p = params.to_array()
     n = int(round(duration / TS))
@@ -149,10 +149,9 @@ def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np
               t_cam: np.ndarray | None, q_cam: np.ndarray | None, l_cam: np.ndarray | None,
               block: int = 10) -> Path:
     """A rosbag2 with the simulator's topics from arrays (t [s] from 0, SI values)."""
-    from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, CAMERA_MEASUREMENT,
-                                            ELECTRICAL_SAMPLES, ELECTRICAL_TOPIC,
-                                            GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND, BagWriter,
-                                            header_msg)
+    from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+    from tplatform_core.bagio import (CAMERA_MEASUREMENT, ELECTRICAL_SAMPLES, VOLTAGE_COMMAND,
+                                      BagWriter, header_msg)
     nb = t.size // block
     with BagWriter(path) as bag:
         st = bag.store

@@ -38,7 +38,7 @@ def test_kinematics_follow_l_cr_in_the_fit(appendix, truth, experiment):
     """With the kinematics refitted along l_cr (step 2 -> 3), every l_cr the fit tries keeps
     the model's l_DE(q) on the camera's lengths (within 3 x their noise: l_cr is nearly
     invisible to the camera), and the fit lowers the q error."""
-    from tplatform_estimation.model import l_DE
+    from tplatform_core.model import l_DE
     # camera frames over the calibration range (q, l_DE with noise) for the kinematic table
     rng = np.random.default_rng(8)
     q_kin = np.stack([rng.uniform(-10e-3, 10e-3, 1500), rng.uniform(-3e-3, 0.0, 1500),

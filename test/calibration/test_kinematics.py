@@ -6,7 +6,7 @@ import pytest
 
 from tplatform_estimation.calibration.kinematics import (KinematicsOfLcr, fit_kinematics,
                                                          lengths_and_jacobian, shift_for_b_top)
-from tplatform_estimation.model import l_DE
+from tplatform_core.model import l_DE
 
 LENGTH_SIGMA = 30e-6
 

@@ -9,7 +9,7 @@ from tplatform_estimation.calibration.pipeline import (NOISE_FILE, PLATFORM_FILE
                                                        CalibrationError, calibrated_config,
                                                        parse_steps, run_pipeline)
 from tplatform_estimation.ekf.calibrated import ESTIMATOR_NOISE_FILE
-from tplatform_estimation.model import load_platform
+from tplatform_core.model import load_platform
 
 #: Settings small enough for a test (the defaults are for the 40 s calibration bag).
 FAST = {'screen_points': 0, 'starts': 1, 'max_nfev': 2, 'tuning_window': 3.0,

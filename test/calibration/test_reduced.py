@@ -5,8 +5,8 @@ import numpy as np
 
 from tplatform_estimation.calibration.reduced import fit_tau_y
 from tplatform_estimation.calibration.simulate import Sampler, input_grid, simulate_reduced
-from tplatform_estimation.model.platform_params import P_INDEX
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model.platform_params import P_INDEX
+from tplatform_core.model.statics import minimum_from
 
 
 def _reduced_response(params, experiment, tau_y: float, d_y: float) -> np.ndarray:

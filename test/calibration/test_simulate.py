@@ -6,8 +6,8 @@ from scipy.integrate import solve_ivp
 
 from tplatform_estimation.calibration.simulate import (Sampler, input_grid, simulate_full,
                                                        simulate_reduced)
-from tplatform_estimation.model import full_A, full_f, q_of_r, reduced_A, reduced_f
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model import full_A, full_f, q_of_r, reduced_A, reduced_f
+from tplatform_core.model.statics import minimum_from
 
 
 DURATION = 0.4

@@ -12,7 +12,7 @@ from tplatform_estimation.ekf.calibrated import (CALIBRATED_KEYS, ESTIMATOR_NOIS
                                                  config_key, find_calibration, known_divergence,
                                                  load_calibration, resolve_config)
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS
-from tplatform_estimation.params import read_ros_params_file
+from tplatform_core.params import read_ros_params_file
 
 SF2 = [1e-9, 1e-7, 1e-3, 10.0]
 SF3 = [1e-9, 1e-9, 1e-7, 1e-3, 1e-3, 1.0]

@@ -18,7 +18,7 @@ from tplatform_estimation.ekf import kernels as kn
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
 from tplatform_estimation.ekf.models import generic_model
-from tplatform_estimation.params import ParameterError
+from tplatform_core.params import ParameterError
 
 RATE = 1000.0
 

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from tplatform_estimation.ekf import kernels as kn
-from tplatform_estimation.ekf.baselines import KinematicInverter, run_open_loop
+from tplatform_estimation.ekf.baselines import run_open_loop
+from tplatform_estimation.ekf.kinematic import KinematicInverter
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
 from tplatform_estimation.ekf.filterpy_twin import FilterpyTwin

@@ -20,7 +20,8 @@ import pytest
 import yaml
 
 from tplatform_testing import ROOT, installed_executable
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 from tplatform_estimation.evaluation.recording import load_recording, slice_bag
@@ -122,7 +123,7 @@ def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node,
     inputs, lmap, map_file, tmp, configs = setup
     bag = tmp / f'{scenario}_slice'
     slice_bag(ROOT / 'bags' / scenario, bag, SLICE_S,
-              topics=(bagio.ELECTRICAL_TOPIC, bagio.GROUND_TRUTH_TOPIC))
+              topics=(topics.ELECTRICAL_TOPIC, topics.GROUND_TRUTH_TOPIC))
     rec = load_recording(bag)
     offline = evaluate_recording(rec, inputs, lmap, estimators=configs, open_loop=False)
 
@@ -144,14 +145,14 @@ def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node,
                        *_qos_args('/tplatform/actuator_state.subscription',
                                   '/tplatform/state.publisher'))
         node = collector.node
-        assert _wait(lambda: node.count_subscribers(bagio.ACTUATOR_STATE_TOPIC) >= len(configs)
-                     and node.count_publishers(bagio.ACTUATOR_STATE_TOPIC) >= 1
+        assert _wait(lambda: node.count_subscribers(topics.ACTUATOR_STATE_TOPIC) >= len(configs)
+                     and node.count_publishers(topics.ACTUATOR_STATE_TOPIC) >= 1
                      and all(node.count_publishers(f'/tplatform/state_{lab.lower()}') >= 1
                              for lab in configs), 90.0), 'nodes did not come up'
         time.sleep(3.0)   # let the nodes' own endpoints match each other (graph != matched)
         player = subprocess.run(
             [str(installed_executable('tplatform_estimation', 'bag_player')), str(bag),
-             '--rate', str(RATE), '--reliable', '--topics', bagio.ELECTRICAL_TOPIC,
+             '--rate', str(RATE), '--reliable', '--topics', topics.ELECTRICAL_TOPIC,
              '--wait-for-subscribers', '1'],
             capture_output=True, text=True, timeout=(SLICE_S or 60.0) / RATE + 120)
         assert player.returncode == 0, player.stdout + player.stderr

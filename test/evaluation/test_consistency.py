@@ -177,7 +177,7 @@ def simulated():
 def test_constraint_error_matches_the_truth_of_the_run(simulated):
     """The simulated constraint error (14) along the full model equals that of the Radau truth
     of the run (same model, same input): the EKF2 floor has a known answer here."""
-    from tplatform_estimation.model import J_qr, q_of_r
+    from tplatform_core.model import J_qr, q_of_r
     run, t_cam, _, q_true, _ = simulated
     p_full = platform_p('paper_appendix.yaml', 'EKF3')
     p_red = platform_p('paper_appendix.yaml', 'EKF2')

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from tplatform_testing import ROOT
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 from tplatform_estimation.cli import evaluate as evaluate_cli
 from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
 from tplatform_estimation.evaluation.chain import SelfSensingChain
@@ -44,7 +45,7 @@ def test_slice_keeps_the_recorded_messages(steps_slice):
     assert part[-1].log_time_ns - part[0].log_time_ns < 2.5e9
     rec = load_recording(path)
     assert scenario_name(path) == 'steps' and rec.title == 'Steps'
-    assert rec.blocks == len([m for m in part if m.topic == bagio.ELECTRICAL_TOPIC])
+    assert rec.blocks == len([m for m in part if m.topic == topics.ELECTRICAL_TOPIC])
     assert np.all(np.diff(rec.stamp_ns) == 1_000_000) and np.all(np.diff(rec.truth_t) > 0)
     assert rec.truth_q.shape == (rec.truth_t.shape[0], 3) and 2.4 < rec.duration <= 2.5
 
@@ -127,7 +128,7 @@ def test_bad_input_is_refused_with_a_clear_message(tmp_path, capsys, steps_slice
     assert evaluate_cli.main([str(tmp_path / 'nope'), '--out', str(tmp_path / 'o')]) == 1
     assert 'does not exist' in capsys.readouterr().err
     no_camera = tmp_path / 'steps_no_camera'
-    slice_bag(steps_slice[0], no_camera, 1.0, topics=(bagio.ELECTRICAL_TOPIC,))
+    slice_bag(steps_slice[0], no_camera, 1.0, topics=(topics.ELECTRICAL_TOPIC,))
     with pytest.raises(RecordingError, match='/tplatform/ground_truth'):
         load_recording(no_camera)
     assert evaluate_cli.main([str(no_camera), '--out', str(tmp_path / 'o')]) == 1

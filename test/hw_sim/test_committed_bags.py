@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, read_messages, stamp_ns)
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import read_messages, stamp_ns
 from tplatform_hw_sim.parameters import load_values
 from tplatform_hw_sim.scenarios import DURATIONS
 from tplatform_hw_sim.simulator import HardwareSimulator

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tplatform_estimation.model import load_platform
-from tplatform_estimation.params import ParameterError
+from tplatform_core.model import load_platform
+from tplatform_core.params import ParameterError
 from tplatform_hw_sim.electrical import dea_capacitance, dea_resistance
 from tplatform_hw_sim.parameters import load_values
 from tplatform_hw_sim.simulator import HardwareSimulator

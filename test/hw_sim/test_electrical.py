@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from numba import njit
 
-from tplatform_estimation.model.platform_params import P_INDEX, load_platform
+from tplatform_core.model.platform_params import P_INDEX, load_platform
 from tplatform_hw_sim.electrical import (E_C_CAB, E_SIZE, K_CURRENT_LIMITED, K_SIZE,
                                          K_SLEW_LIMITED, S_IMON, S_SIZE, S_VA, S_VMON,
                                          channel_interval, dea_capacitance, dea_resistance,

@@ -9,8 +9,8 @@ import time
 
 import numpy as np
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, read_messages, stamp_ns)
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import read_messages, stamp_ns
 from tplatform_hw_sim.offline import simulate_to_bag
 from tplatform_hw_sim.parameters import load_values
 

@@ -6,8 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, read_messages, stamp_ns)
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import read_messages, stamp_ns
 from tplatform_hw_sim.cli.simulate import main as simulate_main
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from tplatform_estimation.params import ParameterError
+from tplatform_core.params import ParameterError
 from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS, default_yaml, load_values
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -18,7 +18,7 @@ import pytest
 from numba import njit
 from scipy.integrate import solve_ivp
 
-from tplatform_estimation.model import full_A, full_f, load_platform
+from tplatform_core.model import full_A, full_f, load_platform
 from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS
 from tplatform_hw_sim.plant import plant_step, plant_work, rest_equilibrium
 from tplatform_hw_sim.scenarios import ScenarioShape, scenario_inputs

@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from tplatform_estimation.model import load_platform
+from tplatform_core.model import load_platform
 
 REPO = Path(__file__).resolve().parents[2]
 APPENDIX = REPO / 'config' / 'platform' / 'paper_appendix.yaml'

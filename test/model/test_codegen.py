@@ -1,6 +1,6 @@
 """The committed kernels are exactly what the symbolic derivation generates (no hand edits,
 no stale file). Slow (about a minute of sympy common-subexpression elimination)."""
-from tplatform_estimation.model import codegen
+from tplatform_core.model import codegen
 
 
 def test_generated_module_is_up_to_date():
@@ -10,7 +10,7 @@ def test_generated_module_is_up_to_date():
         'model/_generated.py was generated with another sympy version; regenerate it')
     assert regenerated == committed, (
         'model/_generated.py differs from the derivation in model/codegen.py; run '
-        '`python -m tplatform_estimation.model.codegen` and commit the result')
+        '`python -m tplatform_core.model.codegen` and commit the result')
 
 
 def test_kernel_printer_expands_small_powers():

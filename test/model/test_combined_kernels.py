@@ -5,7 +5,7 @@ import numpy as np
 
 from derivative_support import (XI_SCALE, X_SCALE, assert_columns_close, central_difference,
                                 random_states)
-from tplatform_estimation import model
+from tplatform_core import model
 
 REL = 1e-12
 

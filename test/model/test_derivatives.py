@@ -4,7 +4,7 @@ reduced model (13)-(17) against the full model (12) constrained to q_y = q_y(r).
 import numpy as np
 import pytest
 
-from tplatform_estimation import model
+from tplatform_core import model
 
 from derivative_support import (XI_SCALE, X_SCALE, assert_columns_close, central_difference,
                                 random_states)

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from tplatform_estimation import model
-from tplatform_estimation.model import statics
+from tplatform_core import model
+from tplatform_core.model import statics
 
 S = np.array([-1.0, 1.0, -1.0])          # mirror about the vertical axis: q_x, alpha change sign
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import yaml
 
-from tplatform_estimation.model import P_INDEX, P_NAMES, P_SIZE, PlatformParams, PlatformParamsError, load_platform
-from tplatform_estimation.model.platform_params import PAIR_KEYS, SCALAR_KEYS
+from tplatform_core.model import P_INDEX, P_NAMES, P_SIZE, PlatformParams, PlatformParamsError, load_platform
+from tplatform_core.model.platform_params import PAIR_KEYS, SCALAR_KEYS
 
 APPENDIX = Path(__file__).resolve().parents[2] / 'config' / 'platform' / 'paper_appendix.yaml'
 

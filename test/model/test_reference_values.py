@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from tplatform_estimation import model
-from tplatform_estimation.model import statics
+from tplatform_core import model
+from tplatform_core.model import statics
 
 
 def test_actuator_lengths_at_zero(appendix):

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from tplatform_estimation.cli import equilibria as cli
-from tplatform_estimation.model import Platform, statics
-from tplatform_estimation import model
+from tplatform_core.model import Platform, statics
+from tplatform_core import model
 
 
 def test_finding_confirmed_on_the_appendix(appendix):

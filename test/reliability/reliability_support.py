@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tplatform_estimation.params import ParamSpec, ParamTable
+from tplatform_core.params import ParamSpec, ParamTable
 
 #: The simulator plays config/platform/plant_default.yaml; the EKF is given the same plant
 #: (config/estimation/pose_estimator.yaml names paper_appendix.yaml, which the simulated robot

@@ -279,7 +279,7 @@ def test_a_callback_drains_what_is_queued_behind_its_message(rclpy_context):
     from rclpy.qos import QoSProfile
     from std_msgs.msg import Int32
 
-    from tplatform_estimation.ros.queued import create_draining_subscription
+    from tplatform_core.ros.queued import create_draining_subscription
 
     node = rclpy.create_node('queued_test')
     got = []

@@ -1,4 +1,4 @@
-"""Bad bags against the bag reader (tplatform_estimation.bagio.read_messages), property-based:
+"""Bad bags against the bag reader (tplatform_core.bagio.read_messages), property-based:
 
 * unknown message types (a connection without a usable definition) and corrupt records
   interleaved with valid messages at generated positions: no exception, each bad topic
@@ -19,7 +19,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 from tplatform_testing import installed_executable
 
 SAMPLES = 300            # per array: 9.6 kB per message, so 1 MB chunks hold ~100 messages
@@ -35,14 +36,14 @@ def write_bag(path, unknown_every: int = 0, garbage_every: int = 0, offset: int 
     es = store.types[bagio.ELECTRICAL_SAMPLES]
     x = np.sin(np.arange(SAMPLES) * 0.1)
     with bagio.BagWriter(path) as bag:
-        bag.add_topic(bagio.ELECTRICAL_TOPIC, bagio.ELECTRICAL_SAMPLES, sensor_data=True)
+        bag.add_topic(topics.ELECTRICAL_TOPIC, bagio.ELECTRICAL_SAMPLES, sensor_data=True)
         unk = bag._writer.add_connection('/unknown', 'foo_msgs/msg/Unknown', msgdef='',
                                          rihs01='RIHS01_' + '0' * 64)
-        elec = bag._connections[bagio.ELECTRICAL_TOPIC]
+        elec = bag._connections[topics.ELECTRICAL_TOPIC]
         for k in range(MESSAGES):
             msg = es(header=bagio.header_msg(k * 10**6), sample_period=1e-4,
                      first_sequence=k * SAMPLES, voltage_1=x, current_1=x, voltage_2=x, current_2=x)
-            bag.write(bagio.ELECTRICAL_TOPIC, msg, k * 10**6)
+            bag.write(topics.ELECTRICAL_TOPIC, msg, k * 10**6)
             if unknown_every and (k + offset) % unknown_every == 0:
                 bag._writer.write(unk, k * 10**6 + 1, b'\x00\x01\x00\x00unknown payload')
             if garbage_every and (k + offset) % garbage_every == 0:
@@ -64,17 +65,17 @@ def test_unknown_types_and_corrupt_records_are_skipped_and_reported(tmp_path_fac
     written = write_bag(path, unknown_every, garbage_every, offset)
     problems: list[str] = []
     got = [r.msg.first_sequence for r in bagio.read_messages(path, problems=problems)
-           if r.topic == bagio.ELECTRICAL_TOPIC]
+           if r.topic == topics.ELECTRICAL_TOPIC]
     assert got == written                                  # nothing valid lost, order kept
     if unknown_every:
         assert any('/unknown' in p and 'skipped' in p for p in problems), problems
     if garbage_every:
-        assert any(bagio.ELECTRICAL_TOPIC in p and 'skipped' in p for p in problems), problems
+        assert any(topics.ELECTRICAL_TOPIC in p and 'skipped' in p for p in problems), problems
     # without a list: the same messages, the skips as warnings
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter('always')
         again = [r.msg.first_sequence for r in bagio.read_messages(path)
-                 if r.topic == bagio.ELECTRICAL_TOPIC]
+                 if r.topic == topics.ELECTRICAL_TOPIC]
     assert again == written
     if unknown_every or garbage_every:
         assert any(issubclass(w.category, bagio.BagWarning) for w in caught)

@@ -10,7 +10,7 @@ import yaml
 
 from reliability_support import bad_values
 from soak import CONFIG
-from tplatform_estimation.params import ParameterError, read_ros_params_file
+from tplatform_core.params import ParameterError, read_ros_params_file
 
 
 def _files():

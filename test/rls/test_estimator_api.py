@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tplatform_estimation.params import ParameterError
+from tplatform_core.params import ParameterError
 from tplatform_estimation.rls import CapacitanceEstimator, LengthMap, SampleTrace, synthetic
 
 

@@ -6,7 +6,7 @@ import math
 import pytest
 import yaml
 
-from tplatform_estimation.params import ParameterError
+from tplatform_core.params import ParameterError
 from tplatform_estimation.rls.parameters import (CAPACITANCE_ESTIMATOR_PARAMS, NODE_NAME,
                                                  EstimatorConfig)
 

@@ -8,7 +8,8 @@ import numpy as np
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from tplatform_testing import installed_executable, spin_until
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 
 N = 300
 
@@ -18,14 +19,14 @@ def _write(path):
     cls = store.types[bagio.ACTUATOR_STATE]
     t0 = 1_700_000_000_000_000_000
     with bagio.BagWriter(path) as bag:
-        bag.add_topic(bagio.ACTUATOR_STATE_TOPIC, bagio.ACTUATOR_STATE, sensor_data=True)
+        bag.add_topic(topics.ACTUATOR_STATE_TOPIC, bagio.ACTUATOR_STATE, sensor_data=True)
         for k in range(N):
             stamp = t0 + k * 1_000_000
             msg = cls(header=bagio.header_msg(stamp), last_sequence=10 * k + 9,
                       capacitance=np.array([1e-9 + k * 1e-15, 2e-9]), resistance=np.array([1e4, 2e4]),
                       length=np.array([0.038, 0.039]), drive_voltage=np.array([k * 1.0, 0.0]),
                       excitation_amplitude=np.array([70.0, 70.0]), valid=np.array([True, k % 2 == 0]))
-            bag.write(bagio.ACTUATOR_STATE_TOPIC, msg, stamp + 50_000)
+            bag.write(topics.ACTUATOR_STATE_TOPIC, msg, stamp + 50_000)
     return t0
 
 
@@ -37,7 +38,7 @@ def test_replay_delivers_every_message_with_its_stamp(tmp_path, rclpy_context):
     t0 = _write(bag)
     node = rclpy.create_node('replay_probe')
     got = []
-    node.create_subscription(ActuatorState, bagio.ACTUATOR_STATE_TOPIC, got.append,
+    node.create_subscription(ActuatorState, topics.ACTUATOR_STATE_TOPIC, got.append,
                              QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE))
     player = subprocess.Popen([str(installed_executable('tplatform_estimation', 'bag_player')), str(bag),
                                '--rate', '0', '--reliable', '--wait-for-subscribers', '1'],

@@ -8,7 +8,7 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
 from message_samples import FRAME_ID, STAMP, values
-from tplatform_estimation import bagio
+from tplatform_core import bagio
 
 
 def _write_samples(path):

@@ -6,7 +6,8 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 from tplatform_estimation.cli import demo
 from tplatform_estimation.cli.demo import NodeExit, RunRecord, Status
 
@@ -18,8 +19,8 @@ RAN_VALUES = {
     'noise_source': 'calibration EKF2_rk4_1000Hz (tuned, widened)', 'configuration_warnings': '',
 }
 NODES = ('amplifier_sim', 'capacitance_estimator', 'pose_estimator', 'recorder')
-ALL_TOPICS = (bagio.ELECTRICAL_TOPIC, bagio.ACTUATOR_STATE_TOPIC, bagio.STATE_TOPIC,
-              bagio.POSE_TOPIC, bagio.GROUND_TRUTH_TOPIC, demo.DIAGNOSTICS_TOPIC)
+ALL_TOPICS = (topics.ELECTRICAL_TOPIC, topics.ACTUATOR_STATE_TOPIC, topics.STATE_TOPIC,
+              topics.POSE_TOPIC, topics.GROUND_TRUTH_TOPIC, demo.DIAGNOSTICS_TOPIC)
 
 
 def _logs(**override: str) -> dict[str, str]:
@@ -71,7 +72,7 @@ def test_missing_keys_and_missing_diagnostics_say_not_reported():
 def test_invalid_filter_is_explained_by_its_last_status_and_recoveries():
     status = _filter(1, 'diverged: NIS above limit', recoveries_total='4',
                      last_recovery='divergence -> length map', messages_total='5000')
-    rec = _record([status], counts={**{t: 100 for t in ALL_TOPICS}, bagio.POSE_TOPIC: 0})
+    rec = _record([status], counts={**{t: 100 for t in ALL_TOPICS}, topics.POSE_TOPIC: 0})
     text = _text(demo.explain_no_estimate(rec))
     assert '100 /tplatform/state messages, 0 of them valid; 0 /tplatform/pose messages' in text
     assert "pose_estimator's last status: WARN: diverged: NIS above limit" in text
@@ -83,7 +84,7 @@ def test_missing_input_is_explained_by_the_capacitance_estimator():
     statuses = [_filter(1, 'not initialised', messages_total='0'),
                 Status('capacitance_estimator: input /tplatform/electrical', 2, 'no input for 9 s'),
                 Status('capacitance_estimator: actuator 1', 1, 'excitation too small')]
-    counts = {**{t: 100 for t in ALL_TOPICS}, bagio.ACTUATOR_STATE_TOPIC: 0}
+    counts = {**{t: 100 for t in ALL_TOPICS}, topics.ACTUATOR_STATE_TOPIC: 0}
     text = _text(demo.explain_no_estimate(_record(statuses, counts=counts)))
     assert 'pose_estimator never received /tplatform/actuator_state' in text
     assert 'capacitance_estimator: input /tplatform/electrical: ERROR: no input for 9 s' in text
@@ -92,7 +93,7 @@ def test_missing_input_is_explained_by_the_capacitance_estimator():
 
 
 def test_missing_input_without_diagnostics_uses_the_bag_counts():
-    counts = {bagio.STATE_TOPIC: 0, bagio.ACTUATOR_STATE_TOPIC: 0, bagio.ELECTRICAL_TOPIC: 0}
+    counts = {topics.STATE_TOPIC: 0, topics.ACTUATOR_STATE_TOPIC: 0, topics.ELECTRICAL_TOPIC: 0}
     text = _text(demo.explain_no_estimate(_record(counts=counts)))
     assert 'never received /tplatform/actuator_state' in text
     assert "capacitance_estimator's diagnostics are not in the bag" in text
@@ -158,14 +159,14 @@ def test_read_bag_counts_states_and_keeps_the_last_diagnostics(tmp_path):
     store = bagio.typestore()
     path = tmp_path / 'bag'
     with bagio.BagWriter(path) as bag:
-        bag.add_topic(bagio.STATE_TOPIC, 'tplatform_interfaces/msg/PlatformState')
+        bag.add_topic(topics.STATE_TOPIC, 'tplatform_interfaces/msg/PlatformState')
         bag.add_topic(demo.DIAGNOSTICS_TOPIC, 'diagnostic_msgs/msg/DiagnosticArray')
         for k in range(3):
-            bag.write(bagio.STATE_TOPIC, _state(store, 10**9 + k, valid=k == 2), 10**9 + k)
+            bag.write(topics.STATE_TOPIC, _state(store, 10**9 + k, valid=k == 2), 10**9 + k)
         bag.write(demo.DIAGNOSTICS_TOPIC, _diagnostics(store, 10**9, 1, 'initialising'), 10**9)
         bag.write(demo.DIAGNOSTICS_TOPIC, _diagnostics(store, 2 * 10**9, 1, 'diverged'), 2 * 10**9)
     content = demo.read_bag(path)
-    assert content.counts == {bagio.STATE_TOPIC: 3, demo.DIAGNOSTICS_TOPIC: 2}
+    assert content.counts == {topics.STATE_TOPIC: 3, demo.DIAGNOSTICS_TOPIC: 2}
     assert content.valid_states == 1 and not content.t_cam and not content.problems
     assert content.statuses['pose_estimator: filter'].message == 'diverged'
     assert content.statuses['pose_estimator: filter'].value('model') == 'EKF3'

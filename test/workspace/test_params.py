@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from rclpy.parameter import Parameter
 
-from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable
 
 TABLE = ParamTable('demo_node', (
     ParamSpec('gain', 0.5, '-', 'A gain', low=0.0, high=1.0),
@@ -52,7 +52,7 @@ def test_yaml_template_round_trips(tmp_path):
 
 def test_node_rejects_bad_update_and_keeps_running(rclpy_context):
     rclpy = rclpy_context
-    from tplatform_estimation.ros.parameters import DeclaredParameters
+    from tplatform_core.ros.parameters import DeclaredParameters
 
     node = rclpy.create_node('demo_node', parameter_overrides=[Parameter('rate', value=400)])
     changes = []
@@ -77,7 +77,7 @@ def test_node_rejects_bad_update_and_keeps_running(rclpy_context):
 
 def test_bad_start_value_refuses_to_start(rclpy_context):
     rclpy = rclpy_context
-    from tplatform_estimation.ros.parameters import DeclaredParameters
+    from tplatform_core.ros.parameters import DeclaredParameters
     node = rclpy.create_node('demo_node', parameter_overrides=[Parameter('mode', value='EKF9')])
     try:
         with pytest.raises(ParameterError, match="'mode'"):

@@ -26,7 +26,7 @@ launch:
     name: amplifier_sim
     output: screen
     param:
-    - from: $(find-pkg-share tplatform_estimation)/config/hw_sim/amplifier_sim.yaml
+    - from: $(find-pkg-share tplatform_hw_sim)/config/hw_sim/amplifier_sim.yaml
     - name: scenario
       value: $(var scenario)
     - name: seed

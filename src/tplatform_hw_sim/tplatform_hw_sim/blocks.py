@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from tplatform_estimation.model import full_h
+from tplatform_core.model import full_h
 from tplatform_hw_sim.electrical import (E_ADC_HALF, E_I_LSB, E_IMON_NOISE, E_IMON_OFF,
                                          E_V_LSB, E_VMON_NOISE, E_VMON_OFF,
                                          K_DRIVE_RATE_LIMITED, K_PLANT_REFINED, S_DRIVE, S_IMON, S_VMON,

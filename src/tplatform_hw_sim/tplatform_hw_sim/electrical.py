@@ -70,7 +70,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from tplatform_estimation.model.platform_params import P_INDEX
+from tplatform_core.model.platform_params import P_INDEX
 
 # -- per-channel parameter vector (row j of a (2, E_SIZE) float64 array) -------------------
 E_C_REF = 0        # s_j 2 gamma_ej L_1j: geometric capacitance at l_DE = L_1 [F]

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, CAMERA_MEASUREMENT,
-                                        ELECTRICAL_SAMPLES, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND, header_msg)
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import (CAMERA_MEASUREMENT, ELECTRICAL_SAMPLES, VOLTAGE_COMMAND,
+                                  header_msg)
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.simulator import AppliedVoltage, ElectricalBlock
 

@@ -10,10 +10,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, BagWriter)
-from tplatform_estimation.model.platform_params import PlatformParams
-from tplatform_estimation.params import Value
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import BagWriter
+from tplatform_core.model.platform_params import PlatformParams
+from tplatform_core.params import Value
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import (PUBLISHED_TOPICS, applied_msg, camera_msg,
                                        electrical_msg)

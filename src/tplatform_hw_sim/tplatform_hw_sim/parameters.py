@@ -20,7 +20,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable, Value
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable, Value
 
 NODE_NAME = 'amplifier_sim'
 

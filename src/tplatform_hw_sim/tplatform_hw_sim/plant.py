@@ -25,8 +25,8 @@ import math
 import numpy as np
 from numba import njit
 
-from tplatform_estimation.model import full_A, full_f, full_h
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model import full_A, full_f, full_h
+from tplatform_core.model.statics import minimum_from
 
 # Pade 13 coefficients and the scaling threshold theta_13 (Higham 2005, Table 2.3).
 _PADE13 = np.array([64764752532480000.0, 32382376266240000.0, 7771770303897600.0,

@@ -23,7 +23,6 @@ Driver safety (the ``external`` scenario follows voltage commands):
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,8 +30,8 @@ from typing import Any
 
 import numpy as np
 
-from tplatform_estimation.model.platform_params import PlatformParams, load_platform
-from tplatform_estimation.params import ParameterError, Value
+from tplatform_core.model.platform_params import PlatformParams, load_platform
+from tplatform_core.params import ParameterError, Value
 from tplatform_hw_sim.blocks import run_block
 from tplatform_hw_sim.camera import NS_PER_S, Camera, CameraFrame
 from tplatform_hw_sim.electrical import (K_ADC_SATURATED, K_CURRENT_LIMITED,
@@ -40,6 +39,7 @@ from tplatform_hw_sim.electrical import (K_ADC_SATURATED, K_CURRENT_LIMITED,
                                          K_PLANT_REFINED, K_SIZE,
                                          K_SLEW_LIMITED, S_DRIVE, S_SIZE, S_VA, S_VC,
                                          electrical_params, initial_channel_state)
+from tplatform_core.paths import resolve_platform_file
 from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS, check_rating
 from tplatform_hw_sim.plant import lengths, plant_work, rest_equilibrium
 from tplatform_hw_sim.scenarios import ScenarioShape, scenario_inputs
@@ -51,18 +51,11 @@ _CHUNK_SAMPLES = 10_000
 
 
 def default_plant_file() -> Path:
-    """config/platform/plant_default.yaml: installed share folder first, else the source tree."""
-    rel = Path('config') / 'platform' / 'plant_default.yaml'
-    for prefix in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep):
-        if prefix:
-            cand = Path(prefix) / 'share' / 'tplatform_estimation' / rel
-            if cand.is_file():
-                return cand
-    source = Path(__file__).resolve().parents[3] / rel
-    if source.is_file():
-        return source
-    raise FileNotFoundError(f'no plant parameter file {rel} (installed or in the source tree); '
-                            'pass plant_file / --plant explicitly')
+    """config/platform/plant_default.yaml (source tree, else the installed share folder)."""
+    try:
+        return resolve_platform_file('plant_default.yaml')
+    except FileNotFoundError as exc:
+        raise FileNotFoundError(f'{exc}; pass plant_file / --plant explicitly') from None
 
 
 def load_plant(values: Mapping[str, Any]) -> PlatformParams:

@@ -107,8 +107,8 @@ def constraint_error(p_full: np.ndarray, p_reduced: np.ndarray, t_u: np.ndarray,
     from the rest state at the first camera pose (q_cam (F, 3) at t_cam [s]); q_y(r) and
     J_qr (15) with ``p_reduced`` (its tau_y). The first ``skip_s`` seconds are left out."""
     from tplatform_estimation.calibration.simulate import input_grid, simulate_full  # noqa: PLC0415
-    from tplatform_estimation.model import J_qr, q_of_r  # noqa: PLC0415
-    from tplatform_estimation.model.statics import minimum_from  # noqa: PLC0415
+    from tplatform_core.model import J_qr, q_of_r  # noqa: PLC0415
+    from tplatform_core.model.statics import minimum_from  # noqa: PLC0415
 
     keep = np.all(np.isfinite(q_cam), axis=1)
     t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
@@ -147,7 +147,7 @@ def camera_constraint_error(p_reduced: np.ndarray, q_cam: np.ndarray,
     q_y,cam - q_y(q_x,cam, alpha_cam) minus the camera noise that reaches it
     (var_y + J_y,qx^2 var_x + J_y,alpha^2 var_alpha), as RMS [um]; NaN when the noise
     explains all of it. ``camera_std`` (3,) [m, m, rad]."""
-    from tplatform_estimation.model import J_qr, q_of_r  # noqa: PLC0415
+    from tplatform_core.model import J_qr, q_of_r  # noqa: PLC0415
 
     q_cam = np.asarray(q_cam, float)
     q_cam = q_cam[np.all(np.isfinite(q_cam), axis=1)]

@@ -35,8 +35,8 @@ from scipy.stats import qmc
 
 from tplatform_estimation.calibration.kinematics import KinematicsOfLcr
 from tplatform_estimation.calibration.simulate import Sampler, input_grid, simulate_full
-from tplatform_estimation.model.platform_params import P_INDEX, PlatformParams
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model.platform_params import P_INDEX, PlatformParams
+from tplatform_core.model.statics import minimum_from
 
 #: Residual units: q_x, q_y in mm, alpha in deg (Table I).
 RESIDUAL_SCALE = np.array([1e3, 1e3, 180.0 / math.pi])

@@ -29,8 +29,8 @@ from tplatform_estimation.calibration.pipeline import (LENGTH_MAP_FILE, PLATFORM
 from tplatform_estimation.calibration.simulate import Sampler, input_grid, simulate_full
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
-from tplatform_estimation.model import load_platform
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model import load_platform
+from tplatform_core.model.statics import minimum_from
 from tplatform_estimation.rls import LengthMap
 
 #: Accept any recording here (manual pushing has no drive): only the camera is required.

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import least_squares
 
-from tplatform_estimation.model.platform_params import PlatformParams
+from tplatform_core.model.platform_params import PlatformParams
 
 SIGNS = (-1.0, 1.0)
 NAMES = ('a', 'b', 'v', 'w')

@@ -65,9 +65,9 @@ from tplatform_estimation.calibration.widening import WIDEN_TOLERANCE, widen
 from tplatform_estimation.ekf.calibrated import (ESTIMATOR_NOISE_FILE, PLATFORM_FILE,
                                                  TUNED_NOISE_FILE, config_key, file_digest)
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
-from tplatform_estimation.model.platform_params import (PlatformParams, load_platform,
+from tplatform_core.model.platform_params import (PlatformParams, load_platform,
                                                         params_from_mapping)
-from tplatform_estimation.params import ParamSpec, ParamTable
+from tplatform_core.params import ParamSpec, ParamTable
 from tplatform_estimation.rls import LengthMap
 
 STEP_NAMES = ('length_map', 'kinematics', 'dynamics', 'reduced', 'noise', 'estimator_noise')

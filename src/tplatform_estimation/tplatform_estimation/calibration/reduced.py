@@ -30,9 +30,9 @@ from scipy.optimize import least_squares, minimize_scalar
 from tplatform_estimation.calibration.dynamics import FAIL_RESIDUAL, RESIDUAL_SCALE
 from tplatform_estimation.calibration.simulate import (Sampler, input_grid, simulate_full,
                                                        simulate_reduced)
-from tplatform_estimation.model import beam_vertical_force
-from tplatform_estimation.model.platform_params import P_INDEX, PlatformParams
-from tplatform_estimation.model.statics import minimum_from
+from tplatform_core.model import beam_vertical_force
+from tplatform_core.model.platform_params import P_INDEX, PlatformParams
+from tplatform_core.model.statics import minimum_from
 
 
 @dataclass(frozen=True)

@@ -27,8 +27,8 @@ import math
 import numpy as np
 from numba import njit
 
-from tplatform_estimation.model import (full_A, full_f, q_of_r, reduced_A, reduced_f)
-from tplatform_estimation.model.platform_params import P_INDEX
+from tplatform_core.model import (full_A, full_f, q_of_r, reduced_A, reduced_f)
+from tplatform_core.model.platform_params import P_INDEX
 
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
 _ALPHA_LIMIT = math.radians(85.0)

@@ -38,7 +38,7 @@ from tplatform_estimation.ekf.calibrated import config_key
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.models import EstimatorModel, ekf2_model, ekf3_model
-from tplatform_estimation.model.platform_params import P_INDEX, PlatformParams
+from tplatform_core.model.platform_params import P_INDEX, PlatformParams
 
 #: Cost added per recovery from divergence during one evaluation [(mm^2, deg^2)].
 DIVERGENCE_PENALTY = 1.0e3

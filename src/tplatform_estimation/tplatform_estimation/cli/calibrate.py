@@ -61,8 +61,8 @@ def main(argv: list[str] | None = None) -> int:
     from tplatform_estimation.calibration.pipeline import (CALIBRATE_PARAMS,  # noqa: PLC0415
                                                            CalibrationError, run_pipeline)
     from tplatform_estimation.calibration.tuning import STANDARD_RATES  # noqa: PLC0415
-    from tplatform_estimation.model.platform_params import PlatformParamsError  # noqa: PLC0415
-    from tplatform_estimation.params import ParameterError  # noqa: PLC0415
+    from tplatform_core.model.platform_params import PlatformParamsError  # noqa: PLC0415
+    from tplatform_core.params import ParameterError  # noqa: PLC0415
     from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS  # noqa: PLC0415
     t0 = time.perf_counter()
     try:

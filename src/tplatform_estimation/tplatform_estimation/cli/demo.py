@@ -22,13 +22,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tplatform_estimation import bagio
-from tplatform_estimation.bagio import (ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC,
-                                        POSE_TOPIC, STATE_TOPIC)
+from tplatform_core import bagio
+from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC,
+                                   GROUND_TRUTH_TOPIC, POSE_TOPIC, STATE_TOPIC)
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
 
 LAUNCH_FILE = 'self_sensing.launch.yaml'
-DIAGNOSTICS_TOPIC = '/diagnostics'
 
 POSE_NODE = 'pose_estimator'
 RLS_NODE = 'capacitance_estimator'

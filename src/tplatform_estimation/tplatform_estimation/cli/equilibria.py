@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from tplatform_estimation.model import statics
-from tplatform_estimation.model.platform_params import PlatformParamsError, load_platform
-from tplatform_estimation.params import ParameterError
+from tplatform_core.model import statics
+from tplatform_core.model.platform_params import PlatformParamsError, load_platform
+from tplatform_core.params import ParameterError
 
 EPILOG = """examples:
   equilibria --params config/platform/plant_default.yaml --out plant_default_cycle.png

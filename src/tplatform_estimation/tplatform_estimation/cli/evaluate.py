@@ -62,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    from tplatform_estimation.bagio import BagError  # noqa: PLC0415
+    from tplatform_core.bagio import BagError  # noqa: PLC0415
     from tplatform_estimation.evaluation.inputs import InputsError, load_inputs  # noqa: PLC0415
     from tplatform_estimation.evaluation.metrics import CameraNoise  # noqa: PLC0415
     from tplatform_estimation.evaluation.recording import RecordingError  # noqa: PLC0415

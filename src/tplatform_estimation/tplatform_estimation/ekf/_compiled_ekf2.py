@@ -28,10 +28,10 @@ from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky
 
 # BINDING (EKF2): reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot],
 # outputs l_DE(q(r))
-from tplatform_estimation.model import reduced_A, reduced_f, reduced_fA  # noqa: E402
-from tplatform_estimation.model import reduced_C as model_C  # noqa: E402
-from tplatform_estimation.model import reduced_h as model_h  # noqa: E402
-from tplatform_estimation.model import reduced_hC as model_hC  # noqa: E402
+from tplatform_core.model import reduced_A, reduced_f, reduced_fA  # noqa: E402
+from tplatform_core.model import reduced_C as model_C  # noqa: E402
+from tplatform_core.model import reduced_h as model_h  # noqa: E402
+from tplatform_core.model import reduced_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 4

@@ -27,12 +27,12 @@ from tplatform_estimation.ekf.linalg import (all_finite, all_finite_2d, cholesky
                                              cholesky_solve_inplace)
 
 # BINDING (EKF3): full model (12), x = [q; q_dot], outputs l_DE (3)
-from tplatform_estimation.model import full_A as model_A  # noqa: E402
-from tplatform_estimation.model import full_C as model_C  # noqa: E402
-from tplatform_estimation.model import full_f as model_f  # noqa: E402
-from tplatform_estimation.model import full_fA as model_fA  # noqa: E402
-from tplatform_estimation.model import full_h as model_h  # noqa: E402
-from tplatform_estimation.model import full_hC as model_hC  # noqa: E402
+from tplatform_core.model import full_A as model_A  # noqa: E402
+from tplatform_core.model import full_C as model_C  # noqa: E402
+from tplatform_core.model import full_f as model_f  # noqa: E402
+from tplatform_core.model import full_fA as model_fA  # noqa: E402
+from tplatform_core.model import full_h as model_h  # noqa: E402
+from tplatform_core.model import full_hC as model_hC  # noqa: E402
 
 CACHE = True
 n = 6

@@ -1,131 +1,14 @@
 """Baselines for the evaluation (paper Section V-C and Fig. 7).
 
-* :class:`KinematicInverter`: the purely kinematic estimate. For each measured
-  l_DE, solve l_DE(q(r)) = z for r = [q_x, alpha], i.e. the kinematic model (3)
-  with q_y eliminated by the constraint (14), by a nonlinear solver
-  (``scipy.optimize.fsolve`` as in the paper, or ``least_squares``), started
-  from the previous estimate or from the truth (Fig. 6 (b) and (a)). Its
-  Jacobian is the exact reduced output Jacobian (the model's ``reduced_C``).
-* :func:`run_open_loop`: the open-loop model: the same model and integrator as
-  the filter, no measurement update.
+* the purely kinematic estimate: :class:`~tplatform_estimation.ekf.kinematic.KinematicInverter`;
+* :func:`run_open_loop`: the open-loop model: the same model and integrator as the filter,
+  no measurement update.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-#: Residual norm [m] above which a kinematic solution counts as failed.
-KINEMATIC_RESIDUAL_TOL = 1e-6
-
-
-@dataclass
-class KinematicResult:
-    """Purely kinematic estimates of q for a series of measurements."""
-
-    q: np.ndarray        # (N, 3) [m, m, rad]
-    success: np.ndarray  # (N,) solver converged and residual below KINEMATIC_RESIDUAL_TOL
-    residual: np.ndarray  # (N,) |l_DE(q(r)) - z| [m]
-
-
-class KinematicInverter:
-    """Solve (3) with (14) for q given l_DE (p: platform p-vector)."""
-
-    def __init__(self, p: np.ndarray, solver: str = 'fsolve') -> None:
-        from tplatform_estimation import model as platform  # noqa: PLC0415
-        if solver not in ('fsolve', 'least_squares'):
-            raise ValueError(f"solver {solver!r} unknown (known: fsolve, least_squares)")
-        self.p = np.ascontiguousarray(p, dtype=np.float64)
-        self.solver = solver
-        self._h = platform.reduced_h
-        self._C = platform.reduced_C
-        self._q_of_r = platform.q_of_r
-        self._xi = np.zeros(4)
-        self._hout = np.zeros(2)
-        self._Cout = np.zeros((2, 4))
-        self._qout = np.zeros(3)
-
-    def l_DE(self, r: np.ndarray) -> np.ndarray:
-        """l_DE(q(r)) [m] for r = [q_x [m], alpha [rad]]."""
-        self._xi[:2] = r
-        self._h(self._xi, self.p, self._hout)
-        return self._hout.copy()
-
-    def jacobian(self, r: np.ndarray) -> np.ndarray:
-        """d l_DE(q(r)) / dr [m/m, m/rad] (2x2)."""
-        self._xi[:2] = r
-        self._C(self._xi, self.p, self._Cout)
-        return self._Cout[:, :2].copy()
-
-    def q_of_r(self, r: np.ndarray) -> np.ndarray:
-        """q(r) (14)-(15) [m, m, rad]."""
-        self._q_of_r(np.ascontiguousarray(r, dtype=np.float64), self.p, self._qout)
-        return self._qout.copy()
-
-    def solve_r(self, z: np.ndarray, r_guess: np.ndarray) -> tuple[np.ndarray, bool, float]:
-        """r with l_DE(q(r)) = z [m], from r_guess; returns (r, success, residual [m])."""
-        from scipy.optimize import fsolve, least_squares  # noqa: PLC0415
-        z = np.asarray(z, dtype=np.float64)
-        r0 = np.asarray(r_guess, dtype=np.float64)
-        if not (np.all(np.isfinite(z)) and np.all(np.isfinite(r0))):
-            return np.full(2, np.nan), False, np.inf
-        try:
-            if self.solver == 'fsolve':
-                r, _, ier, _ = fsolve(lambda r: self.l_DE(r) - z, r0, fprime=self.jacobian,
-                                      full_output=True, xtol=1e-12)
-                ok = ier == 1
-            else:
-                sol = least_squares(lambda r: self.l_DE(r) - z, r0, jac=self.jacobian,
-                                    method='lm', xtol=1e-14, ftol=1e-14)
-                r, ok = sol.x, bool(sol.success)
-        except (ValueError, FloatingPointError, np.linalg.LinAlgError):
-            return np.full(2, np.nan), False, np.inf
-        res = float(np.linalg.norm(self.l_DE(r) - z)) if np.all(np.isfinite(r)) else np.inf
-        ok = bool(ok and np.isfinite(res) and res < KINEMATIC_RESIDUAL_TOL)
-        return np.asarray(r, dtype=np.float64), ok, res
-
-    def full_state(self, z: np.ndarray, guess6: np.ndarray | None = None) -> np.ndarray | None:
-        """[q; 0] solving (3), (14) for z [m], started from guess6[[0, 2]]; None if it fails."""
-        r0 = np.zeros(2) if guess6 is None else np.asarray(guess6, dtype=np.float64)[[0, 2]]
-        r, ok, _ = self.solve_r(z, r0)
-        if not ok:
-            return None
-        x6 = np.zeros(6)
-        x6[:3] = self.q_of_r(r)
-        return x6
-
-    def run(self, z: np.ndarray, *, start: str = 'previous', q_truth: np.ndarray | None = None,
-            r_first: np.ndarray | None = None) -> KinematicResult:
-        """Kinematic estimate for every row of z [m] (N, 2).
-
-        start='previous': each solve starts from the previous solution (the first
-        from r_first, or q_truth[0], or zeros); start='truth': from q_truth[k]
-        (paper Fig. 6 (a)).
-        """
-        z = np.asarray(z, dtype=np.float64)
-        N = z.shape[0]
-        if start not in ('previous', 'truth'):
-            raise ValueError(f"start {start!r} unknown (known: previous, truth)")
-        if start == 'truth' and q_truth is None:
-            raise ValueError("start='truth' needs q_truth")
-        q = np.full((N, 3), np.nan)
-        success = np.zeros(N, dtype=bool)
-        residual = np.full(N, np.inf)
-        if r_first is not None:
-            r_prev = np.asarray(r_first, dtype=np.float64)
-        elif q_truth is not None:
-            r_prev = np.asarray(q_truth[0], dtype=np.float64)[[0, 2]]
-        else:
-            r_prev = np.zeros(2)
-        for k in range(N):
-            r0 = np.asarray(q_truth[k], dtype=np.float64)[[0, 2]] if start == 'truth' else r_prev
-            r, ok, res = self.solve_r(z[k], r0)
-            residual[k] = res
-            success[k] = ok
-            if np.all(np.isfinite(r)):
-                q[k] = self.q_of_r(r)
-                r_prev = r
-        return KinematicResult(q=q, success=success, residual=residual)
+from tplatform_estimation.ekf.estimator import PoseEstimator
 
 
 def run_open_loop(config, t, u, x_init, *, model=None, keep_covariance: bool = False):
@@ -134,7 +17,6 @@ def run_open_loop(config, t, u, x_init, *, model=None, keep_covariance: bool = F
     t [s] (N,), u = v_DE^2 [V^2] (N, 2), x_init: model state at t[0]. Returns an
     :class:`~tplatform_estimation.ekf.estimator.OfflineResult`.
     """
-    from tplatform_estimation.ekf.estimator import PoseEstimator  # noqa: PLC0415
     est = PoseEstimator(config, model)
     t = np.asarray(t, dtype=np.float64)
     z = np.full((t.shape[0], est.model.m), 0.0)

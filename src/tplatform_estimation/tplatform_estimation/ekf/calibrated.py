@@ -36,7 +36,7 @@ import yaml
 
 from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, TABLE_INTEGRATOR,
                                              PoseEstimatorConfig)
-from tplatform_estimation.params import Value
+from tplatform_core.params import Value
 
 PLATFORM_FILE = 'platform_identified.yaml'
 TUNED_NOISE_FILE = 'noise_tuning.yaml'

@@ -13,7 +13,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from tplatform_estimation.params import ParamSpec, ParamTable, Value
+from tplatform_core.params import ParamSpec, ParamTable, Value
+from tplatform_core.paths import resolve_platform_file  # noqa: F401 - part of this module's API
 
 MODELS = ('EKF2', 'EKF3')
 INTEGRATORS = ('fwe', 'rk4', 'rk45')
@@ -190,27 +191,3 @@ class PoseEstimatorConfig:
     def S_f(self) -> tuple[float, ...]:
         """S_f diagonal of the selected model."""
         return self.S_f_ekf2 if self.model == 'EKF2' else self.S_f_ekf3
-
-
-def resolve_platform_file(name: str) -> Path:
-    """Path of a platform parameter file: absolute or relative to cwd if it exists, else in
-    the source tree's ``config/platform`` or the installed ``share/.../config/platform``."""
-    path = Path(name)
-    if path.is_absolute() or path.exists():
-        return path
-    candidates = []
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        candidates.append(parent / 'config' / 'platform' / name)
-    try:
-        from ament_index_python.packages import get_package_share_directory  # noqa: PLC0415
-        share = Path(get_package_share_directory('tplatform_estimation'))
-        candidates.append(share / 'config' / 'platform' / name)
-    except Exception:  # noqa: BLE001 - not installed or no ament index: source tree only
-        pass
-    for cand in candidates:
-        if cand.is_file():
-            return cand
-    raise FileNotFoundError(f"platform_file '{name}': not found (looked in the current "
-                            'folder and in config/platform of the source tree and the '
-                            'installed share folder)')

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from tplatform_estimation.model import J_qr, q_of_r
+from tplatform_core.model import J_qr, q_of_r
 
 
 @njit(cache=True)

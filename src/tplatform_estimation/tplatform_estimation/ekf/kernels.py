@@ -191,6 +191,13 @@ def platform_kernels(model: str) -> FilterKernels:
     return _collect(vars(mod), mod.n, mod.m)
 
 
+def model_sources() -> list[Path]:
+    """The Python sources of the platform model package (tplatform_core.model), whose kernels
+    are compiled into the filter modules."""
+    from tplatform_core import model  # noqa: PLC0415
+    return sorted(Path(model.__file__).resolve().parent.glob('*.py'))
+
+
 def _drop_stale_cache(module_name: str) -> None:
     """Delete numba's cache of a generated kernel module when the model source changed.
 
@@ -201,9 +208,8 @@ def _drop_stale_cache(module_name: str) -> None:
     import hashlib  # noqa: PLC0415
 
     from numba.core.config import CACHE_DIR  # noqa: PLC0415
-    model_dir = Path(__file__).resolve().parent.parent / 'model'
     digest = hashlib.sha256()
-    for src in sorted(model_dir.glob('*.py')):
+    for src in model_sources():
         digest.update(src.name.encode())
         digest.update(src.read_bytes())
     stamp_text = digest.hexdigest()

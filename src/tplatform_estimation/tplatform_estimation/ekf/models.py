@@ -13,7 +13,7 @@ map between its own state and the 6-state ``[q; q_dot]`` of eq. (1):
 * :func:`generic_model`: any njit kernels with the filter signature and an
   identity map (stand-in models in tests).
 
-The platform model (``tplatform_estimation.model``) is imported only when an
+The platform model (``tplatform_core.model``) is imported only when an
 EKF2/EKF3 model is built, so this module works without it.
 """
 from __future__ import annotations
@@ -25,6 +25,7 @@ from typing import Callable
 import numpy as np
 
 from tplatform_estimation.ekf.kernels import FilterKernels, build_filter_kernels, platform_kernels
+from tplatform_estimation.ekf.kinematic import KinematicInverter
 
 #: Plausible upper bound of an actuator length l_DE [m] (the platform's are ~40 mm).
 L_DE_MAX = 0.5
@@ -105,13 +106,13 @@ def generic_model(name: str, f: Callable, A: Callable, h: Callable, C: Callable,
 # -- the platform models --------------------------------------------------------------
 def _platform_module():
     """The platform model package (kernel contract of docs/ARCHITECTURE.md)."""
-    from tplatform_estimation import model as platform  # noqa: PLC0415
+    from tplatform_core import model as platform  # noqa: PLC0415
     missing = [name for name in ('full_f', 'full_A', 'full_h', 'full_C', 'reduced_f',
                                  'reduced_A', 'reduced_h', 'reduced_C', 'q_of_r', 'J_qr',
                                  'load_platform')
                if not hasattr(platform, name)]
     if missing:
-        raise ImportError('tplatform_estimation.model does not provide '
+        raise ImportError('tplatform_core.model does not provide '
                           + ', '.join(missing) + ' (kernel contract, docs/ARCHITECTURE.md)')
     return platform
 
@@ -136,7 +137,6 @@ def platform_p(platform_file: str, model: str, ekf2_d_y: float = 0.0) -> np.ndar
 
 def ekf3_model(p: np.ndarray) -> EstimatorModel:
     """EKF3: full model (12), x = [q; q_dot], 6 states, outputs l_DE (3)."""
-    from tplatform_estimation.ekf.baselines import KinematicInverter  # noqa: PLC0415
     p = np.ascontiguousarray(p, dtype=np.float64)
     inverter = KinematicInverter(p)
     _platform_module()
@@ -149,7 +149,6 @@ def ekf3_model(p: np.ndarray) -> EstimatorModel:
 
 def ekf2_model(p: np.ndarray) -> EstimatorModel:
     """EKF2: reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot], outputs l_DE(q(r))."""
-    from tplatform_estimation.ekf.baselines import KinematicInverter  # noqa: PLC0415
     p = np.ascontiguousarray(p, dtype=np.float64)
     _platform_module()
     from tplatform_estimation.ekf.ekf2_map import ekf2_to_full, ekf2_to_full_many  # noqa: PLC0415

@@ -28,7 +28,7 @@ def equilibrium(p: np.ndarray, u, q_guess) -> np.ndarray:
     """Stable equilibrium q [m, m, rad] at constant u [V^2] near q_guess (Newton on the
     static potential V(q) - sum_j gamma_j u_j l_DEj(q), exact gradient and Hessian)."""
     from scipy.optimize import minimize  # noqa: PLC0415
-    from tplatform_estimation import model as pm  # noqa: PLC0415
+    from tplatform_core import model as pm  # noqa: PLC0415
     u = np.asarray(u, dtype=np.float64)
     grad = np.empty(3)
     hess = np.empty((3, 3))
@@ -63,7 +63,7 @@ def simulate_full(p: np.ndarray, t: np.ndarray, u_of_t: Callable[[float], np.nda
                   x0: np.ndarray, *, rtol: float = 1e-9, atol: float = 1e-12) -> np.ndarray:
     """True state [q; q_dot] at times t [s] of the full model (12) from x0 (Radau)."""
     from scipy.integrate import solve_ivp  # noqa: PLC0415
-    from tplatform_estimation import model as pm  # noqa: PLC0415
+    from tplatform_core import model as pm  # noqa: PLC0415
     w = np.zeros(3)
 
     def rhs(tt, x):
@@ -89,7 +89,7 @@ def synthetic_run(p: np.ndarray, *, duration: float = 2.0, rate: float = 1000.0,
                   q_start=(-0.012, -0.003, 0.52)) -> SyntheticRun:
     """A run of the full model from the zero-voltage equilibrium near q_start, driven by
     :func:`alternating_sine`, measured at ``rate`` [Hz] with l_DE noise ``noise_std`` [m]."""
-    from tplatform_estimation import model as pm  # noqa: PLC0415
+    from tplatform_core import model as pm  # noqa: PLC0415
     t = np.arange(int(round(duration * rate)) + 1) / rate
     u_of_t = alternating_sine(amplitude, frequency)
     q0 = equilibrium(p, u_of_t(0.0), q_start)

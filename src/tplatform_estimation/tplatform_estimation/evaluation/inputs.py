@@ -28,7 +28,7 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
                                                  find_calibration,
                                                  load_calibration, resolve_config)
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig
-from tplatform_estimation.params import ParameterError, read_ros_params_file
+from tplatform_core.params import ParameterError, read_ros_params_file
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, EstimatorConfig, LengthMap,
                                       LengthMapError)
 

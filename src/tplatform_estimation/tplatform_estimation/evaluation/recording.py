@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tplatform_estimation import bagio
+from tplatform_core import bagio
+from tplatform_core import topics
 
 #: Display names of the scenarios, as the rows of the paper's Table I.
 SCENARIO_TITLES = {
@@ -100,7 +101,7 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     the bag has no electrical blocks or, with ``require_truth``, no camera frames.
     """
     path = Path(path)
-    topics = [bagio.ELECTRICAL_TOPIC, bagio.APPLIED_VOLTAGE_TOPIC, bagio.GROUND_TRUTH_TOPIC]
+    topics = [topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC]
     first_seq: list[int] = []
     stamps: list[int] = []
     periods: list[float] = []
@@ -113,16 +114,16 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     cam_l: list[np.ndarray] = []
     present = _topics_of(path)
     wanted = [t for t in topics if t in present]
-    if bagio.ELECTRICAL_TOPIC not in present:
-        raise RecordingError(f'bag {path} has no {bagio.ELECTRICAL_TOPIC} topic: nothing to '
+    if topics.ELECTRICAL_TOPIC not in present:
+        raise RecordingError(f'bag {path} has no {topics.ELECTRICAL_TOPIC} topic: nothing to '
                              f'evaluate (it has: {", ".join(sorted(present)) or "no topics"})')
-    if require_truth and bagio.GROUND_TRUTH_TOPIC not in present:
-        raise RecordingError(f'bag {path} has no {bagio.GROUND_TRUTH_TOPIC} topic: errors need '
+    if require_truth and topics.GROUND_TRUTH_TOPIC not in present:
+        raise RecordingError(f'bag {path} has no {topics.GROUND_TRUTH_TOPIC} topic: errors need '
                              'the camera')
     end_ns = None
     for rec in bagio.read_messages(path, topics=wanted):
         msg = rec.msg
-        if rec.topic == bagio.ELECTRICAL_TOPIC:
+        if rec.topic == topics.ELECTRICAL_TOPIC:
             s = bagio.stamp_ns(msg.header.stamp)
             if max_duration is not None:
                 if end_ns is None:
@@ -134,7 +135,7 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
             periods.append(float(msg.sample_period))
             volts.append(np.stack([np.asarray(msg.voltage_1, float), np.asarray(msg.voltage_2, float)]))
             amps.append(np.stack([np.asarray(msg.current_1, float), np.asarray(msg.current_2, float)]))
-        elif rec.topic == bagio.APPLIED_VOLTAGE_TOPIC:
+        elif rec.topic == topics.APPLIED_VOLTAGE_TOPIC:
             app_t.append(bagio.stamp_ns(msg.header.stamp) * 1e-9)
             app_v.append(np.asarray(msg.voltage, float))
         else:

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tplatform_estimation.ekf.baselines import KinematicInverter, run_open_loop
+from tplatform_estimation.ekf.baselines import run_open_loop
+from tplatform_estimation.ekf.kinematic import KinematicInverter
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.models import platform_p
 from tplatform_estimation.evaluation.chain import ActuatorTrace, EstimateTrace, SelfSensingChain

@@ -24,7 +24,7 @@ import rclpy
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-from tplatform_estimation import bagio
+from tplatform_core import bagio
 from tplatform_estimation.nodes.recorder import import_message_type
 
 # Reliable history per topic: how far the player may run ahead of a subscriber

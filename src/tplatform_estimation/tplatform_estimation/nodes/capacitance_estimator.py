@@ -42,17 +42,16 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 from rcl_interfaces.msg import SetParametersResult
 from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
 
-from tplatform_estimation.bagio import ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC
-from tplatform_estimation.params import ParameterError, Value
+from tplatform_core.topics import ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC
+from tplatform_core.params import ParameterError, Value
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       CapacitanceEstimator, ChannelStatus, EstimatorConfig,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
-from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import create_draining_subscription
-from tplatform_estimation.ros.parameters import DeclaredParameters
+from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.parameters import DeclaredParameters
 
-DIAGNOSTICS_TOPIC = '/diagnostics'
 PACKAGE = 'tplatform_estimation'
 # A burst of bad blocks is reported at most this often on /diagnostics [s].
 EVENT_MIN_INTERVAL = 0.1

@@ -55,8 +55,8 @@ from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
 from tplatform_interfaces.srv import SetState
 
-from tplatform_estimation.bagio import (ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC,
-                                        TWIST_TOPIC)
+from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, POSE_TOPIC,
+                                   STATE_TOPIC, TWIST_TOPIC)
 from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileError,
                                                  ConfigurationRefused, ResolvedConfig,
                                                  find_calibration, load_calibration,
@@ -64,13 +64,12 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, resolve_platform_file
 from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_covariance
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
-from tplatform_estimation.params import ParameterError, Value
-from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import create_draining_subscription
-from tplatform_estimation.ros.parameters import DeclaredParameters
+from tplatform_core.params import ParameterError, Value
+from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
-DIAGNOSTICS_TOPIC = '/diagnostics'
 # Events are reported on /diagnostics at most this often [s].
 EVENT_MIN_INTERVAL = 0.1
 # The input is stale after this many input periods without a message; the input

@@ -20,17 +20,18 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
 
-from tplatform_estimation import bagio
-from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
-from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.queued import create_draining_subscription
-from tplatform_estimation.ros.parameters import DeclaredParameters
+from tplatform_core import bagio
+from tplatform_core import topics
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable
+from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.parameters import DeclaredParameters
 
 DEFAULT_TOPICS = (
-    bagio.ELECTRICAL_TOPIC, bagio.APPLIED_VOLTAGE_TOPIC, bagio.GROUND_TRUTH_TOPIC,
-    bagio.VOLTAGE_COMMAND_TOPIC, bagio.ACTUATOR_STATE_TOPIC, bagio.STATE_TOPIC,
-    bagio.POSE_TOPIC, bagio.TWIST_TOPIC,
-    '/diagnostics',     # what the nodes ran and reported (the demo reads it)
+    topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC,
+    topics.VOLTAGE_COMMAND_TOPIC, topics.ACTUATOR_STATE_TOPIC, topics.STATE_TOPIC,
+    topics.POSE_TOPIC, topics.TWIST_TOPIC,
+    topics.DIAGNOSTICS_TOPIC,      # what the nodes ran and reported (the demo reads it)
 )
 
 RECORDER_PARAMS = ParamTable('recorder', (

@@ -2,7 +2,7 @@
 
 The one declaration of every parameter of the RLS capacitance estimator, eqs. (18)-(19),
 its input checks and its output to the length map (25). The node declares them
-through ``tplatform_estimation.ros.parameters.DeclaredParameters``; offline tools and
+through ``tplatform_core.ros.parameters.DeclaredParameters``; offline tools and
 tests read ``config/estimation/capacitance_estimator.yaml`` with
 ``CAPACITANCE_ESTIMATOR_PARAMS.load_yaml``. Cross-parameter consistency (Nyquist,
 ordered ranges, covariance bounds) is checked by :class:`EstimatorConfig`.
@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable
 
 NODE_NAME = 'capacitance_estimator'
 

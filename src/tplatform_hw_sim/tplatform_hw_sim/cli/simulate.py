@@ -10,9 +10,9 @@ import shutil
 import sys
 from pathlib import Path
 
-from tplatform_estimation.bagio import BagError
-from tplatform_estimation.model.platform_params import PlatformParamsError
-from tplatform_estimation.params import ParameterError
+from tplatform_core.bagio import BagError
+from tplatform_core.model.platform_params import PlatformParamsError
+from tplatform_core.params import ParameterError
 from tplatform_hw_sim.parameters import SCENARIOS, load_values
 from tplatform_hw_sim.scenarios import DURATIONS
 

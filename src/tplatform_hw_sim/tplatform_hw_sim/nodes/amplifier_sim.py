@@ -35,11 +35,11 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.qos_overriding_options import QoSOverridingOptions
 
-from tplatform_estimation.bagio import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                        GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
-from tplatform_estimation.params import ParameterError
-from tplatform_estimation.ros.cli import run_node
-from tplatform_estimation.ros.parameters import DeclaredParameters
+from tplatform_core.topics import (APPLIED_VOLTAGE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC,
+                                   GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
+from tplatform_core.params import ParameterError
+from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.parameters import DeclaredParameters
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
 from tplatform_hw_sim.parameters import AMPLIFIER_SIM_PARAMS, NODE_NAME, check_rating
@@ -88,7 +88,7 @@ class AmplifierSim(Node):
         self.pub_camera = self.create_publisher(CameraMeasurement, GROUND_TRUTH_TOPIC,
                                                 qos_profile_sensor_data,
                                                 qos_overriding_options=overridable)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
                                  QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._pending: collections.deque[CameraFrame] = collections.deque()

@@ -37,15 +37,6 @@ CAMERA_MEASUREMENT = 'tplatform_interfaces/msg/CameraMeasurement'
 CUSTOM_TYPES = (ELECTRICAL_SAMPLES, ACTUATOR_STATE, PLATFORM_STATE, VOLTAGE_COMMAND,
                 CAMERA_MEASUREMENT)
 
-# Topic names used across the system (docs/ARCHITECTURE.md).
-ELECTRICAL_TOPIC = '/tplatform/electrical'
-APPLIED_VOLTAGE_TOPIC = '/tplatform/applied_voltage'
-GROUND_TRUTH_TOPIC = '/tplatform/ground_truth'
-VOLTAGE_COMMAND_TOPIC = '/tplatform/voltage_command'
-ACTUATOR_STATE_TOPIC = '/tplatform/actuator_state'
-STATE_TOPIC = '/tplatform/state'
-POSE_TOPIC = '/tplatform/pose'
-TWIST_TOPIC = '/tplatform/twist'
 
 
 class BagError(RuntimeError):

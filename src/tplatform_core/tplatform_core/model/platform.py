@@ -1,6 +1,6 @@
 """Notebook-friendly NumPy API over the compiled kernels (not for hot loops).
 
-    >>> from tplatform_estimation.model.platform import Platform
+    >>> from tplatform_core.model.platform import Platform
     >>> plat = Platform.from_file('config/platform/plant_default.yaml')
     >>> plat.l_DE([0.0, 0.0, 0.0])            # eq. (3), metres
     >>> plat.equilibria(voltages=[0.0, 0.0])   # list of statics.Equilibrium
@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from tplatform_estimation.model import _generated as k
-from tplatform_estimation.model import statics
-from tplatform_estimation.model.platform_params import PlatformParams, load_platform
+from tplatform_core.model import _generated as k
+from tplatform_core.model import statics
+from tplatform_core.model.platform_params import PlatformParams, load_platform
 
 
 def _vec(value, n: int, what: str) -> np.ndarray:

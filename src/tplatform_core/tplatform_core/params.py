@@ -1,7 +1,7 @@
 """One declaration per parameter: name, unit, default, range and meaning.
 
 Nodes declare their ROS parameters from a :class:`ParamTable` (see
-``tplatform_estimation.ros.parameters``); command-line tools and tests read the
+``tplatform_core.ros.parameters``); command-line tools and tests read the
 same YAML files through :meth:`ParamTable.load_yaml`, so a value means the same
 thing everywhere and is checked by the same code. The YAML files are ROS 2
 parameter files (``node_name: {ros__parameters: {...}}``) so that

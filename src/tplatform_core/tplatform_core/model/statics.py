@@ -29,9 +29,9 @@ import numpy as np
 from numba import njit
 from scipy.optimize import brentq
 
-from tplatform_estimation.model._generated import static_grad, static_hess, static_potential
-from tplatform_estimation.model.platform_params import P_INDEX
-from tplatform_estimation.params import ParamSpec, ParamTable
+from tplatform_core.model._generated import static_grad, static_hess, static_potential
+from tplatform_core.model.platform_params import P_INDEX
+from tplatform_core.params import ParamSpec, ParamTable
 
 #: Settings of the static analysis (one declaration; the equilibria CLI reads them).
 STATICS_PARAMS = ParamTable('equilibria', (

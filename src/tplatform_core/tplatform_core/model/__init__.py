@@ -22,13 +22,13 @@ All kernels are generated from the one symbolic derivation in ``codegen.py``.
 :class:`Platform` (``model.platform``) wraps them with a NumPy API for notebooks;
 ``model.statics`` finds equilibria, their stability and quasi-static sweeps.
 """
-from tplatform_estimation.model._generated import (  # noqa: F401
+from tplatform_core.model._generated import (  # noqa: F401
     J_qr, actuation_jacobian, attachment_points, beam_vertical_force, damping_matrix,
     electrostatic_gain, full_A, full_C, full_energy, full_f, full_fA, full_h, full_hC, l_DE,
     mass_matrix, potential, potential_grad, potential_hess, potential_parts, q_of_r, reduced_A,
     reduced_C, reduced_coriolis, reduced_damping, reduced_energy, reduced_f, reduced_fA,
     reduced_h, reduced_hC, reduced_mass, static_grad, static_hess, static_potential)
-from tplatform_estimation.model.platform_params import (  # noqa: F401
+from tplatform_core.model.platform_params import (  # noqa: F401
     P_INDEX, P_NAMES, P_SIZE, PlatformParams, PlatformParamsError, load_platform,
     params_from_mapping)
-from tplatform_estimation.model.platform import Platform  # noqa: F401,E402
+from tplatform_core.model.platform import Platform  # noqa: F401,E402

@@ -1,4 +1,4 @@
-"""Declare a :class:`~tplatform_estimation.params.ParamTable` on an rclpy node.
+"""Declare a :class:`~tplatform_core.params.ParamTable` on an rclpy node.
 
 Every parameter gets a descriptor with its doc, unit and range; every change is
 validated by the table before it is accepted, so a rejected update leaves the
@@ -17,7 +17,7 @@ from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValu
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from tplatform_estimation.params import ParameterError, ParamSpec, ParamTable, Value
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable, Value
 
 
 def _descriptor(spec: ParamSpec) -> ParameterDescriptor:

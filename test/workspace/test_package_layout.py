@@ -1,0 +1,137 @@
+"""The package layout: what may import what.
+
+tplatform_core is shared by the simulated hardware and the estimators and imports neither;
+tplatform_hw_sim needs only the core and the interfaces (the simulated amplifier must not
+need the estimator installed); no module takes part in an import cycle, counting the
+imports inside functions too (they would only hide a cycle).
+"""
+from __future__ import annotations
+
+import ast
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from tplatform_testing import ROOT
+
+SRC = ROOT / 'src'
+PACKAGES = ('tplatform_core', 'tplatform_hw_sim', 'tplatform_estimation')
+
+
+def _modules(package: str) -> dict[str, Path]:
+    base = SRC / package
+    out = {}
+    for path in sorted((base / package).rglob('*.py')):
+        rel = path.relative_to(base).with_suffix('')
+        parts = rel.parts[:-1] if rel.name == '__init__' else rel.parts
+        out['.'.join(parts)] = path
+    return out
+
+
+ALL = {name: path for pkg in PACKAGES for name, path in _modules(pkg).items()}
+
+
+def _imports(path: Path) -> list[tuple[str, bool]]:
+    """(imported module, inside a function) for every import of a project module."""
+    tree = ast.parse(path.read_text())
+    found: list[tuple[str, bool]] = []
+
+    def visit(node: ast.AST, in_function: bool) -> None:
+        for child in ast.iter_child_nodes(node):
+            inner = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef))
+            if isinstance(child, ast.Import):
+                found.extend((a.name, in_function) for a in child.names)
+            elif isinstance(child, ast.ImportFrom) and child.module and child.level == 0:
+                found.append((child.module, in_function))
+                # 'from pkg import submodule' imports the submodule
+                found.extend((f'{child.module}.{a.name}', in_function) for a in child.names
+                             if f'{child.module}.{a.name}' in ALL)
+            visit(child, inner)
+
+    visit(tree, False)
+    return [(m, f) for m, f in found if m.split('.')[0] in PACKAGES]
+
+
+def _target(name: str) -> str | None:
+    """The project module an import names (a package resolves to its __init__)."""
+    while name and name not in ALL:
+        name = name.rpartition('.')[0]
+    return name or None
+
+
+def test_hw_sim_imports_nothing_from_the_estimator():
+    bad = [(mod, imp) for mod, path in _modules('tplatform_hw_sim').items()
+           for imp, _ in _imports(path) if imp.startswith('tplatform_estimation')]
+    assert not bad, bad
+    deps = {e.text for e in ET.parse(SRC / 'tplatform_hw_sim' / 'package.xml').getroot()
+            if e.tag.endswith('depend')}
+    assert 'tplatform_core' in deps and 'tplatform_estimation' not in deps
+
+
+def test_core_imports_neither_the_estimator_nor_the_simulator():
+    bad = [(mod, imp) for mod, path in _modules('tplatform_core').items()
+           for imp, _ in _imports(path)
+           if imp.startswith(('tplatform_estimation', 'tplatform_hw_sim'))]
+    assert not bad, bad
+
+
+def test_no_import_cycles():
+    graph: dict[str, set[str]] = {name: set() for name in ALL}
+    for name, path in ALL.items():
+        for imp, _ in _imports(path):
+            target = _target(imp)
+            if target is not None and target != name:
+                graph[name].add(target)
+    # a package's __init__ re-exporting its own submodules is not a cycle of two modules
+    for name in graph:
+        graph[name] = {t for t in graph[name]
+                       if not (ALL[name].name == '__init__.py' and t.startswith(name + '.'))}
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    cycles: list[list[str]] = []
+
+    def strongconnect(v: str) -> None:     # Tarjan's strongly connected components
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                strongconnect(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                cycles.append(sorted(comp))
+
+    import sys
+    sys.setrecursionlimit(10000)
+    for v in graph:
+        if v not in index:
+            strongconnect(v)
+    assert not cycles, 'import cycles: ' + '; '.join(' <-> '.join(c) for c in cycles)
+
+
+@pytest.mark.parametrize('package', PACKAGES)
+def test_each_package_installs_its_own_config(package):
+    setup = (SRC / package / 'setup.py').read_text()
+    own = {'tplatform_core': ('platform',), 'tplatform_hw_sim': ('hw_sim',),
+           'tplatform_estimation': ('estimation', 'calibration')}[package]
+    for folder in own:
+        assert f"'{folder}'" in setup, (package, folder)
+
+
+def test_the_kernel_cache_guard_sees_the_model_sources():
+    from tplatform_estimation.ekf.kernels import model_sources
+    names = {p.name for p in model_sources()}
+    assert {'_generated.py', 'platform_params.py', '__init__.py'} <= names, names
