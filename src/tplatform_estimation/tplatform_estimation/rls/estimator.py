@@ -72,7 +72,8 @@ import numpy as np
 
 from tplatform_estimation.rls import kernels as K
 from tplatform_estimation.rls.length_map import LengthMap, length_map_eval
-from tplatform_estimation.rls.parameters import EstimatorConfig
+from tplatform_estimation.rls.sequence import SequenceTracker
+from tplatform_estimation.rls.parameters import CapacitanceEstimatorConfig
 from tplatform_estimation.rls.status import REJECTING_FAULTS, ChannelStatus, InputFault
 
 # InputFault values as plain ints: IntFlag arithmetic costs ~2 us per operation, and a block
@@ -149,15 +150,15 @@ class FaultCounters:
 class CapacitanceEstimator:
     """RLS capacitance/resistance estimator for both actuators, fed block by block.
 
-    >>> est = CapacitanceEstimator(EstimatorConfig.from_params({}))
+    >>> est = CapacitanceEstimator(CapacitanceEstimatorConfig.from_params({}))
     >>> res = est.process_block(v1, i1, v2, i2, first_sequence=0, stamp_ns=0,
     ...                         sample_period=1e-4)        # doctest: +SKIP
     """
 
-    def __init__(self, config: EstimatorConfig | Mapping[str, Any] | None = None,
+    def __init__(self, config: CapacitanceEstimatorConfig | Mapping[str, Any] | None = None,
                  length_map: LengthMap | None = None) -> None:
-        self._config = (config if isinstance(config, EstimatorConfig)
-                        else EstimatorConfig.from_params(config))
+        self._config = (config if isinstance(config, CapacitanceEstimatorConfig)
+                        else CapacitanceEstimatorConfig.from_params(config))
         self._length_map = length_map
         w = K.WINDOW_MAX
         self._cfg = np.zeros(K.CFG_SIZE)
@@ -172,13 +173,15 @@ class CapacitanceEstimator:
         self._out = np.full((2, K.OUT_SIZE), np.nan)
         self._map_coeffs = np.zeros((2, 8))
         self.counters = FaultCounters()
+        self._sequence = SequenceTracker(self._config.resync_after_blocks,
+                                         self._config.clock_jump_tolerance)
         self._apply_config()
         self._apply_length_map()
         self.reset()
 
     # ----------------------------------------------------------------------- configuration
     @property
-    def config(self) -> EstimatorConfig:
+    def config(self) -> CapacitanceEstimatorConfig:
         return self._config
 
     @property
@@ -192,7 +195,7 @@ class CapacitanceEstimator:
         initial values); other settings take effect at the next block with the estimate
         kept."""
         merged = {**self._config.__dict__, **values}
-        new = EstimatorConfig.from_params(merged)
+        new = CapacitanceEstimatorConfig.from_params(merged)
         needs_reset = any(getattr(new, k) != getattr(self._config, k) for k in (
             'excitation_frequency', 'sample_period', 'initial_capacitance',
             'initial_resistance', 'initial_covariance'))
@@ -224,6 +227,8 @@ class CapacitanceEstimator:
         cfg[K.CFG_CLIP] = c.residual_clip
         cfg[K.CFG_OUTLIER] = c.outlier_threshold
         cfg[K.CFG_SCALE_RATE] = c.noise_tracking_rate
+        self._sequence.resync_after_blocks = c.resync_after_blocks
+        self._sequence.clock_jump_tolerance = c.clock_jump_tolerance
 
     def _apply_length_map(self) -> None:
         lmap = self._length_map
@@ -268,13 +273,7 @@ class CapacitanceEstimator:
         self._out[:, K.OUT_C] = c.initial_capacitance
         self._out[:, K.OUT_R] = c.initial_resistance
         self._out[:, K.OUT_VALID] = 0.0
-        self._expected_seq: int | None = None
-        self._last_first_seq = 0
-        self._last_stamp_ns = 0
-        self._last_period = c.sample_period
-        self._last_sequence = -1
-        self._last_out_stamp_ns = 0
-        self._old_run = 0
+        self._sequence.reset()
         self.counters = FaultCounters()
 
     def _restart_regression(self) -> None:
@@ -319,8 +318,6 @@ class CapacitanceEstimator:
         cfg = self._config
         faults = 0
         messages: list[str] = []
-        lost = 0
-        start = 0
         arrays = [np.asarray(x, dtype=np.float64) for x in (v1, i1, v2, i2)]
         lengths = [a.shape[0] if a.ndim == 1 else -1 for a in arrays]
         n = lengths[0]
@@ -349,70 +346,24 @@ class CapacitanceEstimator:
                             f'{cfg.sample_period:g} s by more than '
                             f'{cfg.sample_period_tolerance:g} (relative): block rejected')
 
-        restart = False
-        if not faults & _REJECTING:
-            if self._expected_seq is None:
-                pass  # first block of a stream
-            elif first_sequence == self._expected_seq:
-                self._old_run = 0
-            elif first_sequence > self._expected_seq:
-                lost = first_sequence - self._expected_seq
-                faults |= _F.SEQUENCE_GAP
-                messages.append(f'sequence gap: expected {self._expected_seq}, got '
-                                f'{first_sequence} ({lost} samples lost): regression restarted')
-                restart = True
-                self._old_run = 0
-            else:
-                tail_new = first_sequence + n > self._expected_seq
-                if first_sequence == 0 and self._last_first_seq > 0:
-                    faults |= _F.SEQUENCE_RESET
-                    messages.append(f'sequence restarted at 0 (was at {self._expected_seq}): '
-                                    'stream followed again, regression restarted')
-                    restart = True
-                elif tail_new and first_sequence > self._last_first_seq:
-                    start = self._expected_seq - first_sequence
-                    faults |= _F.REORDERED_BLOCK
-                    messages.append(f'block overlaps the stream (first_sequence {first_sequence}, '
-                                    f'expected {self._expected_seq}): first {start} samples '
-                                    'skipped')
-                    self._old_run = 0
-                else:
-                    self._old_run += 1
-                    if self._old_run >= cfg.resync_after_blocks:
-                        faults |= _F.SEQUENCE_RESET
-                        messages.append(f'{self._old_run} blocks in a row older than the '
-                                        f'stream (now {first_sequence}, expected '
-                                        f'{self._expected_seq}): taken as a stream restart, '
-                                        'regression restarted')
-                        restart = True
-                    elif first_sequence == self._last_first_seq:
-                        faults |= _F.DUPLICATE_BLOCK
-                        messages.append(f'duplicate block (first_sequence {first_sequence}): '
-                                        'rejected')
-                    else:
-                        faults |= _F.REORDERED_BLOCK
-                        messages.append(f'out-of-order block (first_sequence {first_sequence}, '
-                                        f'expected {self._expected_seq}): rejected')
-            if restart:
-                self._old_run = 0
-
-        accepted = not faults & (_REJECTING | _F.DUPLICATE_BLOCK) and not (
-            faults & _F.REORDERED_BLOCK and start == 0)
+        if faults & _REJECTING:
+            seq = None
+        else:
+            seq = self._sequence.decide(first_sequence, n)
+            if seq.message:             # FIRST and CONTINUE (the 1 kHz case) have no fault
+                faults |= seq.fault
+                messages.append(seq.message)
         self.counters.blocks += 1
-        if not accepted:
+        if seq is None or not seq.accepted:
             self.counters.blocks_rejected += 1
             self.counters.count(InputFault(faults))
-            return self._result(False, InputFault(faults), messages, lost)
+            return self._result(False, InputFault(faults), messages, 0 if seq is None else seq.lost)
+        lost, start, restart = seq.lost, seq.skip, seq.restart
 
-        # Clock consistency against the previous accepted block (not across restarts).
-        if self._expected_seq is not None and not restart:
-            expected_stamp = self._last_stamp_ns + round(
-                (first_sequence - self._last_first_seq) * sample_period * 1e9)
-            jump = (stamp_ns - expected_stamp) * 1e-9
-            if abs(jump) > cfg.clock_jump_tolerance:
-                faults |= _F.CLOCK_JUMP
-                messages.append(f'clock jump of {jump * 1e3:+.3f} ms against sequence * T_s: '
-                                'time base re-anchored (estimates unaffected)')
+        jump = self._sequence.clock_jump(seq, first_sequence, stamp_ns, sample_period)
+        if jump is not None:
+            faults |= jump.fault
+            messages.append(jump.message)
         if check_length and cfg.block_length and n != cfg.block_length:
             faults |= _F.BLOCK_LENGTH_MISMATCH
             messages.append(f'block has {n} samples, expected {cfg.block_length}: processed')
@@ -437,11 +388,7 @@ class CapacitanceEstimator:
             self.counters.invalid_samples[0] += int(invalid[0])
             self.counters.invalid_samples[1] += int(invalid[1])
 
-        self._expected_seq = first_sequence + n
-        self._last_first_seq = first_sequence
-        self._last_stamp_ns = stamp_ns
-        self._last_sequence = first_sequence + n - 1
-        self._last_out_stamp_ns = stamp_ns + round((n - 1) * sample_period * 1e9)
+        self._sequence.commit(first_sequence, n, stamp_ns, sample_period)
         self.counters.lost_samples += lost
         result_faults = InputFault(faults)
         if faults:
@@ -479,8 +426,8 @@ class CapacitanceEstimator:
             invalid = np.zeros(2, dtype=np.int64)
         return BlockResult(
             accepted=accepted,
-            last_sequence=self._last_sequence,
-            stamp_ns=self._last_out_stamp_ns,
+            last_sequence=self._sequence.last_sequence,
+            stamp_ns=self._sequence.last_out_stamp_ns,
             capacitance=out[:, K.OUT_C].copy(),
             resistance=out[:, K.OUT_R].copy(),
             length=out[:, K.OUT_LENGTH].copy(),
