@@ -56,7 +56,7 @@ def rls_node(rclpy_context):
     from tplatform_estimation.nodes.capacitance_estimator import CapacitanceEstimatorNode
     node = CapacitanceEstimatorNode()
     node._pub = Capture()
-    node._diag_pub = Capture()
+    node._diagnostics.publisher = Capture()
     yield node
     node.destroy_node()
 
@@ -159,8 +159,8 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
     assert [m.last_sequence for m in out] == [b * N + N - 1 for b in follow]
     assert all(m.valid[0] and m.valid[1] for m in out[-10:])
     # the counters reach /diagnostics
-    node._publish_diagnostics()
-    status = {s.name: s for s in node._diag_pub.messages[-1].status}
+    node._diagnostics.publish()
+    status = {s.name: s for s in node._diagnostics.publisher.messages[-1].status}
     values = {kv.key: kv.value for kv in status[f'capacitance_estimator: input /tplatform/electrical'].values}
     assert int(values['blocks_total']) == node._estimator.counters.blocks
 
@@ -171,11 +171,12 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
 def ekf_node(rclpy_context):
     from tplatform_estimation.nodes.pose_estimator import PoseEstimatorNode
     node = PoseEstimatorNode()
-    for name in ('_state_pub', '_pose_pub', '_twist_pub', '_diag_pub'):
+    for name in ('_state_pub', '_pose_pub', '_twist_pub'):
         setattr(node, name, Capture())
+    node._diagnostics.publisher = Capture()
     est = node._estimator
     z = np.zeros(est.model.m)
-    est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)      # l_DE at the rest state
+    est.model.functions.h(np.ascontiguousarray(est.x0), est.model.p, z)      # l_DE at the rest state
     yield node, z
     node.destroy_node()
 
@@ -213,7 +214,7 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
         node._on_actuator_state(actuator_state(t, z, v))
         t += dt
     for fault, j, bad in faults:
-        totals = dict(node._totals)
+        totals = dict(node._diagnostics.counters)
         length, volt, valid, stamp = z.copy(), v.copy(), [True, True], t
         if fault.endswith('_length'):
             length[j] = {'nan_length': math.nan, 'inf_length': math.inf,
@@ -230,8 +231,9 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
         elif fault == 'time_jump':
             stamp = t + 10**9                          # 1 s gap: beyond the staleness timeout
         node._on_actuator_state(actuator_state(stamp, length, volt, valid))   # must not raise
-        changed = {k for k in totals if node._totals[k] != totals[k]} - {'messages',
-                                                                           'estimates_published'}
+        changed = {k for k in totals
+                   if node._diagnostics.counters[k] != totals[k]} - {'messages',
+                                                                     'estimates_published'}
         reported = bool(changed)
         assert reported, f'{fault}: not reported ({est.status.value}: {est.status_text})'
         if fault == 'time_jump':
@@ -258,17 +260,19 @@ def test_ekf_counts_missing_actuator_states_from_last_sequence(ekf_node):
     node._estimator.reset()
     node._origin_ns = None
     node._last_seq = node._seq_step = None
-    before = dict(node._totals)
+    before = dict(node._diagnostics.counters)
     v = np.array([500.0, 400.0])
     seqs = [9, 19, 29, 59, 69, 79, 109, 9, 19]        # 2 missing, 2 missing, RLS restart
     for k, seq in enumerate(seqs):
         msg = actuator_state(STAMP0 + k * 1_000_000, z, v)
         msg.last_sequence = seq
         node._on_actuator_state(msg)
-    assert node._totals['input_gaps'] - before['input_gaps'] == 2
-    assert node._totals['input_missing'] - before['input_missing'] == 4
-    values = {kv.key: kv.value for kv in node._filter_status(time.monotonic(), 1.0, 0.0).values}
-    assert int(values['input_missing_total']) == node._totals['input_missing']
+    totals = node._diagnostics.counters
+    assert totals['input_gaps'] - before['input_gaps'] == 2
+    assert totals['input_missing'] - before['input_missing'] == 4
+    values = {kv.key: kv.value
+              for kv in node._filter_status(node._diagnostics.state.summary()).values}
+    assert int(values['input_missing_total']) == totals['input_missing']
     assert {'latency_p50 [s]', 'latency_p99 [s]', 'latency_max [s]'} <= set(values)
 
 
@@ -318,8 +322,9 @@ def driver_node(rclpy_context):
     from tplatform_hw_sim.nodes.amplifier_sim import AmplifierSim
     node = AmplifierSim()
     node.stop()                                   # no pacing thread: blocks are stepped here
-    for name in ('pub_electrical', 'pub_applied', 'pub_camera', 'pub_diag'):
+    for name in ('pub_electrical', 'pub_applied', 'pub_camera'):
         setattr(node, name, Capture())
+    node._diagnostics.publisher = Capture()
     # blocks are stepped faster than real time here, so the simulated clock runs ahead of the
     # command receive times: a long timeout keeps the (separately tested) ramp-down out of it
     results = node.set_parameters([Parameter('scenario', value='external'),

@@ -27,14 +27,12 @@ Example:
 """
 from __future__ import annotations
 
-import math
 import sys
 import time
-from collections import deque
 from pathlib import Path
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -42,24 +40,27 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 from rcl_interfaces.msg import SetParametersResult
 from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
 
-from tplatform_core.topics import ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC
+from tplatform_core.topics import ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC
 from tplatform_core.params import ParameterError, Value
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
-                                      CapacitanceEstimator, ChannelStatus, EstimatorConfig,
+                                      CapacitanceEstimator, ChannelStatus, CapacitanceEstimatorConfig,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NodeDiagnostics, OneShotTimer,
+                                            PeriodSummary, StaleWatch, key_values)
 from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
 PACKAGE = 'tplatform_estimation'
-# A burst of bad blocks is reported at most this often on /diagnostics [s].
-EVENT_MIN_INTERVAL = 0.1
 # The input is stale after this many block periods without a block.
 STALE_BLOCK_PERIODS = 3
 # Blocks the input queue holds: 100 ms at 1 kHz. sensor-data QoS keeps 5, and a 5 ms
 # pause of this process (GC, a busy CPU) then loses samples and restarts the regression.
 INPUT_QUEUE_DEPTH = 100
+# The node's own counters of /diagnostics (<name>_total), since the node started; the fault
+# counters are the estimator's (since its last reset).
+COUNTERS = ('states_published', 'stale_events', 'resumes')
 
 
 def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
@@ -93,7 +94,7 @@ class CapacitanceEstimatorNode(Node):
         super().__init__(NODE_NAME)
         self._params = DeclaredParameters(self, CAPACITANCE_ESTIMATOR_PARAMS, self._on_change)
         # Cross-parameter checks (Nyquist, ordered ranges, bounds): refuse a bad start ...
-        config = EstimatorConfig.from_params(self._params.values)
+        config = CapacitanceEstimatorConfig.from_params(self._params.values)
         # ... and a bad change (the table checks each value; this checks them together).
         self.add_on_set_parameters_callback(self._check_together)
         self._estimator = CapacitanceEstimator(config)
@@ -107,7 +108,6 @@ class CapacitanceEstimatorNode(Node):
         self._pub = self.create_publisher(
             ActuatorState, ACTUATOR_STATE_TOPIC, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
-        self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
         self._sub = create_draining_subscription(
             self, ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
@@ -115,28 +115,13 @@ class CapacitanceEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._last: BlockResult | None = None
         self._state_msg = ActuatorState()
-        self._recent_messages: deque[str] = deque(maxlen=5)
-        self._period_blocks = 0
-        self._period_faulty = 0
-        self._period_latency: list[float] = []
-        # measurement time (the output's stamp: the block's last sample) -> actuator_state
-        # published, on the node clock [s]: driver, transport, queue and RLS together
-        self._period_age: list[float] = []
-        self._published = 0
-        self._last_event = 0.0
-        self._period_start = time.monotonic()
-        self._cpu_start = time.process_time()
-        self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
-                                             self._publish_diagnostics)
-        self._stale = False
-        self._stale_events = 0
+        self._diagnostics = DiagnosticsReporter(
+            self, self._statuses, float(self._params['diagnostics_period']),
+            NodeDiagnostics(COUNTERS))
+        self._input = StaleWatch()
         self._stale_note = ''
         self._resume_note = ''
-        self._resumes = 0
-        self._last_silence = math.nan
-        self._last_arrival = math.nan
-        self._stale_timer = self.create_timer(self._stale_timeout(), self._on_stale)
-        self._stale_timer.cancel()        # armed by the first block
+        self._stale_timer = OneShotTimer(self, self._on_stale, self._stale_timeout())
         self.get_logger().info(
             f'estimating C, R of both DEAs from {ELECTRICAL_TOPIC}; '
             f'f_e = {config.excitation_frequency:g} Hz, T_s = {config.sample_period:g} s, '
@@ -150,7 +135,7 @@ class CapacitanceEstimatorNode(Node):
             for p in params:
                 if p.name in CAPACITANCE_ESTIMATOR_PARAMS:
                     merged[p.name] = CAPACITANCE_ESTIMATOR_PARAMS[p.name].validate(_plain(p.value))
-            EstimatorConfig.from_params(merged)
+            CapacitanceEstimatorConfig.from_params(merged)
         except ParameterError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
@@ -159,10 +144,7 @@ class CapacitanceEstimatorNode(Node):
         if 'length_map_file' in changed:
             self._load_length_map(str(changed['length_map_file']))
         if 'diagnostics_period' in changed:
-            self._diag_timer.cancel()
-            self.destroy_timer(self._diag_timer)
-            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
-                                                 self._publish_diagnostics)
+            self._diagnostics.set_period(float(changed['diagnostics_period']))
         rest = {k: v for k, v in changed.items() if k != 'length_map_file'}
         if rest and self._estimator.reconfigure(rest):
             self.get_logger().info(f'estimator reset after change of {sorted(rest)}')
@@ -191,35 +173,21 @@ class CapacitanceEstimatorNode(Node):
         """No block for _stale_timeout(): every status to STALE, at once unless an event was
         reported less than EVENT_MIN_INTERVAL ago (a flapping stream would flood
         /diagnostics; the flag and the count still show in the next report)."""
-        self._stale_timer.cancel()        # the next block re-arms it
-        if self._stale or self._last is None:
+        if self._last is None or not self._input.mark_stale():
             return
-        self._stale = True
-        self._stale_events += 1
-        self._stale_note = (f'input stale: no block for '
-                            f'{(time.monotonic() - self._last_arrival) * 1e3:.1f} ms '
+        self._diagnostics.state.count('stale_events')
+        self._stale_note = (f'input stale: no block for {self._input.age() * 1e3:.1f} ms '
                             f'(timeout {self._stale_timeout() * 1e3:g} ms)')
-        now = time.monotonic()
-        if now - self._last_event >= EVENT_MIN_INTERVAL:
-            self._last_event = now
-            self._publish_diagnostics(event=True)
+        self._diagnostics.report_if_due()
 
     def _on_samples(self, msg: ElectricalSamples) -> None:
         t0 = time.perf_counter()
-        now = time.monotonic()
-        resumed = self._stale
-        if resumed:
-            self._stale = False
-            self._resumes += 1
-            self._last_silence = now - self._last_arrival
-            self._resume_note = f'input resumed after {self._last_silence * 1e3:.1f} ms of silence'
-        self._last_arrival = now
-        timeout = self._stale_timeout(len(msg.voltage_1))
-        if abs(self._stale_timer.timer_period_ns - timeout * 1e9) > 1.0:
-            self.destroy_timer(self._stale_timer)
-            self._stale_timer = self.create_timer(timeout, self._on_stale)
-        else:
-            self._stale_timer.reset()
+        diag = self._diagnostics.state
+        silence = self._input.arrived()
+        if silence is not None:
+            diag.count('resumes')
+            self._resume_note = f'input resumed after {silence * 1e3:.1f} ms of silence'
+        self._stale_timer.arm(self._stale_timeout(len(msg.voltage_1)))
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         res = self._estimator.process_block(
             np.asarray(msg.voltage_1, dtype=np.float64), np.asarray(msg.current_1, dtype=np.float64),
@@ -227,19 +195,19 @@ class CapacitanceEstimatorNode(Node):
             msg.first_sequence, stamp_ns, msg.sample_period)
         if res.accepted:
             self._pub.publish(self._to_message(res, self._state_msg))
-            self._published += 1
-            self._period_age.append((self.get_clock().now().nanoseconds - res.stamp_ns) * 1e-9)
-        self._period_latency.append(time.perf_counter() - t0)
-        self._period_blocks += 1
+            diag.count('states_published')
+            # measurement time (the output's stamp: the block's last sample) -> actuator_state
+            # published, on the node clock [s]: driver, transport, queue and RLS together
+            diag.sample('latency', (self.get_clock().now().nanoseconds - res.stamp_ns) * 1e-9)
+        diag.sample('processing_time', time.perf_counter() - t0)
+        diag.tick('blocks')
         self._last = res
         if res.messages:
-            self._period_faulty += 1
-            self._recent_messages.extend(res.messages)
-        if res.messages or resumed:       # a fault, or the end of a silence
-            now = time.monotonic()
-            if now - self._last_event >= EVENT_MIN_INTERVAL:
-                self._last_event = now
-                self._publish_diagnostics(event=True)
+            diag.tick('faulty_blocks')
+            for text in res.messages:
+                diag.event(text)
+        if res.messages or silence is not None:       # a fault, or the end of a silence
+            self._diagnostics.report_if_due()
 
     @staticmethod
     def _to_message(res: BlockResult, out: ActuatorState | None = None) -> ActuatorState:
@@ -257,23 +225,14 @@ class CapacitanceEstimatorNode(Node):
         return out
 
     # ---------------------------------------------------------------------- diagnostics
-    def _publish_diagnostics(self, event: bool = False) -> None:
-        now = time.monotonic()
-        elapsed = max(now - self._period_start, 1e-9)
-        cpu = time.process_time() - self._cpu_start
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        arr.status = [self._actuator_status(j) for j in range(2)]
-        arr.status.append(self._input_status(elapsed, cpu))
-        self._diag_pub.publish(arr)
-        if not event:
-            self._period_start = now
-            self._cpu_start = time.process_time()
-            self._period_blocks = 0
-            self._period_faulty = 0
-            self._period_latency = []
-            self._period_age = []
+    def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
+        statuses = [self._actuator_status(j) for j in range(2)]
+        statuses.append(self._input_status(period))
+        if not period.event:
+            # a periodic report has carried it: an event report may be rate-limited or lost,
+            # and a new silence must not hide that the last one ended
             self._resume_note = ''
+        return statuses
 
     def _actuator_status(self, j: int) -> DiagnosticStatus:
         st = DiagnosticStatus(name=f'{NODE_NAME}: actuator {j + 1}', hardware_id=f'tplatform/dea{j + 1}')
@@ -282,9 +241,9 @@ class CapacitanceEstimatorNode(Node):
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
             return st
         status = res.channel_status[j]
-        if self._stale:
+        if self._input.stale:
             st.level = DiagnosticStatus.STALE
-            st.message = (f'stale: no input for {(time.monotonic() - self._last_arrival) * 1e3:.1f} ms; '
+            st.message = (f'stale: no input for {self._input.age() * 1e3:.1f} ms; '
                           'last estimate held, nothing published')
         elif res.valid[j]:
             st.level, st.message = DiagnosticStatus.OK, 'valid'
@@ -305,60 +264,53 @@ class CapacitanceEstimatorNode(Node):
             'invalid_samples_total': self._estimator.counters.invalid_samples[j],
             'status': ', '.join(status.describe()) or 'ok',
         }
-        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        st.values = key_values(values)
         return st
 
-    def _input_status(self, elapsed: float, cpu: float) -> DiagnosticStatus:
+    def _input_status(self, period: PeriodSummary) -> DiagnosticStatus:
         c = self._estimator.counters
         st = DiagnosticStatus(name=f'{NODE_NAME}: input {ELECTRICAL_TOPIC}', hardware_id='tplatform')
+        faulty = period.counts.get('faulty_blocks', 0)
         if self._last is None:
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
-        elif self._stale:
+        elif self._input.stale:
             st.level, st.message = DiagnosticStatus.STALE, self._stale_note
-            if self._period_faulty:       # faults before the silence are still reported
-                st.message += (f'; before it, {self._period_faulty} faulty blocks: '
-                               + ' | '.join(self._recent_messages))
-        elif self._period_faulty:
+            if faulty:                    # faults before the silence are still reported
+                st.message += f'; before it, {faulty} faulty blocks: ' + period.event_text()
+        elif faulty:
             st.level = DiagnosticStatus.WARN
-            st.message = f'{self._period_faulty} faulty blocks: ' + ' | '.join(self._recent_messages)
+            st.message = f'{faulty} faulty blocks: ' + period.event_text()
         else:
             st.level, st.message = DiagnosticStatus.OK, 'ok'
         if self._resume_note:
-            # kept until a periodic report has carried it: an event report may be rate-limited
-            # or lost, and a new silence must not hide that the last one ended
-            st.message += ('; earlier: ' if self._stale else '; ') + self._resume_note
-        lat = np.array(self._period_latency) if self._period_latency else np.array([np.nan])
-        age = np.array(self._period_age) if self._period_age else np.array([np.nan])
+            st.message += ('; earlier: ' if self._input.stale else '; ') + self._resume_note
+        processing = period.spread('processing_time')
+        latency = period.spread('latency')
+        totals = period.totals
         values = {
-            'block_rate [1/s]': self._period_blocks / elapsed,
+            'block_rate [1/s]': period.rate('blocks'),
             'blocks_total': c.blocks, 'blocks_rejected_total': c.blocks_rejected,
-            'states_published_total': self._published,
+            'states_published_total': totals['states_published'],
             'lost_samples_total': c.lost_samples,
             'invalid_samples_total': sum(c.invalid_samples),
-            'processing_time_p50 [s]': float(np.median(lat)),
-            'processing_time_max [s]': float(np.max(lat)),
-            'latency_p50 [s]': float(np.median(age)),
-            'latency_p99 [s]': float(np.percentile(age, 99)),
-            'latency_max [s]': float(np.max(age)),
-            'cpu_share': cpu / elapsed,
-            'stale': self._stale,
+            'processing_time_p50 [s]': processing.p50,
+            'processing_time_max [s]': processing.max,
+            'latency_p50 [s]': latency.p50,
+            'latency_p99 [s]': latency.p99,
+            'latency_max [s]': latency.max,
+            'cpu_share': period.cpu_share,
+            'stale': self._input.stale,
             'stale_timeout [s]': self._stale_timeout(),
-            'input_age [s]': time.monotonic() - self._last_arrival,
-            'stale_events_total': self._stale_events,
-            'resumes_total': self._resumes,
-            'last_silence [s]': self._last_silence,
+            'input_age [s]': self._input.age(),
+            'stale_events_total': totals['stale_events'],
+            'resumes_total': totals['resumes'],
+            'last_silence [s]': self._input.last_silence,
             'length_map': str(self._map_path) if self._map_path else self._map_status,
         }
         for name, count in sorted(c.by_fault.items()):
             values[f'fault_{name}_total'] = count
-        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        st.values = key_values(values)
         return st
-
-
-def _text(value) -> str:
-    if isinstance(value, (float, np.floating)):
-        return f'{float(value):.6g}'
-    return str(value)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -25,7 +25,8 @@ names the configuration and the calibration files; a WARN says when the values a
 uncalibrated.
 
 /diagnostics: input rate, staleness, NIS consistency (window mean against its
-chi-square band), recoveries, missing inputs (from last_sequence), processing time,
+chi-square band), recoveries (re-initialisations since the node started, a reconfiguration
+included), missing inputs (from last_sequence), processing time,
 latency (measurement stamp -> pose published, p50/p99/max) and CPU share; every
 diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
 ~/set_state (tplatform_interfaces/SetState). Changing model, integrator, rate or
@@ -41,10 +42,9 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections import deque
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
@@ -55,8 +55,7 @@ from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
 from tplatform_interfaces.srv import SetState
 
-from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, POSE_TOPIC,
-                                   STATE_TOPIC, TWIST_TOPIC)
+from tplatform_core.topics import ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC, TWIST_TOPIC
 from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileError,
                                                  ConfigurationRefused, ResolvedConfig,
                                                  find_calibration, load_calibration,
@@ -66,12 +65,12 @@ from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_c
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NodeDiagnostics,
+                                            OneShotTimer, PeriodSummary, StaleWatch, key_values)
 from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
-# Events are reported on /diagnostics at most this often [s].
-EVENT_MIN_INTERVAL = 0.1
 # The input is stale after this many input periods without a message; the input
 # period is learnt from the message stamps. staleness_timeout (re-initialise on a longer
 # gap) is a separate, longer limit.
@@ -80,7 +79,12 @@ STALE_INPUT_PERIODS = 3
 # and a 5 ms pause of this process then loses measurements.
 INPUT_QUEUE_DEPTH = 100
 MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
-# Step outcomes that are counted on /diagnostics (<counter>_total) and reported as events.
+# The counters of /diagnostics (<name>_total), since the node started: a re-initialisation of
+# the filter (reset, reconfigure) does not restart them.
+COUNTERS = ('messages', 'estimates_published', 'poses_published', 'dropped_timestamps',
+            'invalid_inputs', 'partial_inputs', 'no_valid_inputs', 'recoveries', 'stale_events',
+            'input_gaps', 'input_missing', 'became_invalid', 'became_valid')
+# Step outcomes that are counted (<counter>_total) and reported as events.
 STATUS_COUNTERS = {
     EstimatorStatus.BAD_TIMESTAMP: 'dropped_timestamps',
     EstimatorStatus.RECOVERED: 'recoveries',
@@ -92,12 +96,6 @@ STATUS_COUNTERS = {
 
 def _plain(value):
     return value.tolist() if hasattr(value, 'tolist') else value
-
-
-def _text(value) -> str:
-    if isinstance(value, (float, np.floating)):
-        return f'{float(value):.6g}'
-    return str(value)
 
 
 class PoseEstimatorNode(Node):
@@ -128,7 +126,6 @@ class PoseEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
         self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
-        self._diag_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
         # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
@@ -139,33 +136,20 @@ class PoseEstimatorNode(Node):
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
 
-        self._recent: deque[str] = deque(maxlen=5)
-        self._latency: list[float] = []
-        # measurement time (actuator_state stamp: its block's last sample) -> pose published,
-        # on the node clock [s]: the latency of the whole pipeline up to here
-        self._age: list[float] = []
         self._last_seq: int | None = None
         self._seq_step: int | None = None     # learnt: the smallest forward step of last_sequence
-        self._period_msgs = 0
-        self._totals = {'messages': 0, 'estimates_published': 0, 'poses_published': 0,
-                        'dropped_timestamps': 0, 'invalid_inputs': 0, 'partial_inputs': 0,
-                        'no_valid_inputs': 0, 'recoveries': 0, 'stale_events': 0,
-                        'input_gaps': 0, 'input_missing': 0, 'became_invalid': 0,
-                        'became_valid': 0}
         self._valid = False            # validity of the last published estimate
-        self._last_arrival = math.nan
-        self._last_event = 0.0
-        self._stale_reported = False
-        self._period_start = time.monotonic()
-        self._cpu_start = time.process_time()
-        self._diag_timer = self.create_timer(float(self._params['diagnostics_period']),
-                                             self._publish_diagnostics)
+        # the last re-initialisation ('reason -> source'): kept here, since the estimator's
+        # own list restarts when a reconfiguration rebuilds the model
+        self._last_recovery = 'none'
+        self._diagnostics = DiagnosticsReporter(
+            self, self._statuses, float(self._params['diagnostics_period']),
+            NodeDiagnostics(COUNTERS))
+        self._input = StaleWatch()
         self._stale_timer = self.create_timer(0.05, self._check_staleness)
-        self._last_stamp_ns: int | None = None
-        self._input_period = 1.0 / config.update_rate     # learnt from the stamps [s]
-        self._fast_stale_timer = self.create_timer(STALE_INPUT_PERIODS * self._input_period,
-                                                   self._on_fast_stale)
-        self._fast_stale_timer.cancel()                    # armed by the first message
+        self._input_period = InputPeriod(1.0 / config.update_rate)   # learnt from the stamps
+        self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
+                                              STALE_INPUT_PERIODS * self._input_period.period)
         self.get_logger().info(f'estimating [q; q_dot] with {self._resolved.describe()}; '
                                f'input {ACTUATOR_STATE_TOPIC}')
         self._log_warnings(self._resolved)
@@ -210,10 +194,7 @@ class PoseEstimatorNode(Node):
 
     def _on_change(self, changed: dict[str, Value]) -> None:
         if 'diagnostics_period' in changed:
-            self._diag_timer.cancel()
-            self.destroy_timer(self._diag_timer)
-            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
-                                                 self._publish_diagnostics)
+            self._diagnostics.set_period(float(changed['diagnostics_period']))
         self._explicit |= set(changed)
         try:
             self._resolved = self._resolve(self._params.values)
@@ -226,15 +207,14 @@ class PoseEstimatorNode(Node):
         if any(k in changed for k in MODEL_KEYS):
             self._warm_up()
         self.get_logger().info(f'{sorted(changed)}: {text}; now {self._resolved.describe()}')
-        self._event(f'parameters {sorted(changed)} changed: {text}')
+        self._diagnostics.event(f'parameters {sorted(changed)} changed: {text}')
 
     # ---------------------------------------------------------------------- streaming
     def _on_actuator_state(self, msg: ActuatorState) -> None:
         t_cb = time.perf_counter()
-        self._last_arrival = time.monotonic()
-        self._stale_reported = False
-        self._totals['messages'] += 1
-        self._period_msgs += 1
+        self._input.arrived()
+        diag = self._diagnostics.state
+        diag.count('messages')
         stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         self._rearm_stale_timer(stamp_ns)
         self._count_gaps(int(msg.last_sequence))
@@ -246,15 +226,20 @@ class PoseEstimatorNode(Node):
             u = v * v       # u = V^2 of (12); a non-finite u is the estimator's to report
         rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), u,
                                    [bool(b) for b in msg.valid])
+        if rep.status is EstimatorStatus.RECOVERED:
+            last = self._estimator.recoveries[-1]
+            self._last_recovery = f'{last.reason} -> {last.source}'
         counter = STATUS_COUNTERS.get(rep.status)
         if counter is not None:
-            self._totals[counter] += 1
-            self._event(rep.text)
+            diag.count(counter)
+            self._diagnostics.event(rep.text)
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):
             self._publish_estimate(self._estimator.estimate(), rep.text)
-            self._age.append((self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
-        self._latency.append(time.perf_counter() - t_cb)
+            # measurement time (actuator_state stamp: its block's last sample) -> pose
+            # published, on the node clock [s]: the latency of the whole pipeline up to here
+            diag.sample('latency', (self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
+        diag.sample('processing_time', time.perf_counter() - t_cb)
 
     def _count_gaps(self, seq: int) -> None:
         """Missing actuator states from last_sequence (electrical sample index of each
@@ -266,8 +251,8 @@ class PoseEstimatorNode(Node):
         if self._seq_step is None or step < self._seq_step:
             self._seq_step = step
         elif step > self._seq_step:
-            self._totals['input_gaps'] += 1
-            self._totals['input_missing'] += step // self._seq_step - 1
+            self._diagnostics.state.count('input_gaps')
+            self._diagnostics.state.count('input_missing', step // self._seq_step - 1)
 
     def _stamp_ns(self, t: float) -> int:
         """Header stamp [ns] of estimator time t [s] (relative to the first input stamp)."""
@@ -282,18 +267,16 @@ class PoseEstimatorNode(Node):
         # the counters are exact; the log lines at most one a second each (a flapping
         # input would flood the log), with the count so far
         if valid:
-            self._totals['became_valid'] += 1
-            n = self._totals['became_valid']
+            n = self._diagnostics.state.count('became_valid')
             self.get_logger().info(f'estimate valid ({status}): pose and twist published '
                                    f'[{n} times so far]', throttle_duration_sec=1.0)
-            self._event(f'estimate valid ({status})')
+            self._diagnostics.event(f'estimate valid ({status})')
         else:
-            self._totals['became_invalid'] += 1
-            n = self._totals['became_invalid']
+            n = self._diagnostics.state.count('became_invalid')
             self.get_logger().warning(f'estimate invalid ({status}: {cause}): pose and twist '
                                       f'not published until it recovers [{n} times so far]',
                                       throttle_duration_sec=1.0)
-            self._event(f'estimate invalid ({status}: {cause})')
+            self._diagnostics.event(f'estimate invalid ({status}: {cause})')
 
     def _publish_estimate(self, est: Estimate, cause: str = '') -> None:
         # the three messages are filled in place and reused: publish serialises at once,
@@ -313,7 +296,7 @@ class PoseEstimatorNode(Node):
         st.nis = float(est.nis)
         st.valid = bool(est.valid)
         self._state_pub.publish(st)
-        self._totals['estimates_published'] += 1
+        self._diagnostics.state.count('estimates_published')
         self._track_validity(bool(est.valid), cause or self._estimator.status_text)
         if not est.valid:
             return
@@ -332,14 +315,14 @@ class PoseEstimatorNode(Node):
         ros_twist_covariance(est.covariance, self._cov_twist)
         twist.twist.covariance = self._cov_twist
         self._twist_pub.publish(twist)
-        self._totals['poses_published'] += 1
+        self._diagnostics.state.count('poses_published')
 
     # ---------------------------------------------------------------------- services
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response):
         self._estimator.reset()
         response.success = True
         response.message = 'filter reset: the next actuator measurement initialises it'
-        self._event(response.message)
+        self._diagnostics.event(response.message)
         return response
 
     def _on_set_state(self, request: SetState.Request, response: SetState.Response):
@@ -349,76 +332,44 @@ class PoseEstimatorNode(Node):
         response.message = text
         if ok and self._estimator.initialised:
             self._publish_estimate(self._estimator.estimate())
-        self._event(f'set_state: {text}')
+        self._diagnostics.event(f'set_state: {text}')
         return response
 
     # ---------------------------------------------------------------------- diagnostics
-    def _event(self, text: str) -> None:
-        self._recent.append(text)
-        now = time.monotonic()
-        if now - self._last_event >= EVENT_MIN_INTERVAL:
-            self._last_event = now
-            self._publish_diagnostics(event=True)
-
     def _rearm_stale_timer(self, stamp_ns: int) -> None:
         """Learn the input period from the stamps and re-arm the STALE_INPUT_PERIODS timer."""
-        last, self._last_stamp_ns = self._last_stamp_ns, stamp_ns
-        if last is not None and stamp_ns > last:
-            # the lower envelope of the stamp steps: a lost message (2 periods) or a gap is
-            # not a period, and the envelope creeps up slowly if the rate really drops
-            dt = (stamp_ns - last) * 1e-9
-            if dt < self._input_period:
-                self._input_period = max(dt, 1e-5)
-            elif dt < 5.0 * self._input_period:
-                self._input_period += 1e-3 * (dt - self._input_period)
-        period = STALE_INPUT_PERIODS * self._input_period
-        if abs(self._fast_stale_timer.timer_period_ns - period * 1e9) > 0.2 * period * 1e9:
-            self.destroy_timer(self._fast_stale_timer)
-            self._fast_stale_timer = self.create_timer(period, self._on_fast_stale)
-        else:
-            self._fast_stale_timer.reset()
+        period = STALE_INPUT_PERIODS * self._input_period.update(stamp_ns)
+        # 20 %: the learnt period creeps, and a rebuilt timer costs more than a reset
+        self._fast_stale_timer.arm(period, tolerance=0.2)
 
     def _on_fast_stale(self) -> None:
         """No input for STALE_INPUT_PERIODS periods: mark the output stale on /diagnostics."""
-        self._fast_stale_timer.cancel()                    # the next message re-arms it
-        if not self._estimator.initialised or self._stale_reported:
+        if not self._estimator.initialised or not self._input.mark_stale():
             return
-        self._stale_reported = True
-        self._totals['stale_events'] += 1
-        age = time.monotonic() - self._last_arrival
-        self._event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age * 1e3:.1f} ms '
-                    f'({STALE_INPUT_PERIODS} input periods of {self._input_period * 1e3:.2f} ms)')
+        self._diagnostics.state.count('stale_events')
+        self._diagnostics.event(
+            f'input stale: no {ACTUATOR_STATE_TOPIC} for {self._input.age() * 1e3:.1f} ms '
+            f'({STALE_INPUT_PERIODS} input periods of {self._input_period.period * 1e3:.2f} ms)')
 
     def _check_staleness(self) -> None:
+        """The slower check: no input for staleness_timeout (the fast timer may not have
+        been armed, e.g. before the first stamp step)."""
         est = self._estimator
-        if not est.initialised or self._stale_reported:
+        if not est.initialised or self._input.stale:
             return
-        age = time.monotonic() - self._last_arrival
-        if age > est.config.staleness_timeout:
-            self._stale_reported = True
-            self._event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age:.3f} s')
+        age = self._input.age()
+        if age > est.config.staleness_timeout and self._input.mark_stale():
+            self._diagnostics.state.count('stale_events')
+            self._diagnostics.event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age:.3f} s')
 
-    def _publish_diagnostics(self, event: bool = False) -> None:
-        now = time.monotonic()
-        elapsed = max(now - self._period_start, 1e-9)
-        cpu = time.process_time() - self._cpu_start
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        arr.status = [self._filter_status(now, elapsed, cpu)]
-        self._diag_pub.publish(arr)
-        if not event:
-            self._period_start = now
-            self._cpu_start = time.process_time()
-            self._period_msgs = 0
-            self._latency = []
-            self._age = []
-            self._recent.clear()
+    def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
+        return [self._filter_status(period)]
 
-    def _filter_status(self, now: float, elapsed: float, cpu: float) -> DiagnosticStatus:
+    def _filter_status(self, period: PeriodSummary) -> DiagnosticStatus:
         est = self._estimator
         cfg = est.config
         st = DiagnosticStatus(name=f'{NODE_NAME}: filter', hardware_id='tplatform')
-        staleness = now - self._last_arrival if math.isfinite(self._last_arrival) else math.inf
+        staleness = self._input.age()
         lo, hi = est.nis_band
         nis_mean = est.nis_mean
         if not est.nis_window_filled:
@@ -431,7 +382,7 @@ class PoseEstimatorNode(Node):
             consistency = 'consistent'
         if not est.initialised:
             st.level, st.message = DiagnosticStatus.WARN, est.status_text
-        elif staleness > cfg.staleness_timeout or self._stale_reported:
+        elif staleness > cfg.staleness_timeout or self._input.stale:
             st.level = DiagnosticStatus.STALE
             st.message = f'input stale for {staleness:.3f} s; estimate held, nothing published'
         elif est.status.valid:
@@ -440,40 +391,38 @@ class PoseEstimatorNode(Node):
         else:
             st.level = DiagnosticStatus.WARN
             st.message = f'{est.status.value}: {est.status_text}'
-        if self._recent:
-            st.message += ' | ' + ' | '.join(self._recent)
-        lat = np.array(self._latency) if self._latency else np.array([np.nan])
-        age = np.array(self._age) if self._age else np.array([np.nan])
-        last = est.recoveries[-1] if est.recoveries else None
+        if period.events:
+            st.message += ' | ' + period.event_text()
+        processing = period.spread('processing_time')
+        latency = period.spread('latency')
+        calibration = self._resolved.calibration
         values = {
             'status': est.status.value, 'model': est.model.name,
             'integrator': cfg.integrator, 'update_rate [Hz]': cfg.update_rate,
             'valid': self._valid,
-            'calibration': (str(self._resolved.calibration.folder)
-                            if self._resolved.calibration else 'none'),
-            'calibration_files': (', '.join(str(f) for f in self._resolved.calibration.files)
-                                  if self._resolved.calibration else 'none'),
+            'calibration': str(calibration.folder) if calibration else 'none',
+            'calibration_files': (', '.join(str(f) for f in calibration.files)
+                                  if calibration else 'none'),
             'noise_source': self._resolved.noise_source,
             'platform_file': cfg.platform_file,
             'configuration_warnings': ' | '.join(self._resolved.warnings) or 'none',
-            'input_rate [1/s]': self._period_msgs / elapsed,
+            'input_rate [1/s]': period.rate('messages'),
             'staleness [s]': staleness,
-            'stale': self._stale_reported,
-            'stale_timeout [s]': STALE_INPUT_PERIODS * self._input_period,
+            'stale': self._input.stale,
+            'stale_timeout [s]': STALE_INPUT_PERIODS * self._input_period.period,
             'nis_window_mean': nis_mean, 'nis_band_low': lo, 'nis_band_high': hi,
             'nis_consistency': consistency,
-            'recoveries_total': len(est.recoveries),
-            'last_recovery': f'{last.reason} -> {last.source}' if last else 'none',
-            'processing_time_p50 [s]': float(np.median(lat)),
-            'processing_time_p99 [s]': float(np.percentile(lat, 99)),
-            'latency_p50 [s]': float(np.median(age)),
-            'latency_p99 [s]': float(np.percentile(age, 99)),
-            'latency_max [s]': float(np.max(age)),
-            'cpu_share': cpu / elapsed,
+            'last_recovery': self._last_recovery,
+            'processing_time_p50 [s]': processing.p50,
+            'processing_time_p99 [s]': processing.p99,
+            'latency_p50 [s]': latency.p50,
+            'latency_p99 [s]': latency.p99,
+            'latency_max [s]': latency.max,
+            'cpu_share': period.cpu_share,
+            # the totals, recoveries_total among them: since the node started
+            **period.total_values(),
         }
-        for key, count in self._totals.items():
-            values[f'{key}_total'] = count
-        st.values = [KeyValue(key=k, value=_text(v)) for k, v in values.items()]
+        st.values = key_values(values)
         return st
 
 

@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 import rclpy
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from rcl_interfaces.msg import SetParametersResult
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.node import Node
@@ -35,10 +35,11 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.qos_overriding_options import QoSOverridingOptions
 
-from tplatform_core.topics import (APPLIED_VOLTAGE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC,
-                                   GROUND_TRUTH_TOPIC, VOLTAGE_COMMAND_TOPIC)
+from tplatform_core.topics import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC,
+                                   VOLTAGE_COMMAND_TOPIC)
 from tplatform_core.params import ParameterError
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.diagnostics import DiagnosticsReporter, PeriodSummary, key_values
 from tplatform_core.ros.parameters import DeclaredParameters
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
@@ -47,11 +48,9 @@ from tplatform_hw_sim.simulator import BlockOutput, HardwareSimulator
 from tplatform_interfaces.msg import CameraMeasurement, ElectricalSamples, VoltageCommand
 
 NS = 1_000_000_000
-#: Lag above which the diagnostics level is WARN / ERROR [s] (issue target: p99 < 5 ms).
+#: Lag above which the diagnostics level is WARN / ERROR [s] (the service aims at p99 < 5 ms).
 LAG_WARN_S = 5e-3
 LAG_ERROR_S = 50e-3
-#: Event-driven diagnostics at most this often [s].
-EVENT_MIN_INTERVAL_S = 0.1
 
 
 def _stamp(msg_header, stamp_ns: int) -> None:
@@ -66,7 +65,6 @@ class AmplifierSim(Node):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         self._lock = threading.Lock()
-        self._stats_lock = threading.Lock()
         self.params = DeclaredParameters(self, AMPLIFIER_SIM_PARAMS, on_change=self._on_change)
         values = dict(self.params.values)
         check_rating(values)          # a bad start-up file is a configuration error
@@ -88,20 +86,17 @@ class AmplifierSim(Node):
         self.pub_camera = self.create_publisher(CameraMeasurement, GROUND_TRUTH_TOPIC,
                                                 qos_profile_sensor_data,
                                                 qos_overriding_options=overridable)
-        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, 10)
         self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
                                  QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._pending: collections.deque[CameraFrame] = collections.deque()
-        self._lags: list[float] = []
         self._blocks = 0
         self._frames = 0
         self._max_lag = 0.0
-        self._last_event_s = 0.0
-        self._events: list[str] = []
         self._was_timed_out = False
         self._failure = ''
-        self._diag_timer = self.create_timer(float(values['diagnostics_period']),
-                                             self._publish_diagnostics)
+        # counted and sampled from the pacing thread, reported from the executor's
+        self._diagnostics = DiagnosticsReporter(self, self._statuses,
+                                                float(values['diagnostics_period']))
         self._running = True
         self._thread = threading.Thread(target=self._pace, name='amplifier_sim_pacing',
                                         daemon=True)
@@ -125,9 +120,7 @@ class AmplifierSim(Node):
         with self._lock:
             self.sim.reconfigure(changed)
         if 'diagnostics_period' in changed:
-            self._diag_timer.cancel()
-            self._diag_timer = self.create_timer(float(changed['diagnostics_period']),
-                                                 self._publish_diagnostics)
+            self._diagnostics.set_period(float(changed['diagnostics_period']))
         self.get_logger().info(f'parameters changed: {changed}')
 
     # -- commands ----------------------------------------------------------------------------
@@ -135,7 +128,7 @@ class AmplifierSim(Node):
         with self._lock:
             # received at the amplifier's own time (its next sample), not the wall clock: the
             # command timeout then counts the amplifier's time even while the simulation lags
-            # the wall clock on a starved machine (it used to fire late by the lag)
+            # the wall clock on a starved machine (by the wall clock it would fire late by the lag)
             report = self.sim.command(np.asarray(msg.voltage, dtype=np.float64),
                                       self.sim.time_ns)
             ignored = self.sim.values['scenario'] != 'external'
@@ -145,7 +138,7 @@ class AmplifierSim(Node):
                 text += f" (ignored: scenario is {self.sim.values['scenario']!r})"
             self.get_logger().warning(f'voltage_command {list(msg.voltage)}: {text}',
                                       throttle_duration_sec=1.0)
-            self._event(f'voltage_command: {text}')
+            self._diagnostics.event(f'voltage_command: {text}')
 
     # -- pacing ----------------------------------------------------------------------------------
     def _pace(self) -> None:
@@ -166,7 +159,7 @@ class AmplifierSim(Node):
                 self.get_logger().fatal(f'simulation failed, publishing stopped: {exc}')
                 self._failure = str(exc)
                 self._running = False
-                self._publish_diagnostics()
+                self._diagnostics.publish(event=True)
                 break
             try:
                 self._publish_block(out)
@@ -176,13 +169,12 @@ class AmplifierSim(Node):
                 raise
             now = clock.now().nanoseconds
             lag = (now - out.electrical.ready_ns) / NS
-            with self._stats_lock:
-                self._lags.append(lag)
+            self._diagnostics.state.sample('lag', lag)
             self._max_lag = max(self._max_lag, lag)
             if timed_out != self._was_timed_out:
                 self._was_timed_out = timed_out
-                self._event('command timeout: drive ramping to 0 V' if timed_out
-                            else 'command timeout cleared')
+                self._diagnostics.event('command timeout: drive ramping to 0 V' if timed_out
+                                        else 'command timeout cleared')
 
     def _publish_block(self, out: BlockOutput) -> None:
         b = out.electrical
@@ -213,37 +205,25 @@ class AmplifierSim(Node):
             self._frames += 1
 
     # -- diagnostics -------------------------------------------------------------------------
-    def _event(self, text: str) -> None:
-        with self._stats_lock:
-            self._events.append(text)
-        now = time.monotonic()
-        if now - self._last_event_s >= EVENT_MIN_INTERVAL_S:
-            self._last_event_s = now
-            self._publish_diagnostics()
-
-    def _publish_diagnostics(self) -> None:
-        with self._stats_lock:     # called from the timer and from the pacing thread
-            lags, self._lags = self._lags, []
-            events, self._events = self._events, []
+    def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
         with self._lock:
             counters = self.sim.counters.as_dict()
             timed_out = self.sim.timed_out
             scenario = self.sim.values['scenario']
             sequence = self.sim.sequence
         status = DiagnosticStatus(name=f'{self.get_name()}: driver', hardware_id='tplatform_hw_sim')
-        p50 = float(np.percentile(lags, 50)) if lags else float('nan')
-        p99 = float(np.percentile(lags, 99)) if lags else float('nan')
+        lag = period.spread('lag')
         level, message = DiagnosticStatus.OK, 'publishing on time'
-        if lags and p99 > LAG_ERROR_S:
-            level, message = DiagnosticStatus.ERROR, f'publishing late: lag p99 {p99 * 1e3:.1f} ms'
-        elif lags and p99 > LAG_WARN_S:
-            level, message = DiagnosticStatus.WARN, f'publishing late: lag p99 {p99 * 1e3:.1f} ms'
+        if lag.p99 > LAG_ERROR_S:          # NaN (no block this period) compares False
+            level, message = DiagnosticStatus.ERROR, f'publishing late: lag p99 {lag.p99 * 1e3:.1f} ms'
+        elif lag.p99 > LAG_WARN_S:
+            level, message = DiagnosticStatus.WARN, f'publishing late: lag p99 {lag.p99 * 1e3:.1f} ms'
         if timed_out:
             level = max(level, DiagnosticStatus.WARN)
             message = 'command timeout: drive at/ramping to 0 V; ' + message
-        if events:
+        if period.events:
             level = max(level, DiagnosticStatus.WARN)
-            message = events[-1] + '; ' + message
+            message = period.events[-1] + '; ' + message
         if self._failure:
             level = DiagnosticStatus.ERROR
             message = f'simulation failed, not publishing: {self._failure}'
@@ -251,14 +231,11 @@ class AmplifierSim(Node):
         status.message = message
         values = {'scenario': scenario, 'blocks_published': self._blocks,
                   'frames_published': self._frames, 'next_sequence': sequence,
-                  'lag_p50_ms': p50 * 1e3, 'lag_p99_ms': p99 * 1e3,
+                  'lag_p50_ms': lag.p50 * 1e3, 'lag_p99_ms': lag.p99 * 1e3,
                   'lag_max_ms_since_start': self._max_lag * 1e3, 'timed_out': timed_out,
-                  'events_since_last_report': len(events), **counters}
-        status.values = [KeyValue(key=k, value=f'{v:.3f}' if isinstance(v, float) else str(v))
-                         for k, v in values.items()]
-        diag = DiagnosticArray(status=[status])
-        diag.header.stamp = self.get_clock().now().to_msg()
-        self.pub_diag.publish(diag)
+                  'events_since_last_report': period.event_count, **counters}
+        status.values = key_values(values)
+        return [status]
 
     def stop(self) -> None:
         self._running = False

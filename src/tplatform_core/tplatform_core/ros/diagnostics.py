@@ -1,0 +1,337 @@
+"""/diagnostics scaffolding shared by the nodes: counters, throttled events, per-period
+statistics, the periodic report and input staleness.
+
+The pure part (no rclpy, testable on its own):
+
+* ``NodeDiagnostics``: totals since the node started (one dict, one name per counter, published
+  as ``<name>_total``), per-period counts and samples (``Spread``: p50/p99/max), the CPU share
+  of the period and the event log (recent texts for the status message; a report is due at
+  most every ``EVENT_MIN_INTERVAL``);
+* ``InputPeriod``: the input period learnt from the message stamps;
+* ``StaleWatch``: arrival times, the stale flag, stale events and the silence on resume.
+
+The rclpy-facing part is thin: ``DiagnosticsReporter`` publishes a DiagnosticArray built by
+the node's callback from a ``PeriodSummary``, on a timer and on events; ``OneShotTimer`` is
+a timer re-armed by every input message (the staleness timeout).
+"""
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+from tplatform_core.topics import DIAGNOSTICS_TOPIC
+
+# Event-driven reports go out at most this often [s]: a flapping input must not flood
+# /diagnostics; what happened in between is carried by the next report.
+EVENT_MIN_INTERVAL = 0.1
+# Event texts kept for the status message of the period (the newest).
+RECENT_EVENTS = 5
+# Default depth of the /diagnostics publisher (reliable): reports are small and rare.
+DIAGNOSTICS_QUEUE_DEPTH = 10
+
+Clock = Callable[[], float]
+
+
+# --------------------------------------------------------------------------- pure part
+
+@dataclass(frozen=True)
+class Spread:
+    """Median, 99th percentile and maximum of a period's samples (NaN without samples),
+    in the samples' unit."""
+
+    p50: float = math.nan
+    p99: float = math.nan
+    max: float = math.nan
+
+    @classmethod
+    def of(cls, samples: Sequence[float]) -> Spread:
+        if len(samples) == 0:
+            return cls()
+        a = np.asarray(samples, dtype=np.float64)
+        return cls(float(np.median(a)), float(np.percentile(a, 99)), float(np.max(a)))
+
+
+def value_text(value: Any) -> str:
+    """The KeyValue text of a value: floats with 6 significant digits, the rest as str."""
+    if isinstance(value, (float, np.floating)):
+        return f'{float(value):.6g}'
+    return str(value)
+
+
+def key_values(values: Mapping[str, Any]) -> list[KeyValue]:
+    """KeyValues of ``values`` in their order (``value_text`` of each)."""
+    return [KeyValue(key=k, value=value_text(v)) for k, v in values.items()]
+
+
+@dataclass(frozen=True)
+class PeriodSummary:
+    """What the node's status callback reports from: the period since the last periodic
+    report (``event``: an event report inside that period, which goes on)."""
+
+    elapsed: float                          # length of the period so far [s]
+    cpu_share: float                        # process CPU time / elapsed [-] (1.0 = one core)
+    counts: Mapping[str, int]               # per-period counts (count() and tick())
+    spreads: Mapping[str, Spread]           # per-period samples by series
+    events: tuple[str, ...]                 # recent event texts of the period, oldest first
+    event_count: int                        # events of the period (also those not kept)
+    totals: Mapping[str, int]               # counters since the node started
+    event: bool = False
+    now: float = 0.0                        # clock time of the summary [s]
+
+    def rate(self, name: str) -> float:
+        """Per-period count ``name`` per second [1/s]."""
+        return self.counts.get(name, 0) / self.elapsed
+
+    def spread(self, series: str) -> Spread:
+        return self.spreads.get(series, Spread())
+
+    def total_values(self) -> dict[str, int]:
+        """``{'<name>_total': count}`` of every counter, in declaration order."""
+        return {f'{name}_total': n for name, n in self.totals.items()}
+
+    def event_text(self, separator: str = ' | ') -> str:
+        return separator.join(self.events)
+
+
+class NodeDiagnostics:
+    """Counters, event log and per-period statistics of one node (thread-safe: a node may
+    count from a pacing thread and report from the executor).
+
+    ``counters``: the names of the totals, declared up front so that every report carries
+    them (zero included) in a fixed order. ``clock`` [s] and ``cpu_clock`` [s] are
+    injectable for tests.
+    """
+
+    def __init__(self, counters: Iterable[str] = (), *,
+                 min_event_interval: float = EVENT_MIN_INTERVAL, keep: int = RECENT_EVENTS,
+                 clock: Clock = time.monotonic, cpu_clock: Clock = time.process_time) -> None:
+        self._lock = threading.Lock()
+        self._clock = clock
+        self._cpu_clock = cpu_clock
+        self.min_event_interval = min_event_interval
+        self.counters: dict[str, int] = {name: 0 for name in counters}
+        self._recent: deque[str] = deque(maxlen=keep)
+        self._event_count = 0
+        # -inf: the first event is reported at once, whatever the clock's origin
+        self._last_event = -math.inf
+        self._counts: dict[str, int] = {}
+        self._samples: dict[str, list[float]] = {}
+        self._period_start = clock()
+        self._cpu_start = cpu_clock()
+
+    # -- counting
+    def count(self, name: str, n: int = 1) -> int:
+        """Add ``n`` to total ``name`` and to its per-period count; returns the total."""
+        with self._lock:
+            total = self.counters.get(name, 0) + n
+            self.counters[name] = total
+            self._counts[name] = self._counts.get(name, 0) + n
+            return total
+
+    def tick(self, name: str, n: int = 1) -> None:
+        """Add ``n`` to the per-period count ``name`` only (no total is published)."""
+        with self._lock:
+            self._counts[name] = self._counts.get(name, 0) + n
+
+    def sample(self, series: str, value: float) -> None:
+        """One sample of ``series`` (its unit is the caller's: seconds by convention)."""
+        with self._lock:
+            self._samples.setdefault(series, []).append(value)
+
+    # -- events
+    def event(self, text: str) -> bool:
+        """Log an event; True when a report is due now (the last event report is at least
+        min_event_interval old), which the caller then publishes."""
+        with self._lock:
+            self._recent.append(text)
+            self._event_count += 1
+        return self.report_due()
+
+    def report_due(self) -> bool:
+        """True (and the throttle restarted) when an event report may go out now."""
+        now = self._clock()
+        with self._lock:
+            if now - self._last_event < self.min_event_interval:
+                return False
+            self._last_event = now
+            return True
+
+    # -- periods
+    def summary(self, event: bool = True) -> PeriodSummary:
+        """The period so far, which goes on (an event report)."""
+        with self._lock:
+            return self._summary(self._clock(), event)
+
+    def close_period(self) -> PeriodSummary:
+        """The whole period (for the periodic report), and a new one started: per-period
+        counts, samples and events cleared, totals kept. One step under the lock, so that a
+        sample taken meanwhile by another thread lands in one period or the other."""
+        now = self._clock()
+        with self._lock:
+            summary = self._summary(now, event=False)
+            self._period_start = now
+            self._cpu_start = self._cpu_clock()
+            self._counts = {}
+            self._samples = {}
+            self._recent.clear()
+            self._event_count = 0
+            return summary
+
+    def _summary(self, now: float, event: bool) -> PeriodSummary:
+        elapsed = max(now - self._period_start, 1e-9)
+        return PeriodSummary(
+            elapsed=elapsed, cpu_share=(self._cpu_clock() - self._cpu_start) / elapsed,
+            counts=dict(self._counts), spreads={k: Spread.of(v) for k, v in self._samples.items()},
+            events=tuple(self._recent), event_count=self._event_count,
+            totals=dict(self.counters), event=event, now=now)
+
+
+class InputPeriod:
+    """The input period [s] learnt from message stamps [ns]: the lower envelope of the stamp
+    steps, since a lost message (two periods) or a pause is not a period; it creeps up
+    slowly (``creep`` of each step below ``max_ratio`` periods) if the rate really drops."""
+
+    def __init__(self, initial: float, *, floor: float = 1e-5, creep: float = 1e-3,
+                 max_ratio: float = 5.0) -> None:
+        self.period = initial
+        self._floor = floor
+        self._creep = creep
+        self._max_ratio = max_ratio
+        self._last_ns: int | None = None
+
+    def update(self, stamp_ns: int) -> float:
+        """Learn from one stamp [ns]; returns the period [s]."""
+        last, self._last_ns = self._last_ns, stamp_ns
+        if last is not None and stamp_ns > last:
+            dt = (stamp_ns - last) * 1e-9
+            if dt < self.period:
+                self.period = max(dt, self._floor)
+            elif dt < self._max_ratio * self.period:
+                self.period += self._creep * (dt - self.period)
+        return self.period
+
+
+class StaleWatch:
+    """Input arrivals and staleness: ``stale`` once marked, until the next arrival; measures
+    the silence [s] that an arrival ends. It counts nothing: the node counts stale events
+    and resumes in its NodeDiagnostics, the one source of its totals."""
+
+    def __init__(self, clock: Clock = time.monotonic) -> None:
+        self._clock = clock
+        self.last_arrival = math.nan        # monotonic [s]; NaN before the first input
+        self.stale = False
+        self.last_silence = math.nan        # [s]
+
+    @property
+    def seen(self) -> bool:
+        return math.isfinite(self.last_arrival)
+
+    def arrived(self) -> float | None:
+        """An input arrived now; returns the silence [s] it ends if the input was stale."""
+        now = self._clock()
+        silence = None
+        if self.stale:
+            self.stale = False
+            silence = self.last_silence = now - self.last_arrival
+        self.last_arrival = now
+        return silence
+
+    def age(self) -> float:
+        """Time since the last input [s] (inf before the first)."""
+        return self._clock() - self.last_arrival if self.seen else math.inf
+
+    def mark_stale(self) -> bool:
+        """Mark the input stale; True if it was not already (a new stale event)."""
+        if self.stale:
+            return False
+        self.stale = True
+        return True
+
+
+# --------------------------------------------------------------------------- rclpy part
+
+StatusBuilder = Callable[[PeriodSummary], Sequence[DiagnosticStatus]]
+
+
+class DiagnosticsReporter:
+    """Publishes the node's DiagnosticArray every ``period`` [s] and on due events.
+
+    ``build`` turns a PeriodSummary into the node's statuses (level, message and values are
+    the node's). The periodic report closes the period; event reports do not.
+    """
+
+    def __init__(self, node: Any, build: StatusBuilder, period: float,
+                 diagnostics: NodeDiagnostics | None = None, *,
+                 topic: str = DIAGNOSTICS_TOPIC) -> None:
+        self._node = node
+        self._build = build
+        self.state = diagnostics if diagnostics is not None else NodeDiagnostics()
+        self.publisher = node.create_publisher(DiagnosticArray, topic, DIAGNOSTICS_QUEUE_DEPTH)
+        self._timer = node.create_timer(period, self.publish)
+
+    @property
+    def counters(self) -> dict[str, int]:
+        return self.state.counters
+
+    def set_period(self, period: float) -> None:
+        """A new report period [s] (the diagnostics_period parameter changed)."""
+        self._timer.cancel()
+        self._node.destroy_timer(self._timer)
+        self._timer = self._node.create_timer(period, self.publish)
+
+    def publish(self, event: bool = False) -> None:
+        """Build and publish a report now; a periodic one (not ``event``) closes the period."""
+        summary = self.state.summary() if event else self.state.close_period()
+        arr = DiagnosticArray()
+        arr.header.stamp = self._node.get_clock().now().to_msg()
+        arr.status = list(self._build(summary))
+        self.publisher.publish(arr)
+
+    def event(self, text: str) -> None:
+        """Log an event and publish an event report if one is due."""
+        if self.state.event(text):
+            self.publish(event=True)
+
+    def report_if_due(self) -> None:
+        """Publish an event report if one is due (a change of state without a text)."""
+        if self.state.report_due():
+            self.publish(event=True)
+
+
+class OneShotTimer:
+    """A timer that fires once ``timeout`` [s] after it was last armed (re-armed by every
+    input message); firing disarms it until the next ``arm``."""
+
+    def __init__(self, node: Any, callback: Callable[[], None], timeout: float) -> None:
+        self._node = node
+        self._callback = callback
+        self._timer = node.create_timer(timeout, self._fire, autostart=False)
+
+    @property
+    def timeout(self) -> float:
+        """The armed timeout [s]."""
+        return self._timer.timer_period_ns * 1e-9
+
+    def arm(self, timeout: float, tolerance: float = 0.0) -> None:
+        """Restart the countdown; the timer is rebuilt only if ``timeout`` [s] differs from
+        the current one by more than ``tolerance`` (relative), since a rebuild costs more
+        than a reset on the 1 kHz path."""
+        if abs(self._timer.timer_period_ns - timeout * 1e9) > max(tolerance * timeout * 1e9, 1.0):
+            self._node.destroy_timer(self._timer)
+            self._timer = self._node.create_timer(timeout, self._fire)
+        else:
+            self._timer.reset()
+
+    def cancel(self) -> None:
+        self._timer.cancel()
+
+    def _fire(self) -> None:
+        self._timer.cancel()
+        self._callback()
