@@ -59,7 +59,7 @@ def time_compiled(est: PoseEstimator, run, rate: float, repeats: int) -> tuple[f
         t0 = time.perf_counter()
         try:
             est.model.kernels.run(x, P, h, U, Z, M, np.zeros(3), est.Sf, est.Sh, est.model.p,
-                                  est.cfg, 1, 0, *ws.arrays(), X_out, np.zeros((0, n, n)),
+                                  est.kernel_cfg, 1, 0, *ws.arrays(), X_out, np.zeros((0, n, n)),
                                   info, innov)
         except ArithmeticError:  # a model kernel divided by zero: the run diverged
             return np.nan, np.nan, False

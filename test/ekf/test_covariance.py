@@ -164,7 +164,7 @@ def test_estimate_returns_the_published_covariance(models, name):
                  ekf2_constraint_variance=CONSTRAINT, initial_state='x0')
     est = PoseEstimator(cfg, models[name])
     z = np.empty(2)
-    est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)
+    est.model.functions.h(np.ascontiguousarray(est.x0), est.model.p, z)
     rng = np.random.default_rng(2)
     for k in range(50):
         est.step(k * 1e-3, z + rng.normal(0.0, 2e-4, 2), (1e6, 0.0))

@@ -110,8 +110,8 @@ def test_recovery_from_the_last_good_state(pend_model):
     est = PoseEstimator(make_config(recovery='last_good'), pend_model)
     t, theta, _, z = measurements()
     feed(est, t, z, 0, 1000)
-    good = est._good_x.copy()
-    assert est._has_good
+    assert est.last_good.state() is not None
+    good = est.last_good.state().x.copy()
     est.P[:, :] = np.nan
     rep = est.step(float(t[1000]), z[1000], (0.0, 0.0))
     assert rep.status is EstimatorStatus.RECOVERED
@@ -276,7 +276,7 @@ def test_open_loop_is_prediction_only(pend_model):
     ws = kn.FilterWorkspace.allocate(2, 2, 5)
     for k in range(1, 201):
         pend_model.kernels.predict(x, P, 1e-3, u[k - 1], u[k], np.zeros(3), est.Sf, PEND_P,
-                                   est.cfg, *ws.predict_arrays())
+                                   est.kernel_cfg, *ws.predict_arrays())
     np.testing.assert_allclose(res.x[-1], x, rtol=1e-13)
     assert np.all(res.flags[1:] & kn.FLAG_NO_MEASUREMENT)
     assert res.P[-1, 0, 0] > res.P[0, 0, 0] * 0.0 and np.isnan(res.nis[1:]).all()

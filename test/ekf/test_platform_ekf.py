@@ -106,7 +106,7 @@ def test_filterpy_twin_agrees_step_by_step(run, models, model, rate, steps, pred
     D = np.empty((steps, est.model.n))
     for k in range(1, steps + 1):
         flags = est.model.kernels.step(x, P, h, U[k - 1], U[k], w, Z[k], ones, est.Sf, est.Sh,
-                                       est.model.p, est.cfg, *ws.arrays())
+                                       est.model.p, est.kernel_cfg, *ws.arrays())
         assert flags == 0
         twin.step(h, U[k - 1], U[k], Z[k])
         X[k - 1] = x

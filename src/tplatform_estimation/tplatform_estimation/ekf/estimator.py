@@ -1,4 +1,4 @@
-"""The pose estimator: EKF2/EKF3 state, health checks and recovery (no rclpy).
+"""The pose estimator: EKF2/EKF3 state, online step and reconfiguration (no rclpy).
 
 :class:`PoseEstimator` owns one filter (model, preallocated workspace, state
 x, P) and offers
@@ -6,123 +6,37 @@ x, P) and offers
 * :meth:`PoseEstimator.step` for the online path: one actuator measurement
   (time [s], l_DE [m], u = v_DE^2 [V^2], validity) -> every update-grid step up
   to that time, in ONE call into compiled code;
-* :meth:`PoseEstimator.run_offline` for a whole recorded trajectory (the loop
-  runs in compiled code; Python only re-enters to recover from divergence);
+* :meth:`PoseEstimator.run_offline` for a whole recorded trajectory
+  (:mod:`tplatform_estimation.ekf.offline`);
 * :meth:`PoseEstimator.reset`, :meth:`PoseEstimator.set_state`,
   :meth:`PoseEstimator.reconfigure` and :meth:`PoseEstimator.estimate`.
 
-Bad input never raises on the step path: it is reported in :class:`StepReport`
-(status + text) and handled as documented on :class:`EstimatorStatus`.
+Re-initialisation (first measurement, divergence, input gap) follows the one rule
+of :mod:`tplatform_estimation.ekf.recovery`. Bad input never raises on the step
+path: it is reported in :class:`StepReport` (status + text) and handled as
+documented on :class:`EstimatorStatus`. The report types live in
+:mod:`tplatform_estimation.ekf.reports` and are importable from here.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from enum import Enum
 
 import numpy as np
 
 from tplatform_estimation.ekf import kernels as kn
+from tplatform_estimation.ekf import offline
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.covariance import (CovarianceSettings, ros_pose_covariance,
                                                  ros_twist_covariance)
-from tplatform_estimation.ekf.models import EstimatorModel, build_model, full_trajectory
+from tplatform_estimation.ekf.kernel_args import AdvanceCall, FilterSettings, OnlineMeasurements
+from tplatform_estimation.ekf.models import EstimatorModel, build_model
+from tplatform_estimation.ekf.recovery import (LastGoodTracker, RecoveryEvent, no_last_good,
+                                               reinitialise)
+from tplatform_estimation.ekf.reports import (Estimate, EstimatorStatus, OfflineResult,
+                                              StepReport, chi2_band, describe_flags)
 
-
-
-class EstimatorStatus(str, Enum):
-    """What the last step did; the text of a :class:`StepReport` gives the details."""
-
-    WAITING = 'waiting'                # no measurement yet (after start or reset)
-    INITIALISED = 'initialised'        # first measurement: state set (kinematic or x0)
-    OK = 'ok'                          # predicted and updated with both lengths
-    PARTIAL_INPUT = 'partial_input'    # one length invalid: updated with the other
-    NO_VALID_INPUT = 'no_valid_input'  # no valid length: prediction only (open loop)
-    INVALID_INPUT = 'invalid_input'    # non-finite voltage: previous input held
-    RK45_LIMIT = 'rk45_limit'          # RK45 substep bound hit (estimate still used)
-    BAD_TIMESTAMP = 'bad_timestamp'    # measurement not after the previous one: dropped
-    RECOVERED = 'recovered'            # diverged or input gap: re-initialised this step
-
-    @property
-    def valid(self) -> bool:
-        """Whether an estimate produced with this status may be used downstream."""
-        return self in (EstimatorStatus.OK, EstimatorStatus.PARTIAL_INPUT,
-                        EstimatorStatus.RK45_LIMIT, EstimatorStatus.INVALID_INPUT)
-
-
-@dataclass
-class StepReport:
-    """Outcome of one :meth:`PoseEstimator.step` call."""
-
-    status: EstimatorStatus
-    text: str
-    steps: int = 0             # update-grid steps taken (0: nothing new to publish)
-    flags: int = 0             # OR of the kernels' FLAG_* over the steps
-    stamp: float = math.nan    # time of the estimate after the call [s]
-
-
-@dataclass
-class Estimate:
-    """The current estimate as [q; q_dot] with its 6x6 covariance (SI)."""
-
-    t: float
-    q: np.ndarray
-    q_dot: np.ndarray
-    covariance: np.ndarray
-    model: str
-    innovation: np.ndarray
-    nis: float
-    valid: bool
-
-
-@dataclass
-class RecoveryEvent:
-    """A re-initialisation: when, why and from what."""
-
-    t: float
-    reason: str
-    source: str  # 'kinematic', 'last_good' or 'x0'
-    index: int = -1  # grid index (offline runs)
-
-
-@dataclass
-class OfflineResult:
-    """Output of :meth:`PoseEstimator.run_offline` on the update grid."""
-
-    t: np.ndarray            # grid times [s], (K,)
-    x: np.ndarray            # model states (K, n)
-    full: np.ndarray         # [q; q_dot] (K, 6)
-    flags: np.ndarray        # FLAG_* per step (K,), int
-    nis: np.ndarray          # NIS per step (K,), NaN without update
-    nis_mean: np.ndarray     # windowed mean NIS/dof (K,)
-    substeps: np.ndarray     # integrator substeps per step (K,)
-    innovation: np.ndarray   # (K, m)
-    P: np.ndarray | None     # (K, n, n) if requested
-    events: list[RecoveryEvent] = field(default_factory=list)
-    model: str = ''
-
-    @property
-    def q(self) -> np.ndarray:
-        return self.full[:, :3]
-
-    @property
-    def q_dot(self) -> np.ndarray:
-        return self.full[:, 3:]
-
-
-def u_from_voltage(v_DE: np.ndarray) -> np.ndarray:
-    """Model input u = [v_DE1^2, v_DE2^2] [V^2] from drive voltages [V] (eq. (8))."""
-    v = np.asarray(v_DE, dtype=np.float64)
-    return v * v
-
-
-def chi2_band(dof: int, window: int, probability: float) -> tuple[float, float]:
-    """Two-sided band of the window mean of NIS/dof for a consistent filter [-]."""
-    from scipy.stats import chi2  # noqa: PLC0415
-    k = dof * window
-    lo = chi2.ppf(0.5 * (1.0 - probability), k) / k
-    hi = chi2.ppf(0.5 * (1.0 + probability), k) / k
-    return float(lo), float(hi)
+__all__ = ['Estimate', 'EstimatorStatus', 'OfflineResult', 'PoseEstimator', 'RecoveryEvent',
+           'StepReport', 'chi2_band', 'describe_flags', 'run_offline']
 
 
 class PoseEstimator:
@@ -140,52 +54,58 @@ class PoseEstimator:
 
     # -- configuration ----------------------------------------------------------------
     def _setup(self) -> None:
-        cfg = self.config
+        """Allocate the arrays of the model's shape, derive the numbers, reset."""
         n, m = self.model.n, self.model.m
-        self.ws = kn.FilterWorkspace.allocate(n, m, cfg.nis_window)
-        self._ws_args = self.ws.arrays()
+        self.ws = kn.FilterWorkspace.allocate(n, m, self.config.nis_window)
         self.x = np.zeros(n)
         self.P = np.eye(n)
-        self._w = np.zeros(3)
-        self._u_last = np.zeros(2)
-        self._t_prev = math.nan
-        self._z_prev = np.zeros(m)
-        self._u_prev = np.zeros(2)
-        self._m_prev = np.zeros(m)
-        self._z_new = np.zeros(m)
-        self._u_new = np.zeros(2)
-        self._m_new = np.zeros(m)
-        self._zi = np.zeros(m)
-        self._mi = np.zeros(m)
-        self._ui = np.zeros(2)
-        self._cand_x = np.zeros(n)
-        self._cand_P = np.zeros((n, n))
-        self._good_x = np.zeros(n)
-        self._good_P = np.zeros((n, n))
+        self._t_prev = math.nan       # time of the previous measurement [s]
+        self.meas = OnlineMeasurements.allocate(m)
+        self.last_good = LastGoodTracker(n)
         self._apply_numbers()
         self.recoveries: list[RecoveryEvent] = []
         self.reset()
 
     def _apply_numbers(self) -> None:
-        cfg = self.config
+        """The numbers derived from the configuration (no array of the state replaced)."""
+        config = self.config
         n = self.model.n
         sf = np.asarray(self._model_sf(), dtype=np.float64)
         if sf.shape[0] != n:
             raise ValueError(f'S_f has {sf.shape[0]} entries, model {self.model.name} has {n} '
                              'states')
-        self.Sf = sf
-        self.Sh = np.asarray(cfg.S_h, dtype=np.float64)[: self.model.m].copy()
-        self.h = 1.0 / cfg.update_rate
-        nis_steps = max(1, int(round(cfg.nis_alarm_duration * cfg.update_rate)))
-        self.cfg = kn.make_cfg(cfg.integrator, substeps=cfg.substeps, rtol=cfg.rk45_rtol,
-                               atol_x=cfg.rk45_atol_x, atol_P=cfg.rk45_atol_P,
-                               max_substeps=cfg.rk45_max_substeps,
-                               nis_level=cfg.nis_alarm_level, nis_steps=nis_steps)
-        self.x0 = self.model.state_from_full(np.asarray(cfg.x0))
-        self.P0 = self.model.cov_from_full_diag(np.asarray(cfg.P0))
-        self.nis_band = chi2_band(self.model.m, cfg.nis_window, cfg.nis_band_probability)
-        self.covariance_settings = CovarianceSettings.from_config(cfg, self.model.name,
+        nis_steps = max(1, int(round(config.nis_alarm_duration * config.update_rate)))
+        kernel_cfg = kn.make_cfg(config.integrator, substeps=config.substeps,
+                                 rtol=config.rk45_rtol, atol_x=config.rk45_atol_x,
+                                 atol_P=config.rk45_atol_P,
+                                 max_substeps=config.rk45_max_substeps,
+                                 nis_level=config.nis_alarm_level, nis_steps=nis_steps)
+        Sh = np.asarray(config.S_h, dtype=np.float64)[: self.model.m].copy()
+        self.settings = FilterSettings(w=np.zeros(3), Sf=sf, Sh=Sh, p=self.model.p,
+                                       kernel_cfg=kernel_cfg)
+        self.h = 1.0 / config.update_rate      # update-grid step [s]
+        self.x0 = self.model.state_from_full(np.asarray(config.x0))
+        self.P0 = self.model.cov_from_full_diag(np.asarray(config.P0))
+        self.nis_band = chi2_band(self.model.m, config.nis_window, config.nis_band_probability)
+        self.covariance_settings = CovarianceSettings.from_config(config, self.model.name,
                                                                    self.nis_band[1])
+        self._advance = AdvanceCall(self.model.kernels.advance, self.x, self.P, self.h,
+                                    self.meas, self.settings, kn.FLAGS_FATAL, self.ws)
+
+    @property
+    def Sf(self) -> np.ndarray:
+        """Diagonal of the process noise S_f (21b) of the model state (n,)."""
+        return self.settings.Sf
+
+    @property
+    def Sh(self) -> np.ndarray:
+        """Diagonal of the measurement noise S_h (23) (m,) [m^2]."""
+        return self.settings.Sh
+
+    @property
+    def kernel_cfg(self) -> np.ndarray:
+        """The float vector of the compiled kernels (layout CFG_* of ekf.constants)."""
+        return self.settings.kernel_cfg
 
     def _model_sf(self) -> tuple[float, ...]:
         if self.model.name in ('EKF2', 'EKF3'):
@@ -249,7 +169,7 @@ class PoseEstimator:
         compilation; this estimator's state is untouched."""
         est = PoseEstimator(self.config.replace(initial_state='x0'), self.model)
         z = np.zeros(est.model.m)
-        est.model.raw[2](np.ascontiguousarray(est.x0), est.model.p, z)     # h(x0) [m]
+        est.model.functions.h(np.ascontiguousarray(est.x0), est.model.p, z)     # h(x0) [m]
         h = 1.0 / est.config.update_rate
         est.step(0.0, z, (0.0, 0.0))
         est.step(h, z, (0.0, 0.0))
@@ -272,9 +192,7 @@ class PoseEstimator:
         self.initialised = False
         self.t = math.nan
         self._t_prev = math.nan
-        self._has_cand = False
-        self._has_good = False
-        self._cand_t = -math.inf
+        self.last_good.clear()
         self.status = EstimatorStatus.WAITING
         self.status_text = 'waiting for the first actuator measurement'
 
@@ -310,7 +228,7 @@ class PoseEstimator:
         self.x[:] = x
         self.P[:, :] = P
         self.ws.reset_monitor()
-        self._has_cand = False
+        self.last_good.drop_candidate()
         note = ' (EKF2: q_y, q_y_dot follow from (14))' if self.model.name == 'EKF2' else ''
         self.status_text = 'state set' + note
         return True, 'ok' + note
@@ -346,9 +264,10 @@ class PoseEstimator:
         self.ws.aux[kn.AUX_GRID_K] = 1.0
 
     def _clean_input(self, z, u, valid) -> tuple[bool, str]:
-        """Copy into _z_new/_u_new/_m_new; returns (u was bad, text). Plain float code:
-        this runs once per measurement on the online path."""
+        """Copy into the new measurement of ``meas``; returns (u was bad, text). Plain
+        float code: this runs once per measurement on the online path."""
         m = self.model.m
+        meas = self.meas
         notes = []
         lo, hi = self.model.z_low, self.model.z_high
         try:
@@ -365,8 +284,8 @@ class PoseEstimator:
             if ok and not (lo < zr < hi):  # False for NaN too
                 notes.append(f'l_DE{r + 1} = {zr!r} not plausible')
                 ok = False
-            self._z_new[r] = zr if math.isfinite(zr) else 0.0
-            self._m_new[r] = 1.0 if ok else 0.0
+            meas.z_new[r] = zr if math.isfinite(zr) else 0.0
+            meas.m_new[r] = 1.0 if ok else 0.0
         try:
             uu = [float(v) for v in u]
         except (TypeError, ValueError):
@@ -374,25 +293,15 @@ class PoseEstimator:
         bad_u = len(uu) != 2 or not all(math.isfinite(v) and v >= 0.0 for v in uu)
         if bad_u:
             notes.append(f'input u = {uu!r} invalid, previous input held')
-            self._u_new[:] = self._u_prev if self.initialised else 0.0
+            meas.u_new[:] = meas.u_prev if self.initialised else 0.0
         else:
-            self._u_new[0] = uu[0]
-            self._u_new[1] = uu[1]
+            meas.u_new[0] = uu[0]
+            meas.u_new[1] = uu[1]
         return bad_u, '; '.join(notes)
 
     def _commit_measurement(self, t: float) -> None:
         self._t_prev = t
-        self._z_prev[:] = self._z_new
-        self._u_prev[:] = self._u_new
-        self._m_prev[:] = self._m_new
-
-    def _initial_state(self, z: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, str]:
-        if self.config.initial_state == 'kinematic' and self.model.kinematic is not None \
-                and np.all(mask > 0.5):
-            x = self.model.kinematic(z.copy(), self.x0.copy())
-            if x is not None and np.all(np.isfinite(x)):
-                return np.asarray(x, dtype=np.float64), 'kinematic'
-        return self.x0.copy(), 'x0'
+        self.meas.commit()
 
     def step(self, t: float, z, u, valid=None) -> StepReport:
         """Process one actuator measurement.
@@ -406,12 +315,13 @@ class PoseEstimator:
                                 'not finite: dropped')
         bad_u, note = self._clean_input(z, u, valid)
         if not self.initialised:
-            x, source = self._initial_state(self._z_new, self._m_new)
-            self.x[:] = x
-            self.P[:, :] = self.P0
+            source = reinitialise(self.x, self.P, model=self.model,
+                                  kinematic=self.config.initial_state == 'kinematic',
+                                  z=self.meas.z_new, mask=self.meas.m_new, guess=self.x0,
+                                  last_good=no_last_good, x0=self.x0, P0=self.P0)
             self.ws.reset_monitor()
             self._anchor_grid(t)
-            self._u_last[:] = self._u_new
+            self.meas.u_last[:] = self.meas.u_new
             self._commit_measurement(t)
             self.initialised = True
             self.t = t
@@ -430,11 +340,7 @@ class PoseEstimator:
             return self._report(EstimatorStatus.RECOVERED, reason + ': re-initialised from '
                                 + self.recoveries[-1].source, stamp=t)
         try:
-            steps, flags, t_last = self.model.kernels.advance(
-                self.x, self.P, self.h, self._t_prev, self._u_prev, self._z_prev, self._m_prev,
-                t, self._u_new, self._z_new, self._m_new, self._u_last, self._w, self.Sf,
-                self.Sh, self.model.p, self.cfg, kn.FLAGS_FATAL, *self._ws_args, self._zi,
-                self._mi, self._ui)
+            steps, flags, t_last = self._advance(self._t_prev, t)
         except ArithmeticError:
             # a model kernel compiled with Python's error model raised (e.g. 1/0 at a
             # diverged state): same as a non-finite state
@@ -450,7 +356,8 @@ class PoseEstimator:
             return self._report(EstimatorStatus.RECOVERED, f'{reason}: re-initialised from '
                                 f'{self.recoveries[-1].source}', steps=steps, flags=flags,
                                 stamp=t)
-        self._remember_good(t_last)
+        self.last_good.observe(t_last, self.x, self.P, self.config.last_good_interval,
+                               nis_alarm_running=self.ws.aux[kn.AUX_NIS_RUN] > 0.0)
         if bad_u:
             status = EstimatorStatus.INVALID_INPUT
         elif flags & kn.FLAG_NO_MEASUREMENT:
@@ -471,51 +378,25 @@ class PoseEstimator:
             self.status_text = text
         return StepReport(status=status, text=text, steps=steps, flags=flags, stamp=stamp)
 
-    def _remember_good(self, t: float) -> None:
-        # two stages: a healthy state becomes "last good" only after last_good_interval,
-        # so a divergence that is just starting does not poison the fallback
-        if self.ws.aux[kn.AUX_NIS_RUN] > 0.0:
-            return
-        if t - self._cand_t >= self.config.last_good_interval:
-            if self._has_cand:
-                self._good_x[:] = self._cand_x
-                self._good_P[:, :] = self._cand_P
-                self._has_good = True
-            self._cand_x[:] = self.x
-            self._cand_P[:, :] = self.P
-            self._cand_t = t
-            self._has_cand = True
-
     def _recover(self, t: float, reason: str) -> None:
-        source = ''
-        guess = self.x.copy() if np.all(np.isfinite(self.x)) else self.x0.copy()
-        if self.config.recovery == 'kinematic' and self.model.kinematic is not None \
-                and np.all(self._m_new > 0.5):
-            x = self.model.kinematic(self._z_new.copy(), guess)
-            if x is not None and np.all(np.isfinite(x)):
-                self.x[:] = x
-                self.P[:, :] = self.P0
-                source = 'kinematic'
-        if not source and self._has_good:
-            self.x[:] = self._good_x
-            self.P[:, :] = self._good_P
-            source = 'last_good'
-        if not source:
-            self.x[:] = self.x0
-            self.P[:, :] = self.P0
-            source = 'x0'
+        """Re-initialise at time t [s] by the rule of ekf.recovery (the fallback is the
+        tracked last good state) and restart the grid, the NIS monitor and the tracker."""
+        source = reinitialise(self.x, self.P, model=self.model,
+                              kinematic=self.config.recovery == 'kinematic',
+                              z=self.meas.z_new, mask=self.meas.m_new, guess=self.x,
+                              last_good=self.last_good.state, x0=self.x0, P0=self.P0)
         self.ws.reset_monitor()
         self._anchor_grid(t)
-        self._u_last[:] = self._u_new
-        self._has_cand = False
-        self._cand_t = -math.inf
+        self.meas.u_last[:] = self.meas.u_new
+        self.last_good.restart()
         self.t = t
         self.recoveries.append(RecoveryEvent(t=t, reason=reason, source=source))
 
     # -- offline -------------------------------------------------------------------------
     def run_offline(self, t, z, u, valid=None, *, correct: bool = True,
                     keep_covariance: bool = False, x_init=None, P_init=None) -> OfflineResult:
-        """Filter a recorded trajectory; the loop runs in compiled code.
+        """Filter a recorded trajectory; the loop runs in compiled code
+        (:func:`tplatform_estimation.ekf.offline.run_trajectory`).
 
         t: measurement times [s] (N,), strictly increasing; z: l_DE [m] (N, 2);
         u: [v_DE1^2, v_DE2^2] [V^2] (N, 2); valid: (N, 2) bool or None. The
@@ -523,132 +404,12 @@ class PoseEstimator:
         linearly onto it. ``correct=False`` gives the open-loop model (same model
         and integrator, no update). The initial state is ``x_init`` or, as in
         :meth:`step`, from ``initial_state``. Divergence is recovered from as online.
-        The estimator's own online state is left untouched except its config use.
+        The estimator's own online state is left untouched.
         """
-        t = np.asarray(t, dtype=np.float64).reshape(-1)
-        z = np.asarray(z, dtype=np.float64).reshape(t.shape[0], -1)
-        u = np.asarray(u, dtype=np.float64).reshape(t.shape[0], 2)
-        m, n = self.model.m, self.model.n
-        if t.shape[0] < 2 or not np.all(np.diff(t) > 0.0) or not np.all(np.isfinite(t)):
-            raise ValueError('run_offline: t needs at least 2 finite, strictly increasing times')
-        mask = np.ones((t.shape[0], m), dtype=bool) if valid is None else \
-            np.asarray(valid, dtype=bool).reshape(t.shape[0], m).copy()
-        with np.errstate(invalid='ignore'):
-            mask &= np.isfinite(z[:, :m]) & (z[:, :m] > self.model.z_low) \
-                & (z[:, :m] < self.model.z_high)
-        zc = np.where(mask, z[:, :m], 0.0)
-        uc = _forward_fill(u)
-        h = self.h
-        K = int(math.floor((t[-1] - t[0]) / h * (1.0 + 1e-12) + 1e-9)) + 1
-        grid = t[0] + h * np.arange(K)
-        Zg = np.ascontiguousarray(np.stack([np.interp(grid, t, zc[:, r]) for r in range(m)], 1))
-        Ug = np.ascontiguousarray(np.stack([np.interp(grid, t, uc[:, i]) for i in range(2)], 1))
-        Mg = np.ascontiguousarray(np.stack(
-            [(np.interp(grid, t, mask[:, r].astype(float)) > 1.0 - 1e-12).astype(float)
-             for r in range(m)], 1))
-        ws = kn.FilterWorkspace.allocate(n, m, self.config.nis_window)
-        args = ws.arrays()
-        x = np.empty(n)
-        P = np.empty((n, n))
-        events: list[RecoveryEvent] = []
-        if x_init is not None:
-            x[:] = np.asarray(x_init, dtype=np.float64).reshape(n)
-        else:
-            x[:], source = self._initial_state(Zg[0], Mg[0])
-        P[:, :] = self.P0 if P_init is None else np.asarray(P_init, dtype=np.float64)
-        X_out = np.empty((K, n))
-        P_out = np.empty((K if keep_covariance else 0, n, n))
-        info_out = np.zeros((K, kn.INFO_SIZE))
-        innov_out = np.full((K, m), np.nan)
-        X_out[0] = x
-        if keep_covariance:
-            P_out[0] = P
-        info_out[0, kn.INFO_NIS] = np.nan
-        cfg = self.cfg.copy()
-        cfg[kn.CFG_CORRECT] = 1.0 if correct else 0.0
-        stop_mask = kn.FLAGS_FATAL if correct else (kn.FLAG_NONFINITE | kn.FLAG_P_NOT_PD)
-        lag = max(1, int(round(self.config.last_good_interval / h)))
-        k = 1
-        while k < K:
-            ws.aux[kn.AUX_PROGRESS] = k - 1
-            try:
-                k_stop = self.model.kernels.run(x, P, h, Ug, Zg, Mg, self._w, self.Sf, self.Sh,
-                                                self.model.p, cfg, k, stop_mask, *args, X_out,
-                                                P_out, info_out, innov_out)
-            except ArithmeticError:
-                # a model kernel raised (1/0 at a diverged state): that step is non-finite
-                k_stop = int(ws.aux[kn.AUX_PROGRESS]) + 1
-                info_out[k_stop, kn.INFO_FLAGS] = kn.FLAG_NONFINITE
-                info_out[k_stop, kn.INFO_NIS] = np.nan
-            if k_stop >= K:
-                break
-            reason = describe_flags(int(info_out[k_stop, kn.INFO_FLAGS]) & stop_mask)
-            source = self._recover_offline(x, P, Zg[k_stop], Mg[k_stop], X_out, P_out,
-                                           info_out, k_stop, lag, correct)
-            ws.reset_monitor()
-            events.append(RecoveryEvent(t=float(grid[k_stop]), reason=reason, source=source,
-                                        index=k_stop))
-            X_out[k_stop] = x
-            if keep_covariance:
-                P_out[k_stop] = P
-            k = k_stop + 1
-        flags = info_out[:, kn.INFO_FLAGS].astype(np.int64)
-        return OfflineResult(t=grid, x=X_out, full=full_trajectory(self.model, X_out),
-                             flags=flags, nis=info_out[:, kn.INFO_NIS],
-                             nis_mean=info_out[:, kn.INFO_NIS_MEAN],
-                             substeps=info_out[:, kn.INFO_SUBSTEPS], innovation=innov_out,
-                             P=P_out if keep_covariance else None, events=events,
-                             model=self.model.name)
-
-    def _recover_offline(self, x, P, z, mask, X_out, P_out, info_out, k, lag,
-                         correct) -> str:
-        if correct and self.config.recovery == 'kinematic' and self.model.kinematic is not None \
-                and np.all(mask > 0.5):
-            guess = X_out[k - 1] if np.all(np.isfinite(X_out[k - 1])) else self.x0
-            xk = self.model.kinematic(z.copy(), guess.copy())
-            if xk is not None and np.all(np.isfinite(xk)):
-                x[:] = xk
-                P[:, :] = self.P0
-                return 'kinematic'
-        j = k - lag
-        while j >= 0:
-            fl = int(info_out[j, kn.INFO_FLAGS])
-            if not (fl & kn.FLAGS_FATAL) and np.all(np.isfinite(X_out[j])):
-                x[:] = X_out[j]
-                P[:, :] = P_out[j] if P_out.shape[0] > j else self.P0
-                return 'last_good'
-            j -= lag
-        x[:] = self.x0
-        P[:, :] = self.P0
-        return 'x0'
-
-
-def _forward_fill(u: np.ndarray) -> np.ndarray:
-    """Replace non-finite rows of u by the last finite row (zeros before the first)."""
-    out = np.array(u, dtype=np.float64)
-    last = np.zeros(out.shape[1])
-    for k in range(out.shape[0]):
-        if np.all(np.isfinite(out[k])) and np.all(out[k] >= 0.0):
-            last = out[k]
-        else:
-            out[k] = last
-    return out
-
-
-_FLAG_TEXT = (
-    (kn.FLAG_NONFINITE, 'state or covariance not finite'),
-    (kn.FLAG_P_NOT_PD, 'covariance not positive definite'),
-    (kn.FLAG_NIS_ALARM, 'NIS above the alarm level for nis_alarm_duration'),
-    (kn.FLAG_S_NOT_PD, 'innovation covariance not positive definite, update skipped'),
-    (kn.FLAG_RK45_LIMIT, 'RK45 substep bound reached'),
-    (kn.FLAG_NO_MEASUREMENT, 'no valid actuator length, prediction only'),
-    (kn.FLAG_PARTIAL_MEASUREMENT, 'one actuator length invalid, updated with the other'),
-)
-
-
-def describe_flags(flags: int) -> str:
-    """Human-readable text of a FLAG_* mask ('' for none)."""
-    return '; '.join(text for bit, text in _FLAG_TEXT if flags & bit)
+        return offline.run_trajectory(self.model, self.config, self.settings, self.h, self.x0,
+                                      self.P0, t, z, u, valid, correct=correct,
+                                      keep_covariance=keep_covariance, x_init=x_init,
+                                      P_init=P_init)
 
 
 def run_offline(config: PoseEstimatorConfig, t, l_DE, u, valid=None, *,

@@ -3,8 +3,8 @@
 :class:`FilterpyTwin` keeps its own state. Its prediction is an independent
 numpy implementation of (21a)-(21b) with the same integrator (forward Euler
 or RK4, same substeps, same linear interpolation of u) calling the model's
-raw njit kernels one by one; the predicted (x^-, P^-) are handed to filterpy,
-whose ``update`` performs (23) in Joseph form (with its explicit inverse of S).
+njit kernels one by one (``model.functions``); the predicted (x^-, P^-) are
+handed to filterpy, whose ``update`` performs (23) in Joseph form (with its explicit inverse of S).
 Agreement with :class:`~tplatform_estimation.ekf.estimator.PoseEstimator`
 step by step checks the compiled filter; timing it gives the speed-up.
 """
@@ -28,10 +28,10 @@ class FilterpyTwin:
         if prediction == 'numpy' and integrator not in ('fwe', 'rk4'):
             raise ValueError(f"twin integrator {integrator!r}: only 'fwe' and 'rk4' in numpy")
         self.prediction = prediction
-        if not model.raw:
-            raise ValueError(f'model {model.name} carries no raw kernels for the twin')
+        if model.functions is None:
+            raise ValueError(f'model {model.name} carries no model functions for the twin')
         self.model = model
-        self.f, self.A, self.h, self.C = model.raw
+        self.f, self.A, self.h, self.C = model.functions
         self.n, self.m = model.n, model.m
         self.p = model.p
         self.Sf = np.diag(np.asarray(Sf, dtype=np.float64))

@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import fsolve, least_squares
+from tplatform_core import model as platform
 
 #: Residual norm [m] above which a kinematic solution counts as failed.
 KINEMATIC_RESIDUAL_TOL = 1e-6
@@ -29,7 +31,6 @@ class KinematicInverter:
     """Solve (3) with (14) for q given l_DE (p: platform p-vector)."""
 
     def __init__(self, p: np.ndarray, solver: str = 'fsolve') -> None:
-        from tplatform_core import model as platform  # noqa: PLC0415
         if solver not in ('fsolve', 'least_squares'):
             raise ValueError(f"solver {solver!r} unknown (known: fsolve, least_squares)")
         self.p = np.ascontiguousarray(p, dtype=np.float64)
@@ -61,7 +62,6 @@ class KinematicInverter:
 
     def solve_r(self, z: np.ndarray, r_guess: np.ndarray) -> tuple[np.ndarray, bool, float]:
         """r with l_DE(q(r)) = z [m], from r_guess; returns (r, success, residual [m])."""
-        from scipy.optimize import fsolve, least_squares  # noqa: PLC0415
         z = np.asarray(z, dtype=np.float64)
         r0 = np.asarray(r_guess, dtype=np.float64)
         if not (np.all(np.isfinite(z)) and np.all(np.isfinite(r0))):

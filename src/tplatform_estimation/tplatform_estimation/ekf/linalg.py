@@ -53,23 +53,6 @@ def cholesky_solve_inplace(lower: np.ndarray, k: int, b: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def is_positive_definite(a: np.ndarray, scratch: np.ndarray) -> bool:
-    """True when square symmetric ``a`` admits a Cholesky factorisation (``scratch`` same shape)."""
-    return cholesky_lower(a, a.shape[0], scratch)
-
-
-@njit(cache=True)
-def symmetrise_inplace(a: np.ndarray) -> None:
-    """a <- (a + a^T) / 2, removing the round-off asymmetry of products."""
-    n = a.shape[0]
-    for i in range(n):
-        for j in range(i + 1, n):
-            s = 0.5 * (a[i, j] + a[j, i])
-            a[i, j] = s
-            a[j, i] = s
-
-
-@njit(cache=True)
 def all_finite(a: np.ndarray) -> bool:
     """True when no entry of the 1-D array is NaN or infinite."""
     acc = 0.0

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 
@@ -33,6 +33,15 @@ L_DE_MAX = 0.5
 WORKSPACE_BOUNDS = (0.05, 0.02, math.radians(90.0))
 #: Entries of [q; q_dot] that the EKF2 state xi holds, in xi order.
 EKF2_FULL_INDEX = (0, 2, 3, 5)
+
+
+class ModelFunctions(NamedTuple):
+    """The model kernels in the filter signature (njit; SI units of the model)."""
+
+    f: Callable   # f(x, u, w, p, out[n]): state derivative, (12) / (17)
+    A: Callable   # A(x, u, w, p, out[n, n]): df/dx (22)
+    h: Callable   # h(x, p, out[m]): output l_DE [m], (3) with (14)
+    C: Callable   # C(x, p, out[m, n]): dh/dx (22)
 
 
 @dataclass
@@ -54,8 +63,9 @@ class EstimatorModel:
     z_high: float = np.inf
     #: set_state bounds |q_x| [m], |q_y| [m], |alpha| [rad] of the workspace.
     workspace: tuple[float, float, float] = (np.inf, np.inf, np.inf)
-    #: The raw kernels (f, A, h, C) in the filter signature, for independent re-implementations.
-    raw: tuple = ()
+    #: The model kernels one by one, for independent re-implementations (filterpy twin,
+    #: calibration); None when the model has none.
+    functions: ModelFunctions | None = None
     #: Extra objects kept alive (the platform module, parameters).
     extra: dict = field(default_factory=dict)
 
@@ -100,7 +110,7 @@ def generic_model(name: str, f: Callable, A: Callable, h: Callable, C: Callable,
     of [q; q_dot])."""
     return EstimatorModel(name=name, kernels=build_filter_kernels(f, A, h, C, n, m),
                           p=np.ascontiguousarray(p, dtype=np.float64), kinematic=kinematic,
-                          raw=(f, A, h, C), workspace=workspace)
+                          functions=ModelFunctions(f, A, h, C), workspace=workspace)
 
 
 # -- the platform models --------------------------------------------------------------
@@ -117,12 +127,12 @@ def _platform_module():
     return platform
 
 
-def _platform_raw(model: str) -> tuple:
-    """The generated module's model functions (filter signature) for the filterpy twin."""
+def _platform_functions(model: str) -> ModelFunctions:
+    """The generated module's model functions (filter signature)."""
     import importlib  # noqa: PLC0415
     from tplatform_estimation.ekf.kernels import PLATFORM_KERNEL_MODULES  # noqa: PLC0415
     mod = importlib.import_module(PLATFORM_KERNEL_MODULES[model])
-    return (mod.model_f, mod.model_A, mod.model_h, mod.model_C)
+    return ModelFunctions(mod.model_f, mod.model_A, mod.model_h, mod.model_C)
 
 
 def platform_p(platform_file: str, model: str, ekf2_d_y: float = 0.0) -> np.ndarray:
@@ -142,8 +152,8 @@ def ekf3_model(p: np.ndarray) -> EstimatorModel:
     _platform_module()
     return EstimatorModel(name='EKF3', kernels=platform_kernels('EKF3'), p=p,
                           kinematic=lambda z, guess=None: inverter.full_state(z, guess),
-                          raw=_platform_raw('EKF3'), z_low=0.0, z_high=L_DE_MAX,
-                          workspace=WORKSPACE_BOUNDS,
+                          functions=_platform_functions('EKF3'), z_low=0.0,
+                          z_high=L_DE_MAX, workspace=WORKSPACE_BOUNDS,
                           extra={'inverter': inverter})
 
 
@@ -165,8 +175,8 @@ def ekf2_model(p: np.ndarray) -> EstimatorModel:
 
     return EstimatorModel(name='EKF2', kernels=kernels, p=p, to_full_kernel=ekf2_to_full,
                           full_index=EKF2_FULL_INDEX, kinematic=kinematic,
-                          raw=_platform_raw('EKF2'), z_low=0.0, z_high=L_DE_MAX,
-                          workspace=WORKSPACE_BOUNDS,
+                          functions=_platform_functions('EKF2'), z_low=0.0,
+                          z_high=L_DE_MAX, workspace=WORKSPACE_BOUNDS,
                           extra={'inverter': inverter, 'to_full_many': ekf2_to_full_many})
 
 

@@ -11,6 +11,9 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
+from scipy.optimize import minimize
+from scipy.integrate import solve_ivp
+from tplatform_core import model as pm
 
 
 @dataclass
@@ -27,8 +30,6 @@ class SyntheticRun:
 def equilibrium(p: np.ndarray, u, q_guess) -> np.ndarray:
     """Stable equilibrium q [m, m, rad] at constant u [V^2] near q_guess (Newton on the
     static potential V(q) - sum_j gamma_j u_j l_DEj(q), exact gradient and Hessian)."""
-    from scipy.optimize import minimize  # noqa: PLC0415
-    from tplatform_core import model as pm  # noqa: PLC0415
     u = np.asarray(u, dtype=np.float64)
     grad = np.empty(3)
     hess = np.empty((3, 3))
@@ -59,11 +60,9 @@ def alternating_sine(amplitude: float, frequency: float) -> Callable[[float], np
     return u_of_t
 
 
-def simulate_full(p: np.ndarray, t: np.ndarray, u_of_t: Callable[[float], np.ndarray],
+def integrate_full_radau(p: np.ndarray, t: np.ndarray, u_of_t: Callable[[float], np.ndarray],
                   x0: np.ndarray, *, rtol: float = 1e-9, atol: float = 1e-12) -> np.ndarray:
     """True state [q; q_dot] at times t [s] of the full model (12) from x0 (Radau)."""
-    from scipy.integrate import solve_ivp  # noqa: PLC0415
-    from tplatform_core import model as pm  # noqa: PLC0415
     w = np.zeros(3)
 
     def rhs(tt, x):
@@ -89,11 +88,10 @@ def synthetic_run(p: np.ndarray, *, duration: float = 2.0, rate: float = 1000.0,
                   q_start=(-0.012, -0.003, 0.52)) -> SyntheticRun:
     """A run of the full model from the zero-voltage equilibrium near q_start, driven by
     :func:`alternating_sine`, measured at ``rate`` [Hz] with l_DE noise ``noise_std`` [m]."""
-    from tplatform_core import model as pm  # noqa: PLC0415
     t = np.arange(int(round(duration * rate)) + 1) / rate
     u_of_t = alternating_sine(amplitude, frequency)
     q0 = equilibrium(p, u_of_t(0.0), q_start)
-    x = simulate_full(p, t, u_of_t, np.concatenate([q0, np.zeros(3)]))
+    x = integrate_full_radau(p, t, u_of_t, np.concatenate([q0, np.zeros(3)]))
     l_true = np.empty((t.shape[0], 2))
     for k in range(t.shape[0]):
         pm.full_h(np.ascontiguousarray(x[k]), p, l_true[k])

@@ -1,0 +1,147 @@
+"""Re-initialisation of the filter state: at the first measurement and after a divergence.
+
+One rule for the online and the offline path (:func:`reinitialise`), tried in order:
+
+1. ``kinematic``: the purely kinematic inversion of the current measurement, (3) with
+   (14), velocity zero, covariance P0 (only with both lengths valid);
+2. ``last_good``: the last state that passed the health checks, with its covariance;
+3. ``x0``: the configured initial state with P0.
+
+The paths differ only in where the last good state comes from, which the caller passes:
+online :meth:`LastGoodTracker.state`, the tracker fed after every healthy step; offline
+:func:`last_good_on_grid`, a search back through the filtered trajectory.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from tplatform_estimation.ekf import constants as kc
+from tplatform_estimation.ekf.models import EstimatorModel
+
+
+@dataclass
+class RecoveryEvent:
+    """A re-initialisation: when, why and from what."""
+
+    t: float
+    reason: str
+    source: str  # 'kinematic', 'last_good' or 'x0'
+    index: int = -1  # grid index (offline runs)
+
+
+@dataclass(frozen=True)
+class FallbackState:
+    """A state to restart from: model state x (n,) and its covariance P (n, n), SI."""
+
+    x: np.ndarray
+    P: np.ndarray
+
+
+#: Where the last good state comes from: called at most once per re-initialisation.
+LastGood = Callable[[], 'FallbackState | None']
+
+
+def no_last_good() -> FallbackState | None:
+    """No last good state (the initial state)."""
+    return None
+
+
+def reinitialise(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, kinematic: bool,
+                 z: np.ndarray, mask: np.ndarray, guess: np.ndarray, last_good: LastGood,
+                 x0: np.ndarray, P0: np.ndarray) -> str:
+    """Overwrite (x, P) in place with the first usable source; returns its name.
+
+    ``kinematic``: try the inversion of z [m] (m,) first; it needs every row of
+    ``mask`` (1 valid / 0 invalid) and starts from ``guess`` (model state; x0 when
+    not finite). ``last_good``: asked for the fallback before x0 only when the
+    inversion is not used. The initial state is the same rule with guess x0 and
+    :func:`no_last_good`.
+    """
+    if kinematic and model.kinematic is not None and np.all(mask > 0.5):
+        start = guess if np.all(np.isfinite(guess)) else x0
+        xk = model.kinematic(z.copy(), start.copy())
+        if xk is not None and np.all(np.isfinite(xk)):
+            x[:] = xk
+            P[:, :] = P0
+            return 'kinematic'
+    fallback = last_good()
+    if fallback is not None:
+        x[:] = fallback.x
+        P[:, :] = fallback.P
+        return 'last_good'
+    x[:] = x0
+    P[:, :] = P0
+    return 'x0'
+
+
+class LastGoodTracker:
+    """Online source of the last good state.
+
+    Two stages: a healthy state becomes "last good" only after ``interval`` [s] as
+    candidate, so a divergence that is just starting does not poison the fallback.
+    """
+
+    def __init__(self, n: int) -> None:
+        self._cand_x = np.zeros(n)
+        self._cand_P = np.zeros((n, n))
+        self._good_x = np.zeros(n)
+        self._good_P = np.zeros((n, n))
+        self.clear()
+
+    def clear(self) -> None:
+        """Forget both stages (estimator reset)."""
+        self._has_cand = False
+        self._has_good = False
+        self._cand_t = -math.inf
+
+    def restart(self) -> None:
+        """Drop the candidate; the next healthy state is the new candidate (after a
+        re-initialisation: the states before it are not its history)."""
+        self._has_cand = False
+        self._cand_t = -math.inf
+
+    def drop_candidate(self) -> None:
+        """Drop the candidate but keep its timing (state set from outside)."""
+        self._has_cand = False
+
+    def observe(self, t: float, x: np.ndarray, P: np.ndarray, interval: float,
+                nis_alarm_running: bool) -> None:
+        """After a healthy step at time t [s]: promote / take the candidate every
+        ``interval`` [s]; nothing while the NIS is above the alarm level."""
+        if nis_alarm_running:
+            return
+        if t - self._cand_t >= interval:
+            if self._has_cand:
+                self._good_x[:] = self._cand_x
+                self._good_P[:, :] = self._cand_P
+                self._has_good = True
+            self._cand_x[:] = x
+            self._cand_P[:, :] = P
+            self._cand_t = t
+            self._has_cand = True
+
+    def state(self) -> FallbackState | None:
+        """The last good state (views of the tracker's arrays), None before the first."""
+        return FallbackState(self._good_x, self._good_P) if self._has_good else None
+
+
+def last_good_on_grid(X: np.ndarray, P: np.ndarray, info: np.ndarray, k: int, lag: int,
+                      P0: np.ndarray) -> FallbackState | None:
+    """Offline source of the last good state before grid step k.
+
+    Rows k - lag, k - 2 lag, ... (lag = last_good_interval in grid steps, as the
+    online candidate stage) of the filtered states X (K, n) with step flags in
+    ``info`` (K, INFO_SIZE); the first finite row without fatal flags. Its
+    covariance is P[j] when the run keeps covariances (P has K rows), else P0.
+    """
+    j = k - lag
+    while j >= 0:
+        flags = int(info[j, kc.INFO_FLAGS])
+        if not (flags & kc.FLAGS_FATAL) and np.all(np.isfinite(X[j])):
+            return FallbackState(X[j], P[j] if P.shape[0] > j else P0)
+        j -= lag
+    return None
