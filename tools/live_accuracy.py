@@ -48,8 +48,14 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO
+from tplatform import DomainLease
 
-from soak import CONFIG, RELIABLE_STREAM_PARAMS, NodeRun, installed_executable, workspace_env
+from live_pipeline.processes import (CONFIG, RELIABLE_STREAM_PARAMS, NodeRun, installed_executable,
+                                     workspace_env)
+from tplatform_hw_sim.parameters import load_values
+from tplatform_estimation.launch_yaml import find_package_share
+from tplatform_estimation.cli.demo import executable_path
+from tplatform_estimation.launch_yaml import load_launch
 
 PROBE = Path(__file__).resolve().parent / 'live_accuracy_probe.py'
 LAUNCH_FILE = 'self_sensing.launch.yaml'
@@ -80,7 +86,6 @@ STOP_TIMEOUT_S = 15.0
 @functools.lru_cache(maxsize=1)
 def camera_frame_rate_hz() -> float:
     """camera_frame_rate of config/hw_sim/amplifier_sim.yaml [Hz]."""
-    from tplatform_hw_sim.parameters import load_values
     return float(load_values(CONFIG / 'hw_sim' / 'amplifier_sim.yaml', {})['camera_frame_rate'])
 
 
@@ -94,7 +99,7 @@ class Case:
     duration_s: float = 15.0
     settle_s: float = 2.0
     recorder: bool = False
-    #: reliable deep queues driver -> RLS -> EKF (soak.RELIABLE_STREAM_PARAMS) on top of the
+    #: reliable deep queues driver -> RLS -> EKF (live_pipeline.processes.RELIABLE_STREAM_PARAMS) on top of the
     #: start mode: a diagnosis of load-induced losses, not what a user starts
     reliable_streams: bool = False
 
@@ -250,15 +255,12 @@ def stream_args(case: Case, node: str) -> list[str]:
 
 def launch_file() -> Path:
     """The installed self_sensing.launch.yaml (share/tplatform_estimation/launch)."""
-    from tplatform_estimation.launch_yaml import find_package_share
     return find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE
 
 
 def launch_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun]:
     """The launch file's node actions with scenario:=S model:=M, as cli/demo.py starts them
     (the recorder, writing workdir/bag, only with ``case.recorder``)."""
-    from tplatform_estimation.cli.demo import executable_path
-    from tplatform_estimation.launch_yaml import load_launch
 
     desc = load_launch(launch_file(), {'scenario': case.scenario, 'model': case.model,
                                        'bag': str(workdir / 'bag')})
@@ -444,7 +446,6 @@ def domain_env() -> tuple[dict[str, str], object | None]:
     env = workspace_env()
     if 'ROS_DOMAIN_ID' in env:
         return env, None
-    from tplatform import DomainLease
     lease = DomainLease.acquire()
     env['ROS_DOMAIN_ID'] = str(lease.domain_id)
     return env, lease

@@ -38,6 +38,15 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+from tplatform_estimation.evaluation.metrics import pose_rms_errors
+from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_interfaces.msg import CameraMeasurement
 
 POSE_TOPIC = '/tplatform/pose'
 CAMERA_TOPIC = '/tplatform/ground_truth'
@@ -126,8 +135,6 @@ def summarise(streams: Streams, window: Window, status: str, gap_factor: float,
               wall_s: float) -> dict:
     """The result record: RMS errors (q_x, q_y [mm], alpha [deg]) of the pose interpolated
     at the camera stamps in [first pose + settle, t_end], inside the span of the poses."""
-    from tplatform_estimation.evaluation.metrics import pose_rms_errors
-
     poses = np.array(sorted(set(streams.poses)), dtype=np.float64).reshape(-1, 4)
     frames = np.array(sorted(set(streams.frames)), dtype=np.float64).reshape(-1, 4)
     out: dict = {'status': status, 'poses': int(poses.shape[0]), 'frames_received': int(frames.shape[0]),
@@ -160,14 +167,7 @@ class Probe:
     """The subscriber node; callbacks drain their queues (one executor wake-up per batch)."""
 
     def __init__(self) -> None:
-        import rclpy
-        from diagnostic_msgs.msg import DiagnosticArray
-        from geometry_msgs.msg import PoseWithCovarianceStamped
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-        from tplatform_core.ros.queued import create_draining_subscription
-        from tplatform_interfaces.msg import CameraMeasurement
 
         self.streams = Streams()
         self.node = rclpy.create_node('live_accuracy_probe')
@@ -224,8 +224,6 @@ def save_streams(streams: Streams, path: str) -> None:
 
 def run(window: Window, timeout_s: float, gap_factor: float, save: str | None = None) -> dict:
     """Subscribe until the stamps decide the run (or timeout / signal); the result record."""
-    import rclpy
-    from rclpy.signals import SignalHandlerOptions
 
     stop = {'signal': False}
 

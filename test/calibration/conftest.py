@@ -35,8 +35,8 @@ class Experiment:
     u: np.ndarray            # (N, 2) [V^2] (drive^2 + excitation mean square)
     x: np.ndarray            # (N, 6) true state
     length: np.ndarray       # (N, 2) true l_DE
-    t_cam: np.ndarray
-    q_cam: np.ndarray        # noisy
+    t_camera: np.ndarray
+    q_camera: np.ndarray        # noisy
     l_cam: np.ndarray        # noisy
 
     def block_u(self, n: int = 10) -> tuple[np.ndarray, np.ndarray]:
@@ -84,12 +84,12 @@ def simulate_experiment(params: PlatformParams, duration: float, frequency: floa
     for k in range(n + 1):
         full_h(xs[k], p, out)
         ls[k] = out
-    t_cam = np.arange(0.0, t[-1], 1.0 / FRAME_RATE)
-    q_cam = np.stack([np.interp(t_cam, t, xs[:, c]) for c in range(3)], axis=1)
-    l_cam = np.stack([np.interp(t_cam, t, ls[:, j]) for j in range(2)], axis=1)
-    q_cam = q_cam + CAMERA_SIGMA * rng.standard_normal(q_cam.shape)
+    t_camera = np.arange(0.0, t[-1], 1.0 / FRAME_RATE)
+    q_camera = np.stack([np.interp(t_camera, t, xs[:, c]) for c in range(3)], axis=1)
+    l_cam = np.stack([np.interp(t_camera, t, ls[:, j]) for j in range(2)], axis=1)
+    q_camera = q_camera + CAMERA_SIGMA * rng.standard_normal(q_camera.shape)
     l_cam = l_cam + LENGTH_SIGMA * rng.standard_normal(l_cam.shape)
-    return Experiment(params, t, drive, u, xs, ls, t_cam, q_cam, l_cam)
+    return Experiment(params, t, drive, u, xs, ls, t_camera, q_camera, l_cam)
 
 
 @pytest.fixture(scope='session')
@@ -146,7 +146,7 @@ def electrical_samples(experiment: Experiment, *, excitation: bool = True, seed:
 
 
 def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np.ndarray,
-              t_cam: np.ndarray | None, q_cam: np.ndarray | None, l_cam: np.ndarray | None,
+              t_camera: np.ndarray | None, q_camera: np.ndarray | None, l_cam: np.ndarray | None,
               block: int = 10) -> Path:
     """A rosbag2 with the simulator's topics from arrays (t [s] from 0, SI values)."""
     from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
@@ -157,7 +157,7 @@ def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np
         st = bag.store
         bag.add_topic(ELECTRICAL_TOPIC, ELECTRICAL_SAMPLES, sensor_data=True)
         bag.add_topic(APPLIED_VOLTAGE_TOPIC, VOLTAGE_COMMAND, sensor_data=True)
-        if t_cam is not None:
+        if t_camera is not None:
             bag.add_topic(GROUND_TRUTH_TOPIC, CAMERA_MEASUREMENT, sensor_data=True)
         es, vc, cm = st.types[ELECTRICAL_SAMPLES], st.types[VOLTAGE_COMMAND], \
             st.types[CAMERA_MEASUREMENT]
@@ -166,10 +166,10 @@ def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np
             s = slice(k * block, (k + 1) * block)
             stamp = int(round(t[k * block] * 1e9))
             ready = stamp + int(round(block * TS * 1e9))
-            while t_cam is not None and frame < t_cam.size and t_cam[frame] * 1e9 <= stamp:
-                fs = int(round(t_cam[frame] * 1e9))
+            while t_camera is not None and frame < t_camera.size and t_camera[frame] * 1e9 <= stamp:
+                fs = int(round(t_camera[frame] * 1e9))
                 bag.write(GROUND_TRUTH_TOPIC, cm(header=header_msg(fs, 'tplatform_base', st),
-                                                 q=np.ascontiguousarray(q_cam[frame], float),
+                                                 q=np.ascontiguousarray(q_camera[frame], float),
                                                  length=np.ascontiguousarray(l_cam[frame], float)), fs)
                 frame += 1
             bag.write(ELECTRICAL_TOPIC, es(header=header_msg(stamp, '', st), sample_period=TS,
@@ -186,8 +186,8 @@ def write_bag(path: Path, t: np.ndarray, v: np.ndarray, i: np.ndarray, drive: np
 def write_experiment_bag(path: Path, experiment: Experiment, *, camera: bool = True,
                          excitation: bool = True) -> Path:
     t, v, i, drive = electrical_samples(experiment, excitation=excitation)
-    return write_bag(path, t, v, i, drive, experiment.t_cam if camera else None,
-                     experiment.q_cam, experiment.l_cam)
+    return write_bag(path, t, v, i, drive, experiment.t_camera if camera else None,
+                     experiment.q_camera, experiment.l_cam)
 
 
 @pytest.fixture(scope='session')

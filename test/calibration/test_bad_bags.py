@@ -19,12 +19,12 @@ def _flat_bag(synth, path: Path, duration: float, *, drive_v: float = 120.0,
     v = np.stack([drive_v + exc, drive_v + exc])
     i = np.stack([1.7e-9 * 2 * np.pi * 1000.0 * 100.0 * np.cos(2 * np.pi * 1000.0 * t)] * 2)
     drive = np.full((2, t.size), drive_v)
-    t_cam = np.arange(0.0, t[-1], 1.0 / 120.0)
-    q = np.tile([0.004, -0.0003, -0.13], (t_cam.size, 1))
+    t_camera = np.arange(0.0, t[-1], 1.0 / 120.0)
+    q = np.tile([0.004, -0.0003, -0.13], (t_camera.size, 1))
     if moving:
-        q[:, 2] = -0.13 + 0.2 * np.sin(2 * np.pi * 0.5 * t_cam)
-    l_cam = np.tile([0.037, 0.039], (t_cam.size, 1))
-    return synth.write_bag(path, t, v, i, drive, t_cam, q, l_cam)
+        q[:, 2] = -0.13 + 0.2 * np.sin(2 * np.pi * 0.5 * t_camera)
+    l_cam = np.tile([0.037, 0.039], (t_camera.size, 1))
+    return synth.write_bag(path, t, v, i, drive, t_camera, q, l_cam)
 
 
 def test_bag_without_camera_is_refused(experiment, tmp_path, short_checks, synth):
@@ -49,8 +49,8 @@ def test_bag_without_drive_is_refused(tmp_path, synth):
 def test_bag_where_the_platform_does_not_move_is_refused(experiment, tmp_path, short_checks,
                                                         synth):
     t, v, i, drive = synth.electrical_samples(experiment)
-    q = np.tile(experiment.q_cam[0], (experiment.t_cam.size, 1))
-    bag = synth.write_bag(tmp_path / 'still', t, v, i, drive, experiment.t_cam, q, experiment.l_cam)
+    q = np.tile(experiment.q_camera[0], (experiment.t_camera.size, 1))
+    bag = synth.write_bag(tmp_path / 'still', t, v, i, drive, experiment.t_camera, q, experiment.l_cam)
     with pytest.raises(BadBagError, match=r'no excitation: the camera angle alpha spans 0\.00 deg'):
         load_calibration_bag(bag, short_checks)
 

@@ -22,7 +22,7 @@ def test_response_fit_recovers_yeoh_viscosity_and_b_top(appendix, truth, experim
     start = _start(appendix, truth)
     pars = tuple(p for p in default_parameters(start) if p.name in FITTED)
     t_u, u = experiment.block_u()
-    problem = ResponseProblem(t_u, u, experiment.t_cam, experiment.q_cam, start, None, pars)
+    problem = ResponseProblem(t_u, u, experiment.t_camera, experiment.q_camera, start, None, pars)
     fit = fit_dynamics(problem, screen=0, starts=1, max_nfev=15)
     got = dict(zip(fit.names, fit.theta))
     assert abs(got['C_11'] / truth.C[0][0] - 1.0) < 0.01, got
@@ -55,7 +55,7 @@ def test_kinematics_follow_l_cr_in_the_fit(appendix, truth, experiment):
     kin = KinematicsOfLcr(q_kin, l_kin, start, base)
     pars = tuple(p for p in default_parameters(start) if p.name in ('l_cr_1', 'C_11', 'C_12'))
     t_u, u = experiment.block_u()
-    problem = ResponseProblem(t_u, u, experiment.t_cam, experiment.q_cam, start, kin, pars)
+    problem = ResponseProblem(t_u, u, experiment.t_camera, experiment.q_camera, start, kin, pars)
     fit = fit_dynamics(problem, screen=0, starts=1, max_nfev=10)
     assert fit.cost < 0.2 * fit.cost_start
     for l_cr_1 in (0.0, 1.0e-3, fit.params.l_cr[0], 4.0e-3):
@@ -76,7 +76,7 @@ def test_insensitive_parameters_are_held_and_reported(appendix, truth, experimen
     start = _start(appendix, truth)
     pars = tuple(p for p in default_parameters(start) if p.name in ('C_11', 'd_x'))
     t_u, u = experiment.block_u()
-    problem = ResponseProblem(t_u, u, experiment.t_cam, experiment.q_cam, start, None, pars)
+    problem = ResponseProblem(t_u, u, experiment.t_camera, experiment.q_camera, start, None, pars)
     fit = fit_dynamics(problem, screen=0, starts=1, max_nfev=8)
     k = fit.names.index('d_x')
     assert not fit.active[k] and fit.theta[k] == start.d_x and np.isnan(fit.std_error[k])
@@ -87,7 +87,7 @@ def test_multistart_screens_and_keeps_the_best(appendix, truth, experiment):
     start = _start(appendix, truth)
     pars = tuple(p for p in default_parameters(start) if p.name in ('C_11', 'C_12'))
     t_u, u = experiment.block_u()
-    problem = ResponseProblem(t_u, u, experiment.t_cam, experiment.q_cam, start, None, pars)
+    problem = ResponseProblem(t_u, u, experiment.t_camera, experiment.q_camera, start, None, pars)
     fit = fit_dynamics(problem, screen=4, starts=2, max_nfev=6, seed=1)
     assert len(fit.starts) == 2
     assert fit.cost == min(s.cost for s in fit.starts)

@@ -40,15 +40,15 @@ def _data(duration=3.0, seed=0):
     rec = synthetic.simulate(duration, chans, seed=seed, substeps=10)
     n = 10
     nb = rec.t.size // n
-    t_cam = np.arange(0.0, rec.t[nb * n - 1], 1.0 / 120.0)
-    l_cam = np.stack([length(j)(t_cam) for j in range(2)], axis=1)
+    t_camera = np.arange(0.0, rec.t[nb * n - 1], 1.0 / 120.0)
+    l_cam = np.stack([length(j)(t_camera) for j in range(2)], axis=1)
     l_cam += 30e-6 * rng.standard_normal(l_cam.shape)
     data = CalibrationData(
         name='synthetic', path=None, digest='0' * 64, t0_ns=0, sample_period=1e-4,
         block_size=n, t_block=rec.t[: nb * n: n], first_sequence=np.arange(nb) * n,
         t_sample=rec.t[: nb * n], v=rec.voltage[:, : nb * n], i=rec.current[:, : nb * n],
         t_applied=rec.t[: nb * n: n], v_applied=rec.drive[:, : nb * n: n].T,
-        t_camera=t_cam, q_camera=np.zeros((t_cam.size, 3)), l_camera=l_cam)
+        t_camera=t_camera, q_camera=np.zeros((t_camera.size, 3)), l_camera=l_cam)
     return data, length, drive
 
 

@@ -18,7 +18,7 @@ def signals(experiment):
     t = experiment.t[::10]
     z = experiment.length[::10] + 40e-6 * rng.standard_normal((t.size, 2))
     u = experiment.drive[::10] ** 2
-    return t, z, u, np.ones_like(z, dtype=bool), experiment.t_cam, experiment.q_cam
+    return t, z, u, np.ones_like(z, dtype=bool), experiment.t_camera, experiment.q_camera
 
 
 def test_tuning_lowers_the_error_of_ekf2(truth, signals):
@@ -48,11 +48,11 @@ def test_unstable_integrator_is_reported_as_diverged(truth, signals):
 
 def test_most_active_window_holds_the_largest_motion():
     t = np.arange(0.0, 20.0, 1e-3)
-    t_cam = np.arange(0.0, 20.0, 1.0 / 120.0)
-    q = np.zeros((t_cam.size, 3))
-    q[:, 2] = np.where((t_cam > 12.0) & (t_cam < 14.0), np.sin(20 * t_cam), 0.0)
+    t_camera = np.arange(0.0, 20.0, 1.0 / 120.0)
+    q = np.zeros((t_camera.size, 3))
+    q[:, 2] = np.where((t_camera > 12.0) & (t_camera < 14.0), np.sin(20 * t_camera), 0.0)
     data = TuningData(t, np.zeros((t.size, 2)), np.zeros((t.size, 2)),
-                      np.ones((t.size, 2), bool), t_cam, q)
+                      np.ones((t.size, 2), bool), t_camera, q)
     t0, t1 = most_active_window(data, 4.0)
     assert t0 <= 12.0 and t1 >= 14.0 and t1 - t0 == pytest.approx(4.0)
 

@@ -175,7 +175,7 @@ def test_live_replay_equals_offline_evaluation(setup, rclpy_context, start_node,
         np.testing.assert_allclose(q, est.q, rtol=1e-12, atol=1e-15)
         np.testing.assert_allclose(q_dot, est.q_dot, rtol=1e-9, atol=1e-12)
         assert all(m.model == TABLE_ESTIMATORS[label]['model'] for m in got)
-        live = pose_rms_errors(rec.truth_t, rec.truth_q, stamps * 1e-9, q, skip_s=SKIP_S)
+        live = pose_rms_errors(rec.t_camera, rec.q_camera, stamps * 1e-9, q, skip_s=SKIP_S)
         limit = limit_ekf3 if label == 'EKF3' else limit_ekf2
         assert live.alpha_deg <= limit, f'{scenario} {label}: alpha RMS {live.alpha_deg:.3f} deg'
         if scenario != 'manual_pushing':

@@ -36,7 +36,7 @@ def test_trace_keeps_a_positive_definite_pose_covariance_per_estimate(traced):
         tr = chain.estimate_trace(label)
         assert tr.pose_covariance.shape == (tr.stamp.shape[0], 3, 3)
         np.linalg.cholesky(tr.pose_covariance)      # every row: raises if one is not PD
-        c = pose_consistency(rec.truth_t, rec.truth_q, tr.stamp, tr.q, tr.pose_covariance,
+        c = pose_consistency(rec.t_camera, rec.q_camera, tr.stamp, tr.q, tr.pose_covariance,
                              valid=tr.valid, camera_noise=None)
         assert c.samples > 100 and c.not_positive_definite == 0
 

@@ -48,8 +48,8 @@ def _synthetic(seed: int, C: np.ndarray, cam: CameraNoise | None, frames: int = 
     """Estimates at 1 kHz with constant covariance C and errors drawn from C (plus the
     camera noise) at the camera frames (120 Hz), the truth on a smooth trajectory."""
     rng = np.random.default_rng(seed)
-    t_cam = np.arange(frames) / 120.0
-    t_est = np.arange(int(t_cam[-1] * 1000) + 2) * 1e-3
+    t_camera = np.arange(frames) / 120.0
+    t_est = np.arange(int(t_camera[-1] * 1000) + 2) * 1e-3
 
     def traj(t):
         return np.stack([0.01 * np.sin(t), 0.001 * np.cos(t), 0.3 * np.sin(0.5 * t)], 1)
@@ -59,26 +59,26 @@ def _synthetic(seed: int, C: np.ndarray, cam: CameraNoise | None, frames: int = 
     e = rng.multivariate_normal(np.zeros(3), total, size=frames)
     # truth = estimate (interpolated) - error; the trajectory is smooth, interpolation exact
     # to far below the error
-    q_truth = traj(t_cam) - e
+    q_truth = traj(t_camera) - e
     cov = np.broadcast_to(C, (t_est.shape[0], 3, 3)).copy()
-    return t_cam, q_truth, t_est, q_est, cov
+    return t_camera, q_truth, t_est, q_est, cov
 
 
 def test_consistent_covariance_gives_95_percent_and_nees_3():
     C = np.array([[4e-8, 1e-9, 2e-6], [1e-9, 1e-9, 1e-8], [2e-6, 1e-8, 1e-4]])
     cam = CameraNoise()
-    t_cam, q_truth, t_est, q_est, cov = _synthetic(1, C, cam)
-    c = pose_consistency(t_cam, q_truth, t_est, q_est, cov, camera_noise=cam)
+    t_camera, q_truth, t_est, q_est, cov = _synthetic(1, C, cam)
+    c = pose_consistency(t_camera, q_truth, t_est, q_est, cov, camera_noise=cam)
     for value in (c.coverage_q_x, c.coverage_q_y, c.coverage_alpha):
         assert value == pytest.approx(GAUSS_2SIGMA, abs=0.01)   # binomial sd 0.0015
     assert c.nees_mean == pytest.approx(3.0, abs=0.1)         # sd sqrt(6 / 20000) = 0.017
     np.testing.assert_allclose(c.normalised_variance, 1.0, atol=0.05)
-    assert c.samples == t_cam.shape[0] and c.not_positive_definite == 0
+    assert c.samples == t_camera.shape[0] and c.not_positive_definite == 0
     # the camera's noise left out of the prediction: the errors look too large
-    c0 = pose_consistency(t_cam, q_truth, t_est, q_est, cov, camera_noise=None)
+    c0 = pose_consistency(t_camera, q_truth, t_est, q_est, cov, camera_noise=None)
     assert c0.nees_mean > c.nees_mean + 0.5
     # a covariance four times too large: coverage of 2 sigma -> P(|z| < 4), NEES 3/4
-    c4 = pose_consistency(t_cam, q_truth, t_est, q_est,
+    c4 = pose_consistency(t_camera, q_truth, t_est, q_est,
                           4.0 * cov + 3.0 * np.diag(cam.variance), camera_noise=cam)
     assert c4.coverage_alpha == pytest.approx(math.erf(4.0 / math.sqrt(2.0)), abs=0.001)
     assert c4.nees_mean == pytest.approx(0.75, abs=0.03)
@@ -88,19 +88,19 @@ def test_singular_published_covariance_is_reported():
     """The rank-2 EKF2 block of before: without the camera's noise it cannot be factorised."""
     J = np.array([[1.0, 0.0], [0.1, 0.003], [0.0, 1.0]])
     C = J @ np.diag([4e-8, 1e-4]) @ J.T
-    t_cam, q_truth, t_est, q_est, cov = _synthetic(2, C, CameraNoise(), frames=200)
-    c = pose_consistency(t_cam, q_truth, t_est, q_est, cov, camera_noise=None)
+    t_camera, q_truth, t_est, q_est, cov = _synthetic(2, C, CameraNoise(), frames=200)
+    c = pose_consistency(t_camera, q_truth, t_est, q_est, cov, camera_noise=None)
     assert c.not_positive_definite > 0 or c.nees_mean > 1e3
 
 
 def test_valid_mask_and_skip_leave_frames_out():
     C = np.diag([1e-8, 1e-9, 1e-5])
-    t_cam, q_truth, t_est, q_est, cov = _synthetic(3, C, None, frames=1200)
+    t_camera, q_truth, t_est, q_est, cov = _synthetic(3, C, None, frames=1200)
     valid = t_est >= 2.0
-    c = pose_consistency(t_cam, q_truth, t_est, q_est, cov, valid=valid, camera_noise=None)
-    assert c.samples == int(np.sum(t_cam >= 2.0))
-    c = pose_consistency(t_cam, q_truth, t_est, q_est, cov, camera_noise=None, skip_s=1.0)
-    assert c.samples == int(np.sum(t_cam >= 1.0))
+    c = pose_consistency(t_camera, q_truth, t_est, q_est, cov, valid=valid, camera_noise=None)
+    assert c.samples == int(np.sum(t_camera >= 2.0))
+    c = pose_consistency(t_camera, q_truth, t_est, q_est, cov, camera_noise=None, skip_s=1.0)
+    assert c.samples == int(np.sum(t_camera >= 1.0))
 
 
 def test_unit_variance_factor_known_answer():
@@ -167,21 +167,21 @@ def simulated():
     run = synthetic_run(platform_p('paper_appendix.yaml', 'EKF3'), duration=3.0,
                         frequency=0.5, noise_std=1e-5, seed=5)
     cam = CameraNoise()
-    t_cam = np.arange(0.0, run.t[-1], 1.0 / 120.0)
-    q_true = np.stack([np.interp(t_cam, run.t, run.x[:, i]) for i in range(3)], 1)
+    t_camera = np.arange(0.0, run.t[-1], 1.0 / 120.0)
+    q_true = np.stack([np.interp(t_camera, run.t, run.x[:, i]) for i in range(3)], 1)
     rng = np.random.default_rng(6)
-    q_cam = q_true + rng.normal(size=q_true.shape) * np.sqrt(cam.variance)
-    return run, t_cam, q_cam, q_true, cam
+    q_camera = q_true + rng.normal(size=q_true.shape) * np.sqrt(cam.variance)
+    return run, t_camera, q_camera, q_true, cam
 
 
 def test_constraint_error_matches_the_truth_of_the_run(simulated):
     """The simulated constraint error (14) along the full model equals that of the Radau truth
     of the run (same model, same input): the EKF2 floor has a known answer here."""
     from tplatform_core.model import J_qr, q_of_r
-    run, t_cam, _, q_true, _ = simulated
+    run, t_camera, _, q_true, _ = simulated
     p_full = platform_p('paper_appendix.yaml', 'EKF3')
     p_red = platform_p('paper_appendix.yaml', 'EKF2')
-    var_c, var_cd, _ = constraint_error(p_full, p_red, run.t, run.u, t_cam, q_true,
+    var_c, var_cd, _ = constraint_error(p_full, p_red, run.t, run.u, t_camera, q_true,
                                         skip_s=0.5)
     keep = run.t >= 0.5
     eps, eps_d = [], []
@@ -200,11 +200,11 @@ def test_constraint_error_matches_the_truth_of_the_run(simulated):
 def test_fit_makes_the_calibration_run_consistent(simulated, model, integrator):
     """The fitted numbers, run by the estimator as the node runs them, give unit normalised
     error variance per DoF on the calibration run, and parameters the table accepts."""
-    run, t_cam, q_cam, _, cam = simulated
+    run, t_camera, q_camera, _, cam = simulated
     cfg = PoseEstimatorConfig.from_values({'model': model, 'integrator': integrator,
                                            'calibration': 'none', 'rk45_max_substeps': 512,
                                            'initial_state': 'kinematic'})
-    fit = fit_covariance_scale(cfg, run.t, run.z, run.u, None, t_cam, q_cam, cam, skip_s=0.5)
+    fit = fit_covariance_scale(cfg, run.t, run.z, run.u, None, t_camera, q_camera, cam, skip_s=0.5)
     params = fit.parameters()
     assert set(params) >= {'covariance_scale', 'covariance_nis_reference',
                            'covariance_nis_state_share'}
@@ -216,7 +216,7 @@ def test_fit_makes_the_calibration_run_consistent(simulated, model, integrator):
     res = est.run_offline(run.t, run.z, run.u, keep_covariance=True)
     C = est.covariance_settings.apply_many(full_covariances(est.model, res.x, res.P),
                                            res.nis_mean)
-    c = pose_consistency(t_cam, q_cam, res.t, res.q, C[:, :3, :3], camera_noise=cam,
+    c = pose_consistency(t_camera, q_camera, res.t, res.q, C[:, :3, :3], camera_noise=cam,
                          skip_s=0.5)
     # unit normalised variance, except where the camera noise and (EKF2, q_y) the constraint
     # variance alone are larger than the errors: on the appendix platform tau_y does not fit

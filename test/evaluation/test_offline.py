@@ -46,8 +46,8 @@ def test_slice_keeps_the_recorded_messages(steps_slice):
     rec = load_recording(path)
     assert scenario_name(path) == 'steps' and rec.title == 'Steps'
     assert rec.blocks == len([m for m in part if m.topic == topics.ELECTRICAL_TOPIC])
-    assert np.all(np.diff(rec.stamp_ns) == 1_000_000) and np.all(np.diff(rec.truth_t) > 0)
-    assert rec.truth_q.shape == (rec.truth_t.shape[0], 3) and 2.4 < rec.duration <= 2.5
+    assert np.all(np.diff(rec.stamp_ns) == 1_000_000) and np.all(np.diff(rec.t_camera) > 0)
+    assert rec.q_camera.shape == (rec.t_camera.shape[0], 3) and 2.4 < rec.duration <= 2.5
 
 
 def test_chain_makes_the_node_calls_in_node_order(steps_slice, inputs_and_map):

@@ -37,8 +37,8 @@ def test_sine_reproduces_the_motion_envelope(tmp_path):
     # starts right-deflected and returns there (bistable: both rest states visited)
     assert x[0, 2] < 0 and x[-1, 2] < 0
     # camera: 120 fps, noise as configured (20 um, 1.5 mrad) around the true pose
-    q_cam = np.array([f.q for f in frames])
-    resid = q_cam - np.array(truth_at_frames)
+    q_camera = np.array([f.q for f in frames])
+    resid = q_camera - np.array(truth_at_frames)
     assert abs(len(frames) - 120 * DURATIONS['sine']) <= 1
     assert np.allclose(resid.std(axis=0), [20e-6, 20e-6, 1.5e-3], rtol=0.1)
     assert np.all(np.abs(resid.mean(axis=0)) < [2e-6, 2e-6, 1.5e-4])

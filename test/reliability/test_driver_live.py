@@ -20,7 +20,8 @@ import numpy as np
 import pytest
 
 from reliability_support import get_parameters, param_client, parameter_msg, set_parameter
-from soak import CONFIG, Monitor, NodeRun, installed_executable, workspace_env
+from live_pipeline.monitor import Monitor
+from live_pipeline.processes import CONFIG, NodeRun, installed_executable, workspace_env
 
 LIMIT_V = 2900.0          # drive_voltage_limit of config/hw_sim/amplifier_sim.yaml
 RATING_V = 3000.0

@@ -27,7 +27,8 @@ import pytest
 
 from reliability_support import (DIAG_STALE, EKF_PARAMS, REACQUIRE_BOUND_S, bad_values,
                                  get_parameters, param_client, pose_check, set_parameter, statuses)
-from soak import Monitor, Pipeline
+from live_pipeline.monitor import Monitor
+from live_pipeline.processes import LiveSystem
 
 
 
@@ -43,7 +44,7 @@ def _tables():
 @pytest.fixture(scope='module')
 def live(rclpy_context, length_map_file, tmp_path_factory):
     work = tmp_path_factory.mktemp('live_pipeline')
-    pipe = Pipeline(work, length_map_file, params=EKF_PARAMS, ekf=True)
+    pipe = LiveSystem(work, length_map_file, params=EKF_PARAMS, ekf=True)
     monitor = Monitor(topics=('actuator', 'state', 'ground_truth', 'diagnostics'))
     pipe.start()
     try:
@@ -134,7 +135,7 @@ def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_
     in test_parameter_files.py): the process exits with code 2 and names key and range."""
     import subprocess
 
-    from soak import CONFIG, installed_executable, workspace_env
+    from live_pipeline.processes import CONFIG, installed_executable, workspace_env
     cases = {
         ('tplatform_hw_sim', 'amplifier_sim', CONFIG / 'hw_sim' / 'amplifier_sim.yaml'):
             ('drive_voltage_limit', '3500.0', '[0, 3000]'),

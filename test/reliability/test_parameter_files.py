@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from reliability_support import bad_values
-from soak import CONFIG
+from live_pipeline.processes import CONFIG
 from tplatform_core.params import ParameterError, read_ros_params_file
 
 

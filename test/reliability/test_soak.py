@@ -11,7 +11,8 @@ from __future__ import annotations
 import math
 
 from reliability_support import EKF_PARAMS
-from soak import RELIABLE_STREAM_PARAMS, merge_params, run_soak, summary
+from live_pipeline.processes import RELIABLE_STREAM_PARAMS, merge_params
+from live_pipeline.soak_run import run_soak, summary
 
 DURATION_S = 60.0
 WARMUP_S = 20.0

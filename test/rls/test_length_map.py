@@ -166,13 +166,13 @@ def test_end_to_end_calibration_from_rls_estimates():
         ok_blk.append(r.valid)
     t_blk = np.array(t_blk)
     est_vals = np.stack([np.array(c_blk).T, np.array(v_blk).T])
-    t_cam = np.arange(0.05, dur - 0.01, 1 / 120)
+    t_camera = np.arange(0.05, dur - 0.01, 1 / 120)
     rng = np.random.default_rng(3)
-    l_cam = np.stack([l_of_t[j](t_cam) for j in range(2)]) + 1e-5 * rng.standard_normal((2, t_cam.size))
-    aligned, ok = align_to_stamps(t_blk, est_vals, t_cam, np.array(ok_blk).T)
+    l_cam = np.stack([l_of_t[j](t_camera) for j in range(2)]) + 1e-5 * rng.standard_normal((2, t_camera.size))
+    aligned, ok = align_to_stamps(t_blk, est_vals, t_camera, np.array(ok_blk).T)
     assert ok.mean() > 0.99
     fit = fit_length_map(aligned[0], aligned[1], l_cam, ok)
-    l_true = np.stack([l_of_t[j](t_cam) for j in range(2)])
+    l_true = np.stack([l_of_t[j](t_camera) for j in range(2)])
     recon = fit.length_map.evaluate_both(aligned[0], aligned[1])
     err = np.sqrt(np.nanmean((recon - l_true) ** 2, axis=1))
     print("reconstruction RMS error [mm]:", err * 1e3, "fit residual RMS [mm]:",

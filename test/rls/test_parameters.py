@@ -1,4 +1,4 @@
-"""The capacitance_estimator parameter table, its YAML file and the cross-checks of EstimatorConfig."""
+"""The capacitance_estimator parameter table, its YAML file and the cross-checks of CapacitanceEstimatorConfig."""
 from __future__ import annotations
 
 import math
@@ -8,7 +8,7 @@ import yaml
 
 from tplatform_core.params import ParameterError
 from tplatform_estimation.rls.parameters import (CAPACITANCE_ESTIMATOR_PARAMS, NODE_NAME,
-                                                 EstimatorConfig)
+                                                 CapacitanceEstimatorConfig)
 
 CONFIG_FILE = 'config/estimation/capacitance_estimator.yaml'
 
@@ -20,7 +20,7 @@ def test_config_file_validates_against_table(repo_root):
     # Every parameter is written out (the file documents the whole table) ...
     assert set(raw) == set(CAPACITANCE_ESTIMATOR_PARAMS.names())
     # ... and the file's values make a consistent configuration.
-    cfg = EstimatorConfig.from_params(values)
+    cfg = CapacitanceEstimatorConfig.from_params(values)
     assert cfg.window_samples == 10
     assert cfg.forgetting_factor == values['forgetting_factor']
 
@@ -42,7 +42,7 @@ def test_to_yaml_round_trip(tmp_path):
 
 
 def test_derived_constants():
-    cfg = EstimatorConfig.from_params({})
+    cfg = CapacitanceEstimatorConfig.from_params({})
     # eq. (19): C = tan(pi f_e T_s) / (2 pi f_e theta_2)
     assert cfg.prewarp_gain == pytest.approx(math.tan(math.pi * 0.1) / (2 * math.pi * 1000.0))
     assert cfg.increment_gain == pytest.approx(2 * math.sin(math.pi * 0.1))
@@ -60,4 +60,4 @@ def test_derived_constants():
 ])
 def test_inconsistent_values_are_refused_naming_the_key(values, key):
     with pytest.raises(ParameterError, match=key):
-        EstimatorConfig.from_params(values)
+        CapacitanceEstimatorConfig.from_params(values)

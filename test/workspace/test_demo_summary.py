@@ -167,7 +167,7 @@ def test_read_bag_counts_states_and_keeps_the_last_diagnostics(tmp_path):
         bag.write(demo.DIAGNOSTICS_TOPIC, _diagnostics(store, 2 * 10**9, 1, 'diverged'), 2 * 10**9)
     content = demo.read_bag(path)
     assert content.counts == {topics.STATE_TOPIC: 3, demo.DIAGNOSTICS_TOPIC: 2}
-    assert content.valid_states == 1 and not content.t_cam and not content.problems
+    assert content.valid_states == 1 and not content.t_camera and not content.problems
     assert content.statuses['pose_estimator: filter'].message == 'diverged'
     assert content.statuses['pose_estimator: filter'].value('model') == 'EKF3'
 

@@ -219,19 +219,6 @@ def rc_step(vc0: float, v0: float, dv: float, h: float, rs: float, em: float, k0
 
 
 @njit(cache=True)
-def rc_substep(vc0: float, v0: float, dv: float, h: float, c: float, rs: float, rp: float
-               ) -> tuple[float, float, float]:
-    """Exact step of the DEA branch over ``h`` [s] for v_a linear from ``v0`` to ``v0 + dv`` [V].
-
-    Returns (v_c at the end [V], mean series current over the step [A], d(mean current)/d(dv)
-    [A/V]). Branch: R_s [Ohm] in series with C [F] parallel R_p [Ohm].
-    """
-    em, k0, k1, a, b, g = rc_coefficients(h, c, rs, rp)
-    vc1, i_mean = rc_step(vc0, v0, dv, h, rs, em, k0, k1, a, b)
-    return vc1, i_mean, g
-
-
-@njit(cache=True)
 def excitation(k_sub: float, h: float, e: np.ndarray) -> float:
     """Sensing excitation [V] at substep index ``k_sub`` (time k_sub h [s]); phase from the integer count."""
     cycles = k_sub * (e[E_EXC_FREQ] * h)

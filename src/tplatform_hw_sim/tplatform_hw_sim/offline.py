@@ -9,6 +9,7 @@ import collections
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from tqdm import tqdm
 
 from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
 from tplatform_core.bagio import BagWriter
@@ -40,7 +41,6 @@ def simulate_to_bag(values: Mapping[str, Value], out: str | Path, duration_s: fl
     frames = 0
     bar = None
     if progress:
-        from tqdm import tqdm
         bar = tqdm(total=round(n_blocks * sim.n * sim.ts, 3), unit='s', unit_scale=False,
                    desc=f"simulate {values['scenario']}", bar_format=(
                        '{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s '

@@ -340,10 +340,6 @@ class HardwareSimulator:
         """True amplifier output voltage of both channels now [V] (diagnostic)."""
         return self.state[:, S_VA].copy()
 
-    def capacitor_voltage(self) -> np.ndarray:
-        """True voltage across each DEA capacitance now [V] (diagnostic)."""
-        return self.state[:, S_VC].copy()
-
 
 def blocks_for(duration_s: float, values: Mapping[str, Value]) -> int:
     """Number of blocks that cover ``duration_s`` [s] (rounded up)."""

@@ -165,8 +165,8 @@ def load_calibration_bag(path: str | Path, checks: dict | None = None) -> Calibr
     t_block = (np.asarray([elec_t[k] for k in order], dtype=np.int64) - t0) * 1e-9
     t_sample = (t_block[:, None] + ts * np.arange(n)[None, :]).ravel()
     cam_order = np.argsort(np.asarray(cam_t, dtype=np.int64), kind='stable')
-    t_cam = (np.asarray(cam_t, dtype=np.int64)[cam_order] - t0) * 1e-9
-    q_cam = np.asarray(cam_q, float).reshape(-1, 3)[cam_order]
+    t_camera = (np.asarray(cam_t, dtype=np.int64)[cam_order] - t0) * 1e-9
+    q_camera = np.asarray(cam_q, float).reshape(-1, 3)[cam_order]
     l_cam = np.asarray(cam_l, float).reshape(-1, 2)[cam_order]
     if app_t:
         a_order = np.argsort(np.asarray(app_t, dtype=np.int64), kind='stable')
@@ -180,7 +180,7 @@ def load_calibration_bag(path: str | Path, checks: dict | None = None) -> Calibr
     data = CalibrationData(name=path.name, path=path, digest=bag_digest(path), t0_ns=t0,
                            sample_period=ts, block_size=n, t_block=t_block,
                            first_sequence=first_seq, t_sample=t_sample, v=v, i=i,
-                           t_applied=t_app, v_applied=v_app, t_camera=t_cam, q_camera=q_cam,
+                           t_applied=t_app, v_applied=v_app, t_camera=t_camera, q_camera=q_camera,
                            l_camera=l_cam)
     check_calibration_data(data, limits)
     return data

@@ -54,6 +54,11 @@ from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.covariance import CovarianceSettings, full_covariances
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.evaluation.metrics import CameraNoise, align_to, pose_consistency
+from tplatform_estimation.calibration.simulate import input_grid, simulate_full
+from tplatform_core.model import J_qr, q_of_r
+from tplatform_core.model.statics import minimum_from
+from tplatform_estimation.ekf import kernels as kn
+from tplatform_estimation.ekf.models import EKF2_FULL_INDEX, platform_p
 
 #: Bounds of the fitted factors (those of the covariance_scale parameter) [-].
 SCALE_BOUNDS = (1e-6, 1e6)
@@ -99,23 +104,20 @@ def _camera_std(camera_noise: CameraNoise | Sequence[float]) -> np.ndarray:
 
 
 def constraint_error(p_full: np.ndarray, p_reduced: np.ndarray, t_u: np.ndarray,
-                     u: np.ndarray, t_cam: np.ndarray, q_cam: np.ndarray, *,
+                     u: np.ndarray, t_camera: np.ndarray, q_camera: np.ndarray, *,
                      h: float = SIMULATION_STEP, skip_s: float = SKIP_S
                      ) -> tuple[float, float, dict[str, float]]:
     """(mean eps^2 [m^2], mean eps_dot^2 [m^2/s^2], summary) of the constraint (14) along
     the full model (12) with parameter vector ``p_full`` driven by u [V^2] at times t_u [s]
-    from the rest state at the first camera pose (q_cam (F, 3) at t_cam [s]); q_y(r) and
+    from the rest state at the first camera pose (q_camera (F, 3) at t_camera [s]); q_y(r) and
     J_qr (15) with ``p_reduced`` (its tau_y). The first ``skip_s`` seconds are left out."""
-    from tplatform_estimation.calibration.simulate import input_grid, simulate_full  # noqa: PLC0415
-    from tplatform_core.model import J_qr, q_of_r  # noqa: PLC0415
-    from tplatform_core.model.statics import minimum_from  # noqa: PLC0415
 
-    keep = np.all(np.isfinite(q_cam), axis=1)
-    t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
+    keep = np.all(np.isfinite(q_camera), axis=1)
+    t_camera, q_camera = np.asarray(t_camera)[keep], np.asarray(q_camera)[keep]
     grid, U = input_grid(np.asarray(t_u, float), np.asarray(u, float),
-                         max(t_u[0], t_cam[0]), min(t_u[-1], t_cam[-1]), h)
+                         max(t_u[0], t_camera[0]), min(t_u[-1], t_camera[-1]), h)
     x0 = np.zeros(6)
-    x0[:3] = minimum_from(q_cam[0], U[0], p_full)
+    x0[:3] = minimum_from(q_camera[0], U[0], p_full)
     q = np.empty((grid.size, 3))
     reached = simulate_full(x0, U, p_full, h, q)
     if reached < grid.size:
@@ -141,27 +143,25 @@ def constraint_error(p_full: np.ndarray, p_reduced: np.ndarray, t_u: np.ndarray,
                            'eps_dot_rms_um_s': math.sqrt(var_cd) * 1e6}
 
 
-def camera_constraint_error(p_reduced: np.ndarray, q_cam: np.ndarray,
+def camera_constraint_error(p_reduced: np.ndarray, q_camera: np.ndarray,
                             camera_std: np.ndarray) -> dict[str, float]:
     """The constraint error (14) as the camera sees it: mean square of
     q_y,cam - q_y(q_x,cam, alpha_cam) minus the camera noise that reaches it
     (var_y + J_y,qx^2 var_x + J_y,alpha^2 var_alpha), as RMS [um]; NaN when the noise
     explains all of it. ``camera_std`` (3,) [m, m, rad]."""
-    from tplatform_core.model import J_qr, q_of_r  # noqa: PLC0415
-
-    q_cam = np.asarray(q_cam, float)
-    q_cam = q_cam[np.all(np.isfinite(q_cam), axis=1)]
+    q_camera = np.asarray(q_camera, float)
+    q_camera = q_camera[np.all(np.isfinite(q_camera), axis=1)]
     var = camera_std ** 2
-    d = np.empty(q_cam.shape[0])
-    noise = np.empty(q_cam.shape[0])
+    d = np.empty(q_camera.shape[0])
+    noise = np.empty(q_camera.shape[0])
     qr = np.empty(3)
     J = np.empty((3, 2))
     r = np.empty(2)
-    for k in range(q_cam.shape[0]):
-        r[0], r[1] = q_cam[k, 0], q_cam[k, 2]
+    for k in range(q_camera.shape[0]):
+        r[0], r[1] = q_camera[k, 0], q_camera[k, 2]
         q_of_r(r, p_reduced, qr)
         J_qr(r, p_reduced, J)
-        d[k] = q_cam[k, 1] - qr[1]
+        d[k] = q_camera[k, 1] - qr[1]
         noise[k] = var[1] + J[1, 0] ** 2 * var[0] + J[1, 1] ** 2 * var[2]
     ms = float(np.mean(d * d) - np.mean(noise))
     return {'camera_eps_rms_um': math.sqrt(ms) * 1e6 if ms > 0 else float('nan'),
@@ -188,15 +188,15 @@ def unit_variance_factor(err: np.ndarray, scalable: np.ndarray, fixed
     return math.exp(brentq(g, a, b, xtol=1e-10)), 'ok'
 
 
-def _velocity_check(t: np.ndarray, q_dot: np.ndarray, var_qdot: np.ndarray, t_cam: np.ndarray,
-                    q_cam: np.ndarray, camera_std: np.ndarray, skip: float) -> dict[str, float]:
+def _velocity_check(t: np.ndarray, q_dot: np.ndarray, var_qdot: np.ndarray, t_camera: np.ndarray,
+                    q_camera: np.ndarray, camera_std: np.ndarray, skip: float) -> dict[str, float]:
     """Normalised variance of (q_dot - central difference of the camera) per DoF, the
     differencing noise 2 var_cam / (2 dt)^2 subtracted; a check, not used in the fit."""
-    dt = np.diff(t_cam)
-    mid = t_cam[1:-1]
-    span = t_cam[2:] - t_cam[:-2]
+    dt = np.diff(t_camera)
+    mid = t_camera[1:-1]
+    span = t_camera[2:] - t_camera[:-2]
     ok = np.abs(span - np.median(span)) < 0.25 * np.median(span)
-    v_cam = (q_cam[2:] - q_cam[:-2]) / span[:, None]
+    v_cam = (q_camera[2:] - q_camera[:-2]) / span[:, None]
     v_est = align_to(mid, t, q_dot)
     var = align_to(mid, t, var_qdot)
     keep = ok & np.all(np.isfinite(v_est), axis=1) & np.all(np.isfinite(v_cam), axis=1) \
@@ -219,7 +219,7 @@ def state_share(model, x: np.ndarray, P: np.ndarray, S_h: np.ndarray, root_scale
     Rinv = np.diag(1.0 / np.asarray(S_h, float))
     R = np.diag(np.asarray(S_h, float))
     eye = np.eye(model.m)
-    c_fun = model.raw[3]
+    c_fun = model.functions.C
     out = np.full(x.shape[0], np.nan)
     for k in np.flatnonzero(usable):
         c_fun(x[k], model.p, C)
@@ -233,24 +233,22 @@ def state_share(model, x: np.ndarray, P: np.ndarray, S_h: np.ndarray, root_scale
     return out
 
 
-def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_cam,
+def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_camera, q_camera,
                          camera_noise: CameraNoise | Sequence[float] = CameraNoise(), *,
                          skip_s: float = SKIP_S, share_stride: int = 10,
                          iterations: int = 10) -> CovarianceFit:
     """Fit the published covariance's numbers of ``config`` on the calibration run (module
     docstring): t (N,) [s], z = l_DE (N, 2) [m], u = v_DE^2 (N, 2) [V^2], valid (N, 2) or
-    None, as the pose estimator receives them (the RLS output); camera t_cam (F,) [s],
-    q_cam (F, 3) [m, m, rad]; ``camera_noise``: a CameraNoise or the standard deviations
+    None, as the pose estimator receives them (the RLS output); camera t_camera (F,) [s],
+    q_camera (F, 3) [m, m, rad]; ``camera_noise``: a CameraNoise or the standard deviations
     of (q_x, q_y, alpha) [m, m, rad]. The filter runs offline with ``config``'s noise;
     the state share is evaluated at every ``share_stride``-th step.
     :meth:`CovarianceFit.parameters` gives the pose_estimator parameters to set."""
-    from tplatform_estimation.ekf import kernels as kn  # noqa: PLC0415
-    from tplatform_estimation.ekf.models import EKF2_FULL_INDEX, platform_p  # noqa: PLC0415
 
     cam_std = _camera_std(camera_noise)
     cam_var = cam_std ** 2
-    t_cam = np.asarray(t_cam, float)
-    q_cam = np.asarray(q_cam, float)
+    t_camera = np.asarray(t_camera, float)
+    q_camera = np.asarray(q_camera, float)
     est = PoseEstimator(config)
     model = est.model
     res = est.run_offline(t, z, u, valid, keep_covariance=True)
@@ -264,13 +262,13 @@ def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_c
     floor = CovarianceSettings.unit(model.name).floor
     if model.name == 'EKF2':
         p_full = platform_p(config.platform_file, 'EKF3')
-        var_c, var_cd, summary = constraint_error(p_full, model.p, t, u, t_cam, q_cam,
+        var_c, var_cd, summary = constraint_error(p_full, model.p, t, u, t_camera, q_camera,
                                                   skip_s=skip_s)
         # positive, as the parameter requires (a run without motion has no rate error)
         constraint = (max(var_c, CONSTRAINT_VARIANCE_MIN),
                       max(var_cd, CONSTRAINT_VARIANCE_MIN))
         floor = CovarianceSettings.unit('EKF2', constraint).floor
-        summary.update(camera_constraint_error(model.p, q_cam, cam_std))
+        summary.update(camera_constraint_error(model.p, q_camera, cam_std))
         report['constraint_error'] = summary
 
     after_skip = res.t >= res.t[0] + skip_s
@@ -286,10 +284,10 @@ def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_c
     usable[np.arange(usable.shape[0]) % max(1, share_stride) != 0] = False
     state_index = list(EKF2_FULL_INDEX) if model.name == 'EKF2' else list(range(model.n))
 
-    q_at = align_to(t_cam, res.t, res.q)
-    keep = np.all(np.isfinite(q_at), axis=1) & np.all(np.isfinite(q_cam), axis=1) \
-        & (t_cam >= res.t[0] + skip_s)
-    err = q_at[keep] - q_cam[keep]
+    q_at = align_to(t_camera, res.t, res.q)
+    keep = np.all(np.isfinite(q_at), axis=1) & np.all(np.isfinite(q_camera), axis=1) \
+        & (t_camera >= res.t[0] + skip_s)
+    err = q_at[keep] - q_camera[keep]
     diag6 = np.einsum('kii->ki', P6)
     scale = np.ones(6)
     share = nis_ref
@@ -300,7 +298,7 @@ def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_c
         share = float(np.nanmedian(shares)) if np.any(np.isfinite(shares)) else nis_ref
         settings = CovarianceSettings(np.ones(6), np.zeros(6), band_high * nis_ref, share)
         inflation = np.array([settings.inflation(v) for v in res.nis_mean])
-        d_at = align_to(t_cam, res.t, diag6[:, :3] * inflation[:, None])[keep]
+        d_at = align_to(t_camera, res.t, diag6[:, :3] * inflation[:, None])[keep]
         new = np.ones(6)
         notes = []
         for i in range(3):
@@ -321,11 +319,11 @@ def fit_covariance_scale(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_c
     published = {}
     for name, settings in (('unscaled', before), ('fitted', fitted)):
         published[name] = settings.apply_many(P6, res.nis_mean)
-        c = pose_consistency(t_cam, q_cam, res.t, res.q, published[name][:, :3, :3],
+        c = pose_consistency(t_camera, q_camera, res.t, res.q, published[name][:, :3, :3],
                              camera_noise=cam, skip_s=skip_s)
         report[f'calibration_run_{name}'] = c.as_dict()
     report['velocity_check'] = _velocity_check(
-        res.t, res.q_dot, np.einsum('kii->ki', published['fitted'][:, 3:, 3:]), t_cam, q_cam,
+        res.t, res.q_dot, np.einsum('kii->ki', published['fitted'][:, 3:, 3:]), t_camera, q_camera,
         cam_std, skip_s)
     fit = CovarianceFit(model=model.name, covariance_scale=tuple(float(x) for x in scale),
                         covariance_nis_reference=nis_ref, covariance_nis_state_share=share,

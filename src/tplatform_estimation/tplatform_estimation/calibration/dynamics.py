@@ -92,26 +92,26 @@ def default_parameters(start: PlatformParams) -> tuple[DynamicParameter, ...]:
 class ResponseProblem:
     """The residual function of step 3 (and of the tests): z -> camera-frame residuals.
 
-    ``t_u`` (n,) [s], ``u`` (n, 2) [V^2]: measured input; ``t_cam`` (F,), ``q_cam`` (F, 3):
+    ``t_u`` (n,) [s], ``u`` (n, 2) [V^2]: measured input; ``t_camera`` (F,), ``q_camera`` (F, 3):
     camera; ``start``: start parameters (the fixed ones are kept); ``kinematics``:
     kinematic parameters as a function of l_cr (None: a, b, v, w of ``start`` are kept);
     ``h`` [s]: simulation step.
     """
 
-    def __init__(self, t_u: np.ndarray, u: np.ndarray, t_cam: np.ndarray, q_cam: np.ndarray,
+    def __init__(self, t_u: np.ndarray, u: np.ndarray, t_camera: np.ndarray, q_camera: np.ndarray,
                  start: PlatformParams, kinematics: KinematicsOfLcr | None,
                  parameters: tuple[DynamicParameter, ...] | None = None, *,
                  h: float = 1e-3) -> None:
-        keep = np.all(np.isfinite(q_cam), axis=1)
-        t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
-        t_start = max(float(t_u[0]), float(t_cam[0]))
-        t_end = min(float(t_u[-1]), float(t_cam[-1]))
+        keep = np.all(np.isfinite(q_camera), axis=1)
+        t_camera, q_camera = np.asarray(t_camera)[keep], np.asarray(q_camera)[keep]
+        t_start = max(float(t_u[0]), float(t_camera[0]))
+        t_end = min(float(t_u[-1]), float(t_camera[-1]))
         self.grid, self.U = input_grid(t_u, u, t_start, t_end, h)
         self.h = h
-        inside = (t_cam >= self.grid[0]) & (t_cam <= self.grid[-1])
-        self.t_cam = t_cam[inside]
-        self.q_cam = q_cam[inside]
-        self.sampler = Sampler(self.grid, self.t_cam)
+        inside = (t_camera >= self.grid[0]) & (t_camera <= self.grid[-1])
+        self.t_camera = t_camera[inside]
+        self.q_camera = q_camera[inside]
+        self.sampler = Sampler(self.grid, self.t_camera)
         self.start = start
         self.p_start = start.to_array()
         self.kinematics = kinematics
@@ -119,7 +119,7 @@ class ResponseProblem:
         self.names = tuple(par.name for par in self.parameters)
         self.theta_start = np.array([self.p_start[P_INDEX[n]] for n in self.names])
         self._q = np.empty((self.grid.size, 3))
-        self._norm = 1.0 / math.sqrt(self.q_cam.shape[0])
+        self._norm = 1.0 / math.sqrt(self.q_camera.shape[0])
         self.evaluations = 0
         self.seconds = 0.0
 
@@ -132,10 +132,6 @@ class ResponseProblem:
     def theta_of_z(self, z: np.ndarray) -> np.ndarray:
         return np.array([par.from_z(float(zi), s)
                          for par, zi, s in zip(self.parameters, z, self.theta_start)])
-
-    def z_of_theta(self, theta: np.ndarray) -> np.ndarray:
-        return np.array([par.to_z(float(t), s)
-                         for par, t, s in zip(self.parameters, theta, self.theta_start)])
 
     def p_of_theta(self, theta: np.ndarray) -> np.ndarray:
         """The full p-vector: start values, the unknowns, kinematics following l_cr/b_top."""
@@ -150,21 +146,16 @@ class ResponseProblem:
                 p[P_INDEX[f'{key}_2']] = kin[1, k]
         return p
 
-    def params_of_theta(self, theta: np.ndarray, notes: str = '',
-                        provenance: str = '') -> PlatformParams:
-        return PlatformParams.from_array(self.p_of_theta(theta), notes=notes,
-                                         provenance=provenance)
-
     # -- simulation --------------------------------------------------------------------
     def simulate_p(self, p: np.ndarray) -> tuple[np.ndarray, int]:
         """q at the camera frames (F, 3) for p-vector p, and the grid points simulated."""
         t0 = time.perf_counter()
         self.evaluations += 1
         try:
-            q0 = minimum_from(self.q_cam[0], self.U[0], p)
+            q0 = minimum_from(self.q_camera[0], self.U[0], p)
         except (RuntimeError, ValueError, ZeroDivisionError, FloatingPointError):
             self.seconds += time.perf_counter() - t0
-            return np.full((self.t_cam.size, 3), np.nan), 0
+            return np.full((self.t_camera.size, 3), np.nan), 0
         x0 = np.zeros(6)
         x0[:3] = q0
         try:
@@ -178,7 +169,7 @@ class ResponseProblem:
 
     def residuals_p(self, p: np.ndarray) -> np.ndarray:
         q, _ = self.simulate_p(p)
-        r = (q - self.q_cam) * RESIDUAL_SCALE
+        r = (q - self.q_camera) * RESIDUAL_SCALE
         r[~np.isfinite(r)] = FAIL_RESIDUAL
         return (r * self._norm).ravel()
 

@@ -9,7 +9,7 @@ camera frame with the measured input (the "Model" column). Errors are RMS agains
 camera at its exposure times, q_x and q_y in mm, alpha in deg, the first ``skip_s``
 seconds left out (the filters' initial transient).
 
-The evaluation issue's ``evaluate`` tool turns this into Table I; this is the calibration's
+The ``evaluate`` tool (tplatform_estimation.cli.evaluate) turns this into Table I; this is the calibration's
 own acceptance check. No rclpy.
 """
 from __future__ import annotations

@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 from scipy.optimize import least_squares
+from scipy.interpolate import CubicSpline
 
 from tplatform_core.model.platform_params import PlatformParams
 
@@ -155,7 +156,6 @@ class KinematicsOfLcr:
 
     def __init__(self, q: np.ndarray, l: np.ndarray, start: PlatformParams,
                  base: KinematicFit, l_cr_max: float = 6e-3, points: int = 13) -> None:
-        from scipy.interpolate import CubicSpline  # noqa: PLC0415
         self.grid = np.linspace(0.0, l_cr_max, points)
         self.b_top = base.b_top
         table = np.empty((points, 2, 4))

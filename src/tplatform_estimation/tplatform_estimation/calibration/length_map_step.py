@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from tplatform_estimation.calibration.bagdata import BadBagError, CalibrationData
-from tplatform_estimation.rls import (CapacitanceEstimator, EstimatorConfig, LengthMap,
+from tplatform_estimation.rls import (CapacitanceEstimator, CapacitanceEstimatorConfig, LengthMap,
                                       LengthMapError, align_to_stamps, fit_length_map)
 
 #: Fewest valid RLS estimates per actuator (fraction of blocks) for a usable bag.
@@ -82,7 +82,7 @@ def actuator_signals(data: CalibrationData, length_map: LengthMap | None = None,
     values = dict(rls_values or {})
     values.setdefault('sample_period', data.sample_period)
     values.setdefault('block_length', data.block_size)
-    est = CapacitanceEstimator(EstimatorConfig.from_params(values))
+    est = CapacitanceEstimator(CapacitanceEstimatorConfig.from_params(values))
     n = data.block_size
     nb = data.first_sequence.size
     cap = np.full((2, nb), np.nan)

@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 import yaml
+from tqdm import tqdm
 
 from tplatform_estimation.calibration.bagdata import (BadBagError, CalibrationData,
                                                       load_calibration_bag)
@@ -69,6 +70,10 @@ from tplatform_core.model.platform_params import (PlatformParams, load_platform,
                                                         params_from_mapping)
 from tplatform_core.params import ParamSpec, ParamTable
 from tplatform_estimation.rls import LengthMap
+from tplatform_estimation.ekf.config import resolve_platform_file
+from tplatform_estimation.ekf.calibrated import (CalibrationFileError,
+                                                 ConfigurationRefused, load_calibration,
+                                                 resolve_config)
 
 STEP_NAMES = ('length_map', 'kinematics', 'dynamics', 'reduced', 'noise', 'estimator_noise')
 RECORD_FILES = {name: f'step{k + 1}_{name}.yaml' for k, name in enumerate(STEP_NAMES)}
@@ -144,7 +149,6 @@ class CalibrationError(RuntimeError):
 
 def resolve_start_file(name: str) -> Path:
     """Path of the start platform file; refuses the simulator's plant file."""
-    from tplatform_estimation.ekf.config import resolve_platform_file  # noqa: PLC0415
     if Path(name).name == FORBIDDEN_START:
         raise CalibrationError(f"start_file '{name}' is the simulator's plant file: the "
                                'estimator\'s model must come from data, start from the '
@@ -197,7 +201,7 @@ class PipelineResult:
     noise: list[NoiseTuning] = field(default_factory=list)
 
 
-class Pipeline:
+class CalibrationRun:
     """State of one run: the bag's data, settings and the results of the steps so far."""
 
     def __init__(self, bag: str | Path, out_dir: str | Path, values: dict | None = None,
@@ -526,7 +530,7 @@ class Pipeline:
                 d = windows[r.update_rate]
                 # the configuration as the node runs it: widened S_f, tuned S_h
                 running = base.replace(**{key: tuple(sf), 'S_h': tuple(r.S_h)})
-                fit = fit_covariance_scale(running, d.t, d.z, d.u, d.valid, d.t_cam, d.q_cam)
+                fit = fit_covariance_scale(running, d.t, d.z, d.u, d.valid, d.t_camera, d.q_camera)
                 e.update(fit.parameters())
                 e['covariance_fit'] = fit.report
                 scale = ', '.join(f'{x:.3g}' for x in fit.covariance_scale[:3])
@@ -592,7 +596,6 @@ def _tuning_from_dict(d: dict) -> NoiseTuning:
 def _bar(total: int, desc: str, enabled: bool):
     if not enabled:
         return None
-    from tqdm import tqdm  # noqa: PLC0415
     return tqdm(total=total, desc=desc, unit='step', leave=False)
 
 
@@ -628,7 +631,7 @@ def run_pipeline(bag: str | Path, out_dir: str | Path = 'config/calibration', *,
     cannot calibrate, :class:`CalibrationError` for a step that cannot run.
     """
     t_all = time.perf_counter()
-    pipe = Pipeline(bag, out_dir, values, rls_values, configs, log, progress)
+    pipe = CalibrationRun(bag, out_dir, values, rls_values, configs, log, progress)
     selected = parse_steps(steps)
     needed = set(selected)
     for name in reversed(STEP_NAMES):
@@ -680,9 +683,6 @@ def calibrated_config(model: str, integrator: str, update_rate: float,
 
     Raises :class:`CalibrationError` if that configuration has no usable calibrated noise.
     """
-    from tplatform_estimation.ekf.calibrated import (CalibrationFileError,  # noqa: PLC0415
-                                                     ConfigurationRefused, load_calibration,
-                                                     resolve_config)
     try:
         cal = load_calibration(calibration_dir)
         entry = cal.entry(model, integrator, update_rate)
@@ -694,13 +694,6 @@ def calibrated_config(model: str, integrator: str, update_rate: float,
                                'update_rate': float(update_rate)}, (), cal).config
     except (CalibrationFileError, ConfigurationRefused) as exc:
         raise CalibrationError(str(exc)) from None
-
-
-def summary_json(result: PipelineResult) -> str:
-    """A compact JSON summary of a run (steps, times) for logs."""
-    return json.dumps({'bag': result.bag, 'seconds': round(result.seconds, 1),
-                       'steps': [{'name': s.name, 'computed': s.computed,
-                                  'seconds': round(s.seconds, 1)} for s in result.steps]})
 
 
 __all__ = ['BadBagError', 'CALIBRATE_PARAMS', 'CalibrationError', 'PipelineResult',

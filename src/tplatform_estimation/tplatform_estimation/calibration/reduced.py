@@ -62,29 +62,29 @@ class ReducedFit:
                 'simulations': self.simulations, 'seconds': round(self.seconds, 1)}
 
 
-def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.ndarray,
-              q_cam: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
+def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_camera: np.ndarray,
+              q_camera: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
               half_width: float = 15.0, grid_points: int = 61, fit_d_y: bool = True,
               max_nfev: int = 20, q_target: np.ndarray | None = None) -> ReducedFit:
     """Fit tau_y [N] (see the module docstring). ``params``: identified full model;
-    ``t_u``, ``u``: input [s], [V^2]; ``t_cam``, ``q_cam``: camera times and q (the full
+    ``t_u``, ``u``: input [s], [V^2]; ``t_camera``, ``q_camera``: camera times and q (the full
     model is compared at these times; the camera q only gives the starting rest state and
     the reported model-to-camera errors); ``half_width`` [N] around the static force.
-    ``q_target`` (F, 3) at ``t_cam``: fit the reduced model to this trajectory instead of the
+    ``q_target`` (F, 3) at ``t_camera``: fit the reduced model to this trajectory instead of the
     full model's simulation (for tests with a known answer)."""
     t0 = time.perf_counter()
-    keep = np.all(np.isfinite(q_cam), axis=1)
-    t_cam, q_cam = np.asarray(t_cam)[keep], np.asarray(q_cam)[keep]
+    keep = np.all(np.isfinite(q_camera), axis=1)
+    t_camera, q_camera = np.asarray(t_camera)[keep], np.asarray(q_camera)[keep]
     if q_target is not None:
         q_target = np.asarray(q_target, dtype=np.float64)[keep]
-    grid, U = input_grid(t_u, u, max(t_u[0], t_cam[0]), min(t_u[-1], t_cam[-1]), h)
-    inside = (t_cam >= grid[0]) & (t_cam <= grid[-1])
-    t_cam, q_cam = t_cam[inside], q_cam[inside]
+    grid, U = input_grid(t_u, u, max(t_u[0], t_camera[0]), min(t_u[-1], t_camera[-1]), h)
+    inside = (t_camera >= grid[0]) & (t_camera <= grid[-1])
+    t_camera, q_camera = t_camera[inside], q_camera[inside]
     if q_target is not None:
         q_target = q_target[inside]
-    sampler = Sampler(grid, t_cam)
+    sampler = Sampler(grid, t_camera)
     p_full = params.to_array()
-    q0 = minimum_from(q_cam[0], U[0], p_full)
+    q0 = minimum_from(q_camera[0], U[0], p_full)
     x0 = np.zeros(6)
     x0[:3] = q0
     qg = np.empty((grid.size, 3))
@@ -157,5 +157,5 @@ def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_cam: np.
     p_red[P_INDEX['d_y']] = reduced_d_y
     q_red_static = diff(tau_static)
     return ReducedFit(tau, tau_static, rms(q_red, q_full), rms(q_red_static, q_full),
-                      rms(q_red, q_cam), rms(q_full, q_cam), d_y, count[0],
+                      rms(q_red, q_camera), rms(q_full, q_camera), d_y, count[0],
                       time.perf_counter() - t0)

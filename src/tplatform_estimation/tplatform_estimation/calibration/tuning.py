@@ -39,6 +39,7 @@ from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.models import EstimatorModel, ekf2_model, ekf3_model
 from tplatform_core.model.platform_params import P_INDEX, PlatformParams
+from tplatform_estimation.ekf.models import build_model
 
 #: Cost added per recovery from divergence during one evaluation [(mm^2, deg^2)].
 DIVERGENCE_PENALTY = 1.0e3
@@ -63,22 +64,22 @@ class TuningData:
     """Estimator inputs and camera reference of one recording (times [s]).
 
     ``t`` (N,), ``z`` (N, 2) l_DE [m], ``u`` (N, 2) [V^2], ``valid`` (N, 2) bool;
-    ``t_cam`` (F,), ``q_cam`` (F, 3) [m, m, rad].
+    ``t_camera`` (F,), ``q_camera`` (F, 3) [m, m, rad].
     """
 
     t: np.ndarray
     z: np.ndarray
     u: np.ndarray
     valid: np.ndarray
-    t_cam: np.ndarray
-    q_cam: np.ndarray
+    t_camera: np.ndarray
+    q_camera: np.ndarray
 
     def window(self, t0: float, t1: float) -> 'TuningData':
         """The part in [t0, t1] [s]."""
         k = (self.t >= t0) & (self.t <= t1)
-        c = (self.t_cam >= t0) & (self.t_cam <= t1)
-        return TuningData(self.t[k], self.z[k], self.u[k], self.valid[k], self.t_cam[c],
-                          self.q_cam[c])
+        c = (self.t_camera >= t0) & (self.t_camera <= t1)
+        return TuningData(self.t[k], self.z[k], self.u[k], self.valid[k], self.t_camera[c],
+                          self.q_camera[c])
 
     @property
     def duration(self) -> float:
@@ -90,11 +91,11 @@ def most_active_window(data: TuningData, length: float) -> tuple[float, float]:
     window holds the snap-throughs); the whole recording if it is shorter."""
     if data.duration <= length:
         return float(data.t[0]), float(data.t[-1])
-    alpha = data.q_cam[:, 2]
+    alpha = data.q_camera[:, 2]
     tv = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(alpha)))])
     best, t_best = -1.0, float(data.t[0])
     for t0 in np.arange(data.t[0], data.t[-1] - length + 1e-9, 0.5):
-        a, b = np.searchsorted(data.t_cam, [t0, t0 + length])
+        a, b = np.searchsorted(data.t_camera, [t0, t0 + length])
         b = min(b, tv.size - 1)
         if tv[b] - tv[a] > best:
             best, t_best = tv[b] - tv[a], float(t0)
@@ -137,11 +138,11 @@ def evaluate_noise(config: PoseEstimatorConfig, model: EstimatorModel, data: Tun
                             'S_h': tuple(float(x) for x in S_h)})
     est = PoseEstimator(cfg, model)
     res = est.run_offline(data.t, data.z, data.u, data.valid)
-    q = np.empty((data.t_cam.size, 3))
+    q = np.empty((data.t_camera.size, 3))
     for c in range(3):
-        q[:, c] = np.interp(data.t_cam, res.t, res.q[:, c], left=np.nan, right=np.nan)
-    keep = (data.t_cam >= data.t[0] + skip_s) & np.all(np.isfinite(q), axis=1)
-    err = (q[keep] - data.q_cam[keep]) * RESIDUAL_SCALE
+        q[:, c] = np.interp(data.t_camera, res.t, res.q[:, c], left=np.nan, right=np.nan)
+    keep = (data.t_camera >= data.t[0] + skip_s) & np.all(np.isfinite(q), axis=1)
+    err = (q[keep] - data.q_camera[keep]) * RESIDUAL_SCALE
     if err.shape[0] == 0:
         rms = np.full(3, np.inf)
     else:
@@ -191,13 +192,13 @@ class NoiseTuning:
                 'seconds': round(float(self.seconds), 1), 'message': self.message}
 
 
-def tune_noise(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_cam, *,
+def tune_noise(config: PoseEstimatorConfig, t, z, u, valid, t_camera, q_camera, *,
                model: EstimatorModel | None = None, S_f0: Sequence[float] | None = None,
                S_h0: Sequence[float] | None = None, max_evaluations: int = 40,
                window: float | None = None, **options: Any) -> 'NoiseTuning':
     """Tune the diagonals of S_f and S_h of ``config`` (its model, integrator and update
     rate) on a recording: ``t`` (N,) [s], ``z`` (N, 2) l_DE [m], ``u`` (N, 2) [V^2], ``valid``
-    (N, 2) (or None), camera ``t_cam`` (F,) [s] and ``q_cam`` (F, 3) [m, m, rad].
+    (N, 2) (or None), camera ``t_camera`` (F,) [s] and ``q_camera`` (F, 3) [m, m, rad].
 
     ``model``: the estimator model (default: built from ``config.platform_file``);
     ``S_f0``, ``S_h0``: start diagonals (default: the config's); ``max_evaluations``: bound
@@ -209,7 +210,8 @@ def tune_noise(config: PoseEstimatorConfig, t, z, u, valid, t_cam, q_cam, *,
     z = np.asarray(z, dtype=np.float64)
     valid = np.isfinite(z) if valid is None else np.asarray(valid, dtype=bool) & np.isfinite(z)
     data = TuningData(t, np.where(valid, z, np.nan), np.asarray(u, dtype=np.float64), valid,
-                      np.asarray(t_cam, dtype=np.float64), np.asarray(q_cam, dtype=np.float64))
+                      np.asarray(t_camera, dtype=np.float64),
+                      np.asarray(q_camera, dtype=np.float64))
     if window is not None:
         data = data.window(*most_active_window(data, window))
     return tune_noise_on(config, data, model=model, S_f0=S_f0, S_h0=S_h0,
@@ -231,7 +233,6 @@ def tune_noise_on(config: PoseEstimatorConfig, data: TuningData, *,
     """
     t_start = time.perf_counter()
     if model is None:
-        from tplatform_estimation.ekf.models import build_model  # noqa: PLC0415
         model = build_model(config.model, config.platform_file, config.ekf2_d_y)
     n, m = model.n, model.m
     sf0 = np.asarray(config.S_f if S_f0 is None else S_f0, dtype=np.float64)[:n]

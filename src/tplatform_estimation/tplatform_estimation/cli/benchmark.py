@@ -54,6 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # imported when a command runs, so that --help answers without loading the numerics
     from tplatform_core.bagio import BagError  # noqa: PLC0415
     from tplatform_estimation.evaluation import fig8  # noqa: PLC0415
     from tplatform_estimation.evaluation.inputs import InputsError, load_inputs  # noqa: PLC0415

@@ -57,6 +57,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # imported when a command runs, so that --help answers without loading the numerics
     from tplatform_estimation.calibration.bagdata import BadBagError  # noqa: PLC0415
     from tplatform_estimation.calibration.pipeline import (CALIBRATE_PARAMS,  # noqa: PLC0415
                                                            CalibrationError, run_pipeline)

@@ -21,11 +21,14 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+from rosbags.highlevel import AnyReader
+import numpy as np
 
 from tplatform_core import bagio
 from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC,
                                    GROUND_TRUTH_TOPIC, POSE_TOPIC, STATE_TOPIC)
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
+from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
 LAUNCH_FILE = 'self_sensing.launch.yaml'
 
@@ -342,8 +345,8 @@ class BagContent:
     counts: dict[str, int] = field(default_factory=dict)
     valid_states: int = 0
     statuses: dict[str, Status] = field(default_factory=dict)
-    t_cam: list[float] = field(default_factory=list)
-    q_cam: list[Any] = field(default_factory=list)
+    t_camera: list[float] = field(default_factory=list)
+    q_camera: list[Any] = field(default_factory=list)
     t_est: list[float] = field(default_factory=list)
     q_est: list[Any] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)
@@ -351,8 +354,6 @@ class BagContent:
 
 def bag_topic_counts(bag: Path) -> dict[str, int] | None:
     """Messages per topic from the bag's index; None when it cannot be read."""
-    from rosbags.highlevel import AnyReader
-
     try:
         with AnyReader([bag], default_typestore=bagio.typestore()) as reader:
             counts: dict[str, int] = {}
@@ -365,8 +366,6 @@ def bag_topic_counts(bag: Path) -> dict[str, int] | None:
 
 def read_bag(bag: Path) -> BagContent:
     """Message counts, valid states, camera and estimated poses, last diagnostics."""
-    import numpy as np
-
     content = BagContent()
     if not bag.exists():
         content.problems.append(f'{bag} was not written (see the recorder\'s log)')
@@ -386,8 +385,8 @@ def read_bag(bag: Path) -> BagContent:
                 continue
             t = bagio.stamp_ns(rec.msg.header.stamp) * 1e-9
             if rec.topic == GROUND_TRUTH_TOPIC:
-                content.t_cam.append(t)
-                content.q_cam.append(np.asarray(rec.msg.q))
+                content.t_camera.append(t)
+                content.q_camera.append(np.asarray(rec.msg.q))
             elif rec.msg.valid:
                 content.t_est.append(t)
                 content.q_est.append(np.asarray(rec.msg.q))
@@ -403,31 +402,27 @@ def read_bag(bag: Path) -> BagContent:
 
 def pose_error_lines(content: BagContent, out: Path) -> list[str]:
     """Pose RMS error of the valid /tplatform/state against /tplatform/ground_truth; writes the plot."""
-    import numpy as np
-
-    from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
     order = np.argsort(content.t_est)
     t_est, q_est = np.asarray(content.t_est)[order], np.asarray(content.q_est)[order]
-    t_cam, q_cam = np.asarray(content.t_cam), np.asarray(content.q_cam)
-    err = pose_rms_errors(t_cam, q_cam, t_est, q_est, skip_s=1.0)
-    png = plot_poses(t_cam, q_cam, t_est, q_est, err, out)
+    t_camera, q_camera = np.asarray(content.t_camera), np.asarray(content.q_camera)
+    err = pose_rms_errors(t_camera, q_camera, t_est, q_est, skip_s=1.0)
+    png = plot_poses(t_camera, q_camera, t_est, q_est, err, out)
     return [f'compared: {err.samples} camera frames',
             f'pose RMS error vs simulated camera: q_x {err.q_x_mm:.3f} mm, q_y {err.q_y_mm:.3f} mm, '
             f'alpha {err.alpha_deg:.3f} deg',
             f'plot: {png}']
 
 
-def plot_poses(t_cam: Any, q_cam: Any, t_est: Any, q_est: Any, err: Any, out: Path) -> Path:
+def plot_poses(t_camera: Any, q_camera: Any, t_est: Any, q_est: Any, err: Any, out: Path) -> Path:
     import matplotlib
-    import numpy as np
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-    t0 = t_cam[0]
+    t0 = t_camera[0]
     scale = (1e3, 1e3, np.degrees(1.0))
     for ax, j, label in zip(axes, range(3), ('q_x [mm]', 'q_y [mm]', 'alpha [deg]')):
-        ax.plot(t_cam - t0, q_cam[:, j] * scale[j], 'k--', lw=1, label='camera')
+        ax.plot(t_camera - t0, q_camera[:, j] * scale[j], 'k--', lw=1, label='camera')
         ax.plot(t_est - t0, q_est[:, j] * scale[j], lw=1, label='self-sensing (live)')
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
@@ -457,7 +452,7 @@ def summarise(bag: Path, out: Path, runs: Sequence[Running]) -> int:
             print(f'demo: {line}')
         print(f'bag:  {bag}\nlogs: {out / "logs"}')
         return 1
-    if not content.t_cam:
+    if not content.t_camera:
         print(f'demo: the simulated camera published no {GROUND_TRUTH_TOPIC}: nothing to compare')
         print(f'bag:  {bag}')
         return 1

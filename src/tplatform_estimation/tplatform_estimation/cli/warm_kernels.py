@@ -29,8 +29,8 @@ def warm_pose_estimator(model: str) -> None:
 
 def warm_capacitance_estimator() -> None:
     """RLS block kernels and the length map (default parameters)."""
-    from tplatform_estimation.rls import CapacitanceEstimator, EstimatorConfig
-    CapacitanceEstimator(EstimatorConfig.from_params({})).warm_up()
+    from tplatform_estimation.rls import CapacitanceEstimator, CapacitanceEstimatorConfig
+    CapacitanceEstimator(CapacitanceEstimatorConfig.from_params({})).warm_up()
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -17,11 +17,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import time
 
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator, RecoveryEvent
 from tplatform_estimation.evaluation.recording import Recording
-from tplatform_estimation.rls import BlockResult, CapacitanceEstimator, EstimatorConfig, LengthMap
+from tplatform_estimation.rls import (BlockResult, CapacitanceEstimator, CapacitanceEstimatorConfig,
+                                      LengthMap)
 
 NS = 1_000_000_000
 
@@ -111,7 +113,7 @@ class SelfSensingChain:
     :class:`PoseEstimator` fed with the same actuator measurements.
     """
 
-    def __init__(self, rls_config: EstimatorConfig, length_map: LengthMap | None,
+    def __init__(self, rls_config: CapacitanceEstimatorConfig, length_map: LengthMap | None,
                  estimators: dict[str, PoseEstimatorConfig]) -> None:
         self.rls = CapacitanceEstimator(rls_config, length_map)
         self.pose = {label: PoseEstimator(cfg) for label, cfg in estimators.items()}
@@ -143,8 +145,6 @@ class SelfSensingChain:
 
     # -- the pose_estimator node's callback ------------------------------------------------
     def on_actuator_state(self, stamp_ns: int, length, drive_voltage, valid) -> None:
-        import time
-
         if self.origin_ns is None:
             self.origin_ns = int(stamp_ns)
         t, z, u, ok = actuator_measurement(stamp_ns, self.origin_ns, length, drive_voltage, valid)

@@ -26,6 +26,9 @@ from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.evaluation.inputs import EvaluationInputs
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 from tplatform_estimation.evaluation.signals import BagSignals, bag_signals  # noqa: F401
+from tplatform_estimation.evaluation.noise import noise_for
+from tplatform_estimation.ekf import kernels as kn
+from tplatform_estimation.ekf.filterpy_twin import FilterpyTwin
 
 RATES = (400.0, 800.0, 1600.0, 3200.0, 6400.0, 12800.0, 25600.0)
 #: Default: the rates of the calibration's standard set (calibrate step 5), so that the
@@ -111,7 +114,7 @@ def run_config(cfg: PoseEstimatorConfig, bags: Sequence[BagSignals], tuning: str
         res.compute_s += time.perf_counter() - t0
         res.duration_s += b.duration
         res.recoveries += len(out.events)
-        res.alpha_deg[b.name] = pose_rms_errors(b.truth_t, b.truth_q, out.t, out.q).alpha_deg
+        res.alpha_deg[b.name] = pose_rms_errors(b.t_camera, b.q_camera, out.t, out.q).alpha_deg
         subs.append(float(np.nanmean(out.substeps[1:])))
     res.mean_substeps = float(np.mean(subs)) if subs else float('nan')
     return res
@@ -124,7 +127,6 @@ def tuned_config(inputs: EvaluationInputs, model: str, integrator: str, rate: fl
     calibration's tuned noise, else ``tune_noise`` on the calibration bag with ``budget``
     passes (:func:`~tplatform_estimation.evaluation.noise.noise_for`). RK45 may take up to
     RK45_MAX_SUBSTEPS substeps per step (as Table I's EKF3)."""
-    from tplatform_estimation.evaluation.noise import noise_for  # noqa: PLC0415
     # the sweep runs the configurations known to diverge on purpose (that is what it shows)
     extra = {'allow_unstable': True}
     if integrator == 'rk45':
@@ -185,8 +187,6 @@ class TwinTiming:
 
 def time_twin(cfg: PoseEstimatorConfig, b: BagSignals, steps: int) -> TwinTiming:
     """The filterpy twin and the compiled loop on the same grid steps of bag ``b``."""
-    from tplatform_estimation.ekf import kernels as kn  # noqa: PLC0415
-    from tplatform_estimation.ekf.filterpy_twin import FilterpyTwin  # noqa: PLC0415
 
     est = PoseEstimator(cfg)
     h, U, Z = grid_inputs(b, cfg.update_rate)
@@ -209,7 +209,7 @@ def time_twin(cfg: PoseEstimatorConfig, b: BagSignals, steps: int) -> TwinTiming
         innov = np.zeros((K, 2))
         t0 = time.perf_counter()
         est.model.kernels.run(x, P, h, U, Z, np.ones_like(Z), np.zeros(3), est.Sf, est.Sh,
-                              est.model.p, est.cfg, 1, 0, *ws.arrays(), X_out,
+                              est.model.p, est.kernel_cfg, 1, 0, *ws.arrays(), X_out,
                               np.zeros((0, n, n)), info, innov)
         best = min(best, time.perf_counter() - t0)
         X = X_out

@@ -46,7 +46,7 @@ def figure5(ev: BagEvaluation, path: Path) -> Path:
     rec, act = ev.recording, ev.actuator
     fig, ax = plt.subplots(3, 3, figsize=(14, 8.5), sharex=True)
     ta = _t_rel(ev, act.t)
-    tc = _t_rel(ev, rec.truth_t)
+    tc = _t_rel(ev, rec.t_camera)
     for j, ls in ((0, '-'), (1, '--')):
         ax[0, 0].plot(*_thin(ta, act.drive_voltage[:, j] / 1e3), ls, label=f'v_DE{j + 1}')
         ax[1, 0].plot(*_thin(ta, act.capacitance[:, j] * 1e9), ls, label=f'C_DE{j + 1}')
@@ -56,7 +56,7 @@ def figure5(ev: BagEvaluation, path: Path) -> Path:
     ax[2, 0].set_ylabel('length [mm]')
     ax[0, 0].set_title('(a) inputs, capacitances, lengths')
     for i, (label, scale) in enumerate(DOF_LABELS):
-        ax[i, 1].plot(*_thin(tc, rec.truth_q[:, i] * scale), 'k--', label='camera')
+        ax[i, 1].plot(*_thin(tc, rec.q_camera[:, i] * scale), 'k--', label='camera')
         if ev.open_loop_t.size:
             ax[i, 1].plot(*_thin(_t_rel(ev, ev.open_loop_t), ev.open_loop_q[:, i] * scale),
                           color=COLORS[MODEL_LABEL], label='model (12)')
@@ -89,13 +89,13 @@ def figure6(ev: BagEvaluation, path: Path) -> Path:
     if k is None:
         raise ValueError('figure6 needs the kinematic inversion (run on the calibration bag)')
     fig, ax = plt.subplots(3, 2, figsize=(12, 8), sharex=True)
-    tc = _t_rel(ev, rec.truth_t)
+    tc = _t_rel(ev, rec.t_camera)
     tk = _t_rel(ev, k.t)
     for col, (q, ok, title) in enumerate((
             (k.from_truth, k.success_truth, '(a) initial guess: camera pose'),
             (k.from_previous, k.success_previous, '(b) initial guess: previous estimate'))):
         for i, (label, scale) in enumerate(DOF_LABELS):
-            ax[i, col].plot(*_thin(tc, rec.truth_q[:, i] * scale), 'k--', label='camera')
+            ax[i, col].plot(*_thin(tc, rec.q_camera[:, i] * scale), 'k--', label='camera')
             ax[i, col].plot(tk, q[:, i] * scale, '.', ms=1.5, color='tab:purple',
                             label='kinematic inversion (3), (14)')
             ax[i, col].set_ylabel(label)
@@ -118,7 +118,7 @@ def figure7(evs: Sequence[BagEvaluation], path: Path) -> Path:
     for s, ev in enumerate(evs):
         rec, act = ev.recording, ev.actuator
         ta = _t_rel(ev, act.t)
-        tc = _t_rel(ev, rec.truth_t)
+        tc = _t_rel(ev, rec.t_camera)
         r0 = 3 * s
         for j, ls in ((0, '-'), (1, '--')):
             ax[r0, 0].plot(*_thin(ta, act.drive_voltage[:, j] / 1e3), ls, label=f'v_DE{j + 1}')
@@ -136,7 +136,7 @@ def figure7(evs: Sequence[BagEvaluation], path: Path) -> Path:
         for i, (label, scale) in enumerate(DOF_LABELS):
             r = r0 + i
             for col in (1, 2):
-                ax[r, col].plot(*_thin(tc, rec.truth_q[:, i] * scale), 'k--', lw=1.0,
+                ax[r, col].plot(*_thin(tc, rec.q_camera[:, i] * scale), 'k--', lw=1.0,
                                 label='camera')
                 ax[r, col].set_ylabel(label)
                 ax[r, col].grid(alpha=0.3)

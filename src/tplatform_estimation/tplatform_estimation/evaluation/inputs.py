@@ -29,8 +29,8 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
                                                  load_calibration, resolve_config)
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig
 from tplatform_core.params import ParameterError, read_ros_params_file
-from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, EstimatorConfig, LengthMap,
-                                      LengthMapError)
+from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, CapacitanceEstimatorConfig,
+                                      LengthMap, LengthMapError)
 
 #: Table I's estimators at the paper's 1 kHz update rate (Section V-D): EKF3 integrates the
 #: stiff full model (12) with the adaptive RK45 (at 1 kHz the only stable choice, Section
@@ -66,7 +66,7 @@ def repo_config_dir() -> Path | None:
 
 @dataclass
 class EvaluationInputs:
-    rls: EstimatorConfig
+    rls: CapacitanceEstimatorConfig
     length_map: LengthMap | None
     #: the pose estimator's parameter values (its file) and the keys that file sets
     pose_values: dict[str, Any]
@@ -125,7 +125,8 @@ def load_inputs(calibration_dir: str | Path | None = None, *,
         cand = config / 'estimation' / 'pose_estimator.yaml'
         pose_file = cand if cand.is_file() else None
     try:
-        rls = EstimatorConfig.from_params(CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(rls_file))
+        rls = CapacitanceEstimatorConfig.from_params(
+            CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(rls_file))
         pose_values = POSE_ESTIMATOR_PARAMS.load_yaml(pose_file)
         explicit = frozenset(read_ros_params_file(pose_file, 'pose_estimator')) \
             if pose_file is not None else frozenset()

@@ -44,7 +44,7 @@ class NoiseChoice:
 
 
 def _tuning_data(b: BagSignals) -> TuningData:
-    return TuningData(b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q)
+    return TuningData(b.t, b.z, b.u, b.valid, b.t_camera, b.q_camera)
 
 
 def _alpha_rms(cfg: PoseEstimatorConfig, b: BagSignals) -> tuple[float, int]:
@@ -53,7 +53,7 @@ def _alpha_rms(cfg: PoseEstimatorConfig, b: BagSignals) -> tuple[float, int]:
         out = PoseEstimator(cfg).run_offline(b.t, b.z, b.u, b.valid)
     except (ArithmeticError, ValueError):
         return float('inf'), 1
-    return pose_rms_errors(b.truth_t, b.truth_q, out.t, out.q).alpha_deg, len(out.events)
+    return pose_rms_errors(b.t_camera, b.q_camera, out.t, out.q).alpha_deg, len(out.events)
 
 
 def tuned_here(cfg: PoseEstimatorConfig, calibration: BagSignals, budget: int
@@ -61,7 +61,7 @@ def tuned_here(cfg: PoseEstimatorConfig, calibration: BagSignals, budget: int
     """Bounded ``tune_noise`` of ``cfg`` on the calibration bag; the start is kept when it is
     as good on the calibration run (a bounded Nelder-Mead can end worse than it started)."""
     b = calibration
-    res = tune_noise(cfg, b.t, b.z, b.u, b.valid, b.truth_t, b.truth_q,
+    res = tune_noise(cfg, b.t, b.z, b.u, b.valid, b.t_camera, b.q_camera,
                      max_evaluations=budget, window=TUNE_WINDOW_S[cfg.model])
     if res.status != 'ok' or res.config is None:
         return cfg, f'parameters (tune_noise: {res.status}, {res.message})'

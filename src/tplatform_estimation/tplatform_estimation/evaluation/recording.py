@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from rosbags.highlevel import AnyReader
 
 from tplatform_core import bagio
 from tplatform_core import topics
@@ -50,8 +51,8 @@ class Recording:
     current: list[np.ndarray]       # B arrays (2, N_b) [A]
     applied_t: np.ndarray           # (A,) stamps of /tplatform/applied_voltage [s]
     applied_voltage: np.ndarray     # (A, 2) drive actually applied [V]
-    truth_t: np.ndarray             # (F,) camera exposure stamps [s]
-    truth_q: np.ndarray             # (F, 3) [m, m, rad]
+    t_camera: np.ndarray             # (F,) camera exposure stamps [s]
+    q_camera: np.ndarray             # (F, 3) [m, m, rad]
     truth_length: np.ndarray        # (F, 2) optical l_DE [m]
 
     @property
@@ -80,7 +81,7 @@ class Recording:
 
     def truth_at(self, t: float) -> np.ndarray:
         """Camera q [m, m, rad] interpolated to ``t`` [s] (clamped to the first/last frame)."""
-        return np.array([np.interp(t, self.truth_t, self.truth_q[:, j]) for j in range(3)])
+        return np.array([np.interp(t, self.t_camera, self.q_camera[:, j]) for j in range(3)])
 
 
 def scenario_name(path: Path) -> str:
@@ -101,7 +102,7 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     the bag has no electrical blocks or, with ``require_truth``, no camera frames.
     """
     path = Path(path)
-    topics = [topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC]
+    names = [topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC]
     first_seq: list[int] = []
     stamps: list[int] = []
     periods: list[float] = []
@@ -113,7 +114,7 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     cam_q: list[np.ndarray] = []
     cam_l: list[np.ndarray] = []
     present = _topics_of(path)
-    wanted = [t for t in topics if t in present]
+    wanted = [t for t in names if t in present]
     if topics.ELECTRICAL_TOPIC not in present:
         raise RecordingError(f'bag {path} has no {topics.ELECTRICAL_TOPIC} topic: nothing to '
                              f'evaluate (it has: {", ".join(sorted(present)) or "no topics"})')
@@ -146,8 +147,8 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
         raise RecordingError(f'bag {path} has no electrical blocks')
     t_end = (end_ns if end_ns is not None else np.inf)
     order = np.argsort(cam_t, kind='stable')
-    truth_t = np.asarray(cam_t)[order]
-    keep = truth_t * 1e9 < t_end
+    t_camera = np.asarray(cam_t)[order]
+    keep = t_camera * 1e9 < t_end
     if require_truth and not keep.any():
         raise RecordingError(f'bag {path} has no camera frames in the evaluated time span')
     app_keep = np.asarray(app_t) * 1e9 < t_end
@@ -159,15 +160,13 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
         voltage=volts, current=amps,
         applied_t=np.asarray(app_t)[app_keep],
         applied_voltage=np.asarray(app_v).reshape(-1, 2)[app_keep],
-        truth_t=truth_t[keep],
-        truth_q=np.asarray(cam_q).reshape(-1, 3)[order][keep],
+        t_camera=t_camera[keep],
+        q_camera=np.asarray(cam_q).reshape(-1, 3)[order][keep],
         truth_length=np.asarray(cam_l).reshape(-1, 2)[order][keep],
     )
 
 
 def _topics_of(path: Path) -> set[str]:
-    from rosbags.highlevel import AnyReader
-
     if not path.exists():
         raise bagio.BagError(f'bag {path} does not exist')
     try:
@@ -182,8 +181,6 @@ def slice_bag(source: str | Path, dest: str | Path, duration: float | None, *,
     """Copy the first ``duration`` [s] (by log time; None: all) of ``source`` to a new bag
     ``dest``, the recorded bytes unchanged, only ``topics`` (default all); returns the
     messages written. For replay tests and quick runs on a part of a committed recording."""
-    from rosbags.highlevel import AnyReader
-
     source = Path(source)
     count = 0
     with AnyReader([source], default_typestore=bagio.typestore()) as reader, \

@@ -53,18 +53,6 @@ def _fmt(x: float) -> str:
     return 'n/a' if x is None or not math.isfinite(x) else f'{x:.2f}'
 
 
-def table_rows(records: Sequence[dict]) -> list[list[str]]:
-    """Rows [scenario title, DoF, Model, EKF3, EKF2] of Table I."""
-    look = _lookup(records)
-    rows = []
-    for scen in _sorted_scenarios(records):
-        for i, (key, name) in enumerate(DOFS):
-            title = SCENARIO_TITLES.get(scen, scen) if i == 0 else ''
-            rows.append([title, name] + [_fmt(look[(scen, c)][key]) if (scen, c) in look
-                                         else 'n/a' for c in COLUMNS])
-    return rows
-
-
 def table_markdown(records: Sequence[dict], *, with_paper: bool = True) -> str:
     """Table I in Markdown; with ``with_paper``, the paper's hardware numbers in brackets."""
     head = '| Scenario | DoF | ' + ' | '.join(COLUMNS) + ' |'

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 from tplatform_estimation.ekf.baselines import run_open_loop
 from tplatform_estimation.ekf.kinematic import KinematicInverter
@@ -29,6 +30,9 @@ from tplatform_estimation.evaluation.metrics import (CameraNoise, PoseConsistenc
 from tplatform_estimation.evaluation.recording import Recording, load_recording
 from tplatform_estimation.evaluation.signals import estimator_inputs
 from tplatform_estimation.rls import LengthMap, align_to_stamps, fit_length_map
+from tplatform_estimation.ekf.estimator import PoseEstimator
+from tplatform_estimation.evaluation.noise import table_noise
+from tplatform_estimation.evaluation.signals import bag_signals
 
 #: Label of the open-loop model in Table I.
 MODEL_LABEL = 'Model'
@@ -92,7 +96,6 @@ class BagEvaluation:
 def _progress_bar(total: float, desc: str, enabled: bool):
     if not enabled:
         return None
-    from tqdm import tqdm  # noqa: PLC0415
     return tqdm(total=total, desc=desc, unit='block', leave=False, dynamic_ncols=True)
 
 
@@ -108,8 +111,8 @@ def fit_length_map_on(rec: Recording, inputs: EvaluationInputs, *,
         bar.close()
     act = chain.actuator_trace()
     t = act.t
-    c, ok_c = align_to_stamps(t, act.capacitance.T, rec.truth_t, act.valid.T)
-    v, _ = align_to_stamps(t, act.drive_voltage.T, rec.truth_t, act.valid.T)
+    c, ok_c = align_to_stamps(t, act.capacitance.T, rec.t_camera, act.valid.T)
+    v, _ = align_to_stamps(t, act.drive_voltage.T, rec.t_camera, act.valid.T)
     fit = fit_length_map(c, v, rec.truth_length.T, ok_c, source=str(rec.path))
     return fit.length_map
 
@@ -140,16 +143,15 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
         t_act, u_act = estimator_inputs(act)
         x6 = np.concatenate([rec.truth_at(float(t_act[0])), np.zeros(3)])
         t0 = time.perf_counter()
-        from tplatform_estimation.ekf.estimator import PoseEstimator  # noqa: PLC0415
         model_x0 = PoseEstimator(ol_cfg).model.state_from_full(x6)
         res = run_open_loop(ol_cfg, t_act, u_act, model_x0)
         ol_compute = time.perf_counter() - t0
         ol_t, ol_q = res.t, res.q
-        errors[MODEL_LABEL] = pose_rms_errors(rec.truth_t, rec.truth_q, ol_t, ol_q)
+        errors[MODEL_LABEL] = pose_rms_errors(rec.t_camera, rec.q_camera, ol_t, ol_q)
     consistency = {}
     for label, est in estimates.items():
-        errors[label] = pose_rms_errors(rec.truth_t, rec.truth_q, est.stamp, est.q)
-        consistency[label] = pose_consistency(rec.truth_t, rec.truth_q, est.stamp, est.q,
+        errors[label] = pose_rms_errors(rec.t_camera, rec.q_camera, est.stamp, est.q)
+        consistency[label] = pose_consistency(rec.t_camera, rec.q_camera, est.stamp, est.q,
                                               est.pose_covariance, valid=est.valid,
                                               camera_noise=camera_noise)
     length_rms = _length_rms(act, rec)
@@ -169,7 +171,7 @@ def evaluate_recording(rec: Recording, inputs: EvaluationInputs, length_map: Len
 
 
 def _length_rms(act: ActuatorTrace, rec: Recording) -> np.ndarray:
-    est, ok = align_to_stamps(act.t, act.length.T, rec.truth_t, act.valid.T)
+    est, ok = align_to_stamps(act.t, act.length.T, rec.t_camera, act.valid.T)
     out = np.full(2, np.nan)
     for j in range(2):
         e = est[j, ok[j]] - rec.truth_length[ok[j], j]
@@ -181,7 +183,7 @@ def _length_rms(act: ActuatorTrace, rec: Recording) -> np.ndarray:
 def _frame_errors(rec: Recording, t: np.ndarray, q: np.ndarray) -> PoseErrors:
     """RMS error of estimates given at (a subset of) the camera frames; failed solves (NaN)
     count as left out, and the number of frames kept says how many."""
-    truth = align_to(t, rec.truth_t, rec.truth_q)
+    truth = align_to(t, rec.t_camera, rec.q_camera)
     keep = np.all(np.isfinite(q), axis=1) & np.all(np.isfinite(truth), axis=1)
     if not keep.any():
         return PoseErrors(float('nan'), float('nan'), float('nan'), 0)
@@ -198,12 +200,12 @@ def kinematic_inversion(rec: Recording, act: ActuatorTrace, inputs: EvaluationIn
     cfg = inputs.open_loop()
     p = platform_p(cfg.platform_file, 'EKF2', cfg.ekf2_d_y)
     inv = KinematicInverter(p, solver='fsolve')
-    frames = np.arange(0, rec.truth_t.shape[0], max(1, int(stride)))
-    t = rec.truth_t[frames]
+    frames = np.arange(0, rec.t_camera.shape[0], max(1, int(stride)))
+    t = rec.t_camera[frames]
     z, ok = align_to_stamps(act.t, act.length.T, t, act.valid.T)
     z = z.T
     z[~ok.T] = np.nan
-    truth = rec.truth_q[frames]
+    truth = rec.q_camera[frames]
     bar = _progress_bar(2 * len(frames), f'{rec.name}: kinematic inversion', progress)
     res_truth = inv.run(z, start='truth', q_truth=truth)
     if bar is not None:
@@ -234,8 +236,6 @@ def prepare(inputs: EvaluationInputs, retune_on: str | Path | None = None, *,
     """(length map, its source, {label: NoiseChoice}): the calibration's, as the nodes run
     them; with ``retune_on`` (a calibration bag) the noise is re-tuned on that bag, and the
     length map fitted on it if the calibration has none."""
-    from tplatform_estimation.evaluation.noise import table_noise  # noqa: PLC0415
-    from tplatform_estimation.evaluation.signals import bag_signals  # noqa: PLC0415
 
     cal = load_recording(retune_on) if retune_on is not None else None
     length_map = inputs.length_map
@@ -267,7 +267,7 @@ def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
     for path in paths:
         t0 = time.perf_counter()
         recs.append(load_recording(path, max_duration=max_duration))
-        log(f'read {path}: {recs[-1].blocks} blocks, {recs[-1].truth_t.shape[0]} camera frames '
+        log(f'read {path}: {recs[-1].blocks} blocks, {recs[-1].t_camera.shape[0]} camera frames '
             f'({time.perf_counter() - t0:.1f} s)')
     length_map, source, noise = prepare(inputs, retune_on, tune_budget=tune_budget,
                                         progress=progress, log=log)

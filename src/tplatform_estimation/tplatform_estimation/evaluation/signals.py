@@ -32,8 +32,8 @@ class BagSignals:
     z: np.ndarray          # (K, 2) l_DE [m]
     u: np.ndarray          # (K, 2) [V^2]
     valid: np.ndarray      # (K, 2)
-    truth_t: np.ndarray
-    truth_q: np.ndarray
+    t_camera: np.ndarray
+    q_camera: np.ndarray
 
     @property
     def duration(self) -> float:
@@ -46,12 +46,12 @@ def bag_signals(rec: Recording, inputs: EvaluationInputs, length_map: LengthMap)
     chain.feed(rec)
     act: ActuatorTrace = chain.actuator_trace()
     t, u = estimator_inputs(act)
-    return BagSignals(rec.name, t, act.length.copy(), u, act.valid.copy(), rec.truth_t,
-                      rec.truth_q)
+    return BagSignals(rec.name, t, act.length.copy(), u, act.valid.copy(), rec.t_camera,
+                      rec.q_camera)
 
 
 def window(b: BagSignals, t0: float, t1: float) -> BagSignals:
     """The part of ``b`` in [t0, t1] [s]."""
     k = (b.t >= t0) & (b.t <= t1)
-    c = (b.truth_t >= t0) & (b.truth_t <= t1)
-    return BagSignals(b.name, b.t[k], b.z[k], b.u[k], b.valid[k], b.truth_t[c], b.truth_q[c])
+    c = (b.t_camera >= t0) & (b.t_camera <= t1)
+    return BagSignals(b.name, b.t[k], b.z[k], b.u[k], b.valid[k], b.t_camera[c], b.q_camera[c])

@@ -3,7 +3,7 @@ resistance, eqs. (18)-(19), and the capacitance-and-voltage-to-length map, eq. (
 
 Public API:
     CapacitanceEstimator, BlockResult, SampleTrace, FaultCounters  (estimator)
-    EstimatorConfig, CAPACITANCE_ESTIMATOR_PARAMS                   (parameters)
+    CapacitanceEstimatorConfig, CAPACITANCE_ESTIMATOR_PARAMS                   (parameters)
     InputFault, ChannelStatus                                       (status)
     LengthMap, LengthMapFit, fit_length_map, align_to_stamps, length_map_eval  (length_map)
 Synthetic RC data for tests and benchmarks: ``tplatform_estimation.rls.synthetic``.
@@ -14,12 +14,13 @@ from tplatform_estimation.rls.estimator import (BlockResult, CapacitanceEstimato
                                                 SampleTrace)
 from tplatform_estimation.rls.length_map import (LengthMap, LengthMapError, LengthMapFit,
                                                  align_to_stamps, fit_length_map, length_map_eval)
-from tplatform_estimation.rls.parameters import CAPACITANCE_ESTIMATOR_PARAMS, EstimatorConfig
+from tplatform_estimation.rls.parameters import (CAPACITANCE_ESTIMATOR_PARAMS,
+                                                 CapacitanceEstimatorConfig)
 from tplatform_estimation.rls.status import ChannelStatus, InputFault
 
 __all__ = [
     'BlockResult', 'CapacitanceEstimator', 'FaultCounters', 'SampleTrace',
     'LengthMap', 'LengthMapError', 'LengthMapFit', 'align_to_stamps', 'fit_length_map',
-    'length_map_eval', 'CAPACITANCE_ESTIMATOR_PARAMS', 'EstimatorConfig', 'ChannelStatus',
+    'length_map_eval', 'CAPACITANCE_ESTIMATOR_PARAMS', 'CapacitanceEstimatorConfig', 'ChannelStatus',
     'InputFault',
 ]

@@ -15,7 +15,7 @@ import numpy as np
 
 from tplatform_estimation.rls.estimator import CapacitanceEstimator
 from tplatform_estimation.rls.length_map import LengthMap, LengthMapFit, align_to_stamps, fit_length_map
-from tplatform_estimation.rls.parameters import EstimatorConfig
+from tplatform_estimation.rls.parameters import CapacitanceEstimatorConfig
 
 
 @dataclass(frozen=True)
@@ -39,7 +39,8 @@ def _stamp_ns(block: Any) -> int:
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
 
 
-def estimate_series(blocks: Iterable[Any], config: EstimatorConfig | Mapping[str, Any] | None = None,
+def estimate_series(blocks: Iterable[Any],
+                    config: CapacitanceEstimatorConfig | Mapping[str, Any] | None = None,
                     length_map: LengthMap | None = None) -> EstimateSeries:
     """Run the estimator over ElectricalSamples-like blocks, in order.
 

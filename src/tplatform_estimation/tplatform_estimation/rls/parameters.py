@@ -5,7 +5,7 @@ its input checks and its output to the length map (25). The node declares them
 through ``tplatform_core.ros.parameters.DeclaredParameters``; offline tools and
 tests read ``config/estimation/capacitance_estimator.yaml`` with
 ``CAPACITANCE_ESTIMATOR_PARAMS.load_yaml``. Cross-parameter consistency (Nyquist,
-ordered ranges, covariance bounds) is checked by :class:`EstimatorConfig`.
+ordered ranges, covariance bounds) is checked by :class:`CapacitanceEstimatorConfig`.
 
 No rclpy here.
 """
@@ -105,7 +105,7 @@ CAPACITANCE_ESTIMATOR_PARAMS = ParamTable(NODE_NAME, (
 
 
 @dataclass(frozen=True)
-class EstimatorConfig:
+class CapacitanceEstimatorConfig:
     """Validated, cross-checked settings of :class:`~.estimator.CapacitanceEstimator` (SI).
 
     Build it with :meth:`from_params` from the table's values (defaults fill the rest).
@@ -135,7 +135,7 @@ class EstimatorConfig:
     diagnostics_period: float
 
     @classmethod
-    def from_params(cls, values: Mapping[str, Any] | None = None) -> 'EstimatorConfig':
+    def from_params(cls, values: Mapping[str, Any] | None = None) -> 'CapacitanceEstimatorConfig':
         """Validate ``values`` against the table (unknown keys are errors), then check the
         relations between them; raises :class:`ParameterError` naming the keys."""
         v = CAPACITANCE_ESTIMATOR_PARAMS.validate(dict(values or {}))

@@ -9,6 +9,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core.bagio import read_messages, stamp_ns
+from tplatform_core.bagio import BagError
 
 EPILOG = """example:
   python -m tplatform_hw_sim.cli.plot_run bags/sine --out bags/sine_envelope.png
@@ -72,8 +75,6 @@ def plot_run(t_v: np.ndarray, voltage: np.ndarray, t_q: np.ndarray, q: np.ndarra
 
 def read_run(bag: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(t_v, applied voltage (n, 2), t_q, q (m, 3), l_DE (m, 2)) from a bag; times from its first stamp."""
-    from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, GROUND_TRUTH_TOPIC
-    from tplatform_core.bagio import read_messages, stamp_ns
     t_v, v, t_q, q, length = [], [], [], [], []
     for m in read_messages(bag, [APPLIED_VOLTAGE_TOPIC, GROUND_TRUTH_TOPIC]):
         if m.topic == APPLIED_VOLTAGE_TOPIC:
@@ -95,7 +96,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('bag', help='bag with /tplatform/applied_voltage and /tplatform/ground_truth')
     parser.add_argument('--out', required=True, metavar='PNG', help='image to write')
     args = parser.parse_args(argv)
-    from tplatform_core.bagio import BagError
     try:
         t_v, v, t_q, q, length = read_run(args.bag)
     except (BagError, IndexError) as exc:

@@ -73,6 +73,7 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         shutil.rmtree(out)
     try:
+        # imported when a command runs, so that --help answers without loading the numerics
         from tplatform_hw_sim.offline import simulate_to_bag
         values = load_values(args.params, overrides)
         summary = simulate_to_bag(values, out, duration,
