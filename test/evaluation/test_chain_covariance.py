@@ -6,13 +6,11 @@ import numpy as np
 import pytest
 
 from tplatform_testing import ROOT
-from tplatform_estimation.ekf.estimator import EstimatorStatus, PoseEstimator
 from tplatform_estimation.evaluation.chain import SelfSensingChain
 from tplatform_estimation.evaluation.inputs import load_inputs
 from tplatform_estimation.evaluation.metrics import pose_consistency
 from tplatform_estimation.evaluation.recording import load_recording, slice_bag
 from tplatform_estimation.evaluation.run import fit_length_map_on
-from tplatform_estimation.rls import CapacitanceEstimator
 
 BAGS = ROOT / 'bags'
 
@@ -39,25 +37,3 @@ def test_trace_keeps_a_positive_definite_pose_covariance_per_estimate(traced):
         c = pose_consistency(rec.truth_t, rec.truth_q, tr.stamp, tr.q, tr.pose_covariance,
                              valid=tr.valid, camera_noise=None)
         assert c.samples > 100 and c.not_positive_definite == 0
-
-
-def test_trace_covariance_is_what_the_node_publishes(traced):
-    inputs, lmap, rec, configs, chain = traced
-    cfg = configs['EKF2']
-    rls = CapacitanceEstimator(inputs.rls, lmap)
-    pose = PoseEstimator(cfg)
-    origin = None
-    covs = []
-    for b in range(rec.blocks):
-        v, i = rec.voltage[b], rec.current[b]
-        res = rls.process_block(v[0], i[0], v[1], i[1], int(rec.first_sequence[b]),
-                                int(rec.stamp_ns[b]), float(rec.sample_period[b]))
-        if not res.accepted:
-            continue
-        origin = res.stamp_ns if origin is None else origin
-        d = np.asarray(res.drive_voltage)
-        rep = pose.step((res.stamp_ns - origin) * 1e-9, np.asarray(res.length), d * d,
-                        [bool(x) for x in res.valid])
-        if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED, EstimatorStatus.RECOVERED):
-            covs.append(pose.estimate().covariance[:3, :3])
-    np.testing.assert_array_equal(chain.estimate_trace('EKF2').pose_covariance, np.array(covs))

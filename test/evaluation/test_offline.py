@@ -62,7 +62,7 @@ def test_chain_makes_the_node_calls_in_node_order(steps_slice, inputs_and_map):
     rls = CapacitanceEstimator(inputs.rls, lmap)
     pose = PoseEstimator(cfg)
     origin = None
-    stamps, qs = [], []
+    stamps, qs, covs = [], [], []
     for b in range(rec.blocks):
         v, i = rec.voltage[b], rec.current[b]
         res = rls.process_block(v[0], i[0], v[1], i[1], int(rec.first_sequence[b]),
@@ -77,7 +77,10 @@ def test_chain_makes_the_node_calls_in_node_order(steps_slice, inputs_and_map):
             e = pose.estimate()
             stamps.append(origin + int(round(e.t * 1e9)))
             qs.append(e.q)
+            covs.append(e.covariance[:3, :3])
     np.testing.assert_array_equal(got.stamp_ns, np.array(stamps))
+    # the trace's pose covariance is the one the node publishes
+    np.testing.assert_array_equal(got.pose_covariance, np.array(covs))
     np.testing.assert_array_equal(got.q, np.array(qs))
     act = chain.actuator_trace()
     assert act.stamp_ns.shape[0] == rec.blocks and act.rejected_blocks == 0
