@@ -12,8 +12,9 @@ x = [q; q_dot], stamped at the (interpolated) measurement time:
   rank (ekf.covariance: the filter's covariance made consistent by the calibration; z, rot x,
   rot y, which the planar platform does not move in, with a large documented variance);
 * /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
-Pose and twist are published only while the estimate is valid (initialised, not
-diverged, input not stale): a consumer never receives a diverged estimate as a pose.
+Pose and twist are published only while the estimate is valid (initialised, updated, not
+diverged or re-initialising; nothing is published without input): a consumer never receives
+a diverged estimate as a pose.
 Every valid -> invalid -> valid transition is logged with its cause and counted.
 
 What runs is resolved by tplatform_estimation.ekf.calibrated: the calibration folder
