@@ -85,8 +85,12 @@ def electrical(rec, block: int, *, first_sequence: int | None = None, stamp_ns: 
     return msg
 
 
-def corrupt(rec, block: int, fault: str, where: int, data) -> list:
-    """The message(s) that fault turns block ``block`` into (in arrival order)."""
+def corrupt(rec, block: int, fault: str, where: int, data, last_stamp_ns: int | None = None
+            ) -> list:
+    """The message(s) that fault turns block ``block`` into (in arrival order).
+    ``last_stamp_ns``: stamp of the block sent before, which a backwards stamp goes behind
+    (after one clock jump the estimator re-anchors its time base at the jumped stamps, so a
+    second block shifted by the same amount from the nominal time is no jump)."""
     good = [rec.voltage[0], rec.current[0], rec.voltage[1], rec.current[1]]
     s = (block % (rec.t.size // N)) * N
     arrays = [a[s:s + N].copy() for a in good]
@@ -115,7 +119,9 @@ def corrupt(rec, block: int, fault: str, where: int, data) -> list:
     if fault == 'missing':
         return [electrical(rec, block + 1)]           # block lost on the way: the next one says so
     if fault == 'time_backwards':
-        return [electrical(rec, block, stamp_ns=STAMP0 + round(block * N * TS * 1e9)
+        base = STAMP0 + round((block - 1) * N * TS * 1e9) if last_stamp_ns is None \
+            else last_stamp_ns
+        return [electrical(rec, block, stamp_ns=base + round(N * TS * 1e9)
                            - (1 + where) * 10_000_000)]
     if fault == 'empty':
         return [electrical(rec, block, arrays=[[], [], [], []])]
@@ -139,13 +145,15 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
     for _ in range(30):                                  # a settled, valid stream
         node._on_samples(electrical(rec, block))
         block += 1
+    last_stamp = None
     for fault, where, value in faults:
         before = _counter_total(node)
-        msgs = corrupt(rec, block, fault, where, value)
+        msgs = corrupt(rec, block, fault, where, value, last_stamp)
         reports = []
         for msg in msgs:
             node._on_samples(msg)                         # must not raise
             reports.extend(node._last.messages)
+            last_stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
         assert reports, f'{fault}: not reported by the handler'
         assert _counter_total(node) > before, f'{fault}: not counted for /diagnostics'
         block += 2 if fault in ('reorder', 'missing') else 1

@@ -15,9 +15,9 @@ def test_launch_file_is_installed_and_starts_the_whole_system():
     assert [(n.package, n.executable) for n in desc.nodes] == [
         ('tplatform_hw_sim', 'amplifier_sim'), ('tplatform_estimation', 'capacitance_estimator'),
         ('tplatform_estimation', 'pose_estimator'), ('tplatform_estimation', 'recorder')]
-    for node in desc.nodes:
+    for node in desc.nodes:          # each node's parameter file from its own package's share
         for path in node.params_files:
-            assert path.startswith(str(find_package_share('tplatform_estimation')))
+            assert path.startswith(str(find_package_share(node.package)) + '/config/'), path
 
 
 def test_arguments_and_substitutions_resolve():

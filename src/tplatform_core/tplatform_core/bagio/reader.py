@@ -4,6 +4,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
+from rosbags.highlevel import AnyReader
+
 from tplatform_core.bagio.messages import BagMessage, typestore
 from tplatform_core.bagio.report import BagError, Reporter
 from tplatform_core.bagio.salvage import mcap_file, scan_mcap
@@ -24,8 +26,6 @@ def read_messages(path: str | Path, topics: Iterable[str] | None = None,
     :class:`BagWarning` (once per topic) and damage by a BagError after the readable
     messages.
     """
-    from rosbags.highlevel import AnyReader
-
     path = Path(path)
     if not path.exists():
         raise BagError(f'bag {path} does not exist')

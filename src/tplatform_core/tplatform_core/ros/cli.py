@@ -25,8 +25,9 @@ def run_node(factory, doc: str, argv: list[str] | None = None, *, name: str,
     ParameterError naming the key) prints the reason without a traceback and returns 2.
     ``on_stop(node)`` runs before the node is destroyed (stop threads, close files).
     """
-    import rclpy
-    from rclpy.executors import ExternalShutdownException
+    # rclpy is imported here so that a node's --help works (and is fast) without ROS set up
+    import rclpy  # noqa: PLC0415
+    from rclpy.executors import ExternalShutdownException  # noqa: PLC0415
 
     if print_help_if_asked(doc, argv):
         return 0

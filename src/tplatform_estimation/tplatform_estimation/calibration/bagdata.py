@@ -23,9 +23,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from rosbags.highlevel import AnyReader
 
 from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
-from tplatform_core.bagio import BagError, read_messages, stamp_ns
+from tplatform_core.bagio import BagError, read_messages, stamp_ns, typestore
 from tplatform_core.params import ParamSpec, ParamTable
 
 #: Acceptance limits of a calibration bag (one declaration; the calibrate CLI reads them).
@@ -187,9 +188,6 @@ def load_calibration_bag(path: str | Path, checks: dict | None = None) -> Calibr
 
 
 def _topics_of(path: Path) -> set[str]:
-    from rosbags.highlevel import AnyReader  # noqa: PLC0415
-
-    from tplatform_core.bagio import typestore  # noqa: PLC0415
     if not path.exists():
         raise BagError(f'bag {path} does not exist')
     try:

@@ -22,14 +22,17 @@ MODELS = ('EKF2', 'EKF3')
 
 def warm_pose_estimator(model: str) -> None:
     """Online (advance) and offline (run) kernels of one EKF model with its default platform."""
-    from tplatform_estimation.ekf.config import PoseEstimatorConfig
-    from tplatform_estimation.ekf.estimator import PoseEstimator
+    # the numerics load when a command runs, so that --help answers at once
+    from tplatform_estimation.ekf.config import PoseEstimatorConfig  # noqa: PLC0415
+    from tplatform_estimation.ekf.estimator import PoseEstimator  # noqa: PLC0415
     PoseEstimator(PoseEstimatorConfig.from_values({'model': model})).warm_up()
 
 
 def warm_capacitance_estimator() -> None:
     """RLS block kernels and the length map (default parameters)."""
-    from tplatform_estimation.rls import CapacitanceEstimator, CapacitanceEstimatorConfig
+    # as above: imported when the command runs, not for --help
+    from tplatform_estimation.rls import (CapacitanceEstimator,  # noqa: PLC0415
+                                          CapacitanceEstimatorConfig)
     CapacitanceEstimator(CapacitanceEstimatorConfig.from_params({})).warm_up()
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
 
+from tplatform_estimation.ekf.kernels import FilterWorkspace, make_cfg
 from tplatform_estimation.ekf.models import EstimatorModel
 
 
@@ -44,7 +45,6 @@ class FilterpyTwin:
         self.kf.P = np.array(P0, dtype=np.float64)
         self.kf.R = self.R.copy()
         if prediction == 'compiled':
-            from tplatform_estimation.ekf.kernels import FilterWorkspace, make_cfg  # noqa: PLC0415
             self._ws = FilterWorkspace.allocate(self.n, self.m, 1)
             self._cfg = make_cfg(integrator, substeps=substeps)
             self._sf_diag = np.asarray(Sf, dtype=np.float64).copy()

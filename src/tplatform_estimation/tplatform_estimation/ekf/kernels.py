@@ -29,6 +29,7 @@ allocates per step. Units are those of the model (SI); time in seconds.
 """
 from __future__ import annotations
 
+import hashlib
 import importlib
 import sys
 from dataclasses import dataclass
@@ -36,6 +37,9 @@ from pathlib import Path
 from typing import Callable, NamedTuple
 
 import numpy as np
+from numba.core.config import CACHE_DIR
+
+from tplatform_core import model as platform_model
 
 from tplatform_estimation.ekf.constants import *  # noqa: F401,F403 (re-exported names)
 from tplatform_estimation.ekf.constants import (AUX_H45, AUX_NIS_COUNT, AUX_NIS_MEAN,
@@ -194,8 +198,7 @@ def platform_kernels(model: str) -> FilterKernels:
 def model_sources() -> list[Path]:
     """The Python sources of the platform model package (tplatform_core.model), whose kernels
     are compiled into the filter modules."""
-    from tplatform_core import model  # noqa: PLC0415
-    return sorted(Path(model.__file__).resolve().parent.glob('*.py'))
+    return sorted(Path(platform_model.__file__).resolve().parent.glob('*.py'))
 
 
 def _drop_stale_cache(module_name: str) -> None:
@@ -205,9 +208,6 @@ def _drop_stale_cache(module_name: str) -> None:
     are compiled into it; a changed model would otherwise be served stale. The
     stamp is a hash of the model package's Python sources.
     """
-    import hashlib  # noqa: PLC0415
-
-    from numba.core.config import CACHE_DIR  # noqa: PLC0415
     digest = hashlib.sha256()
     for src in model_sources():
         digest.update(src.name.encode())

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 import numpy as np
+from scipy.stats import chi2
 
 from tplatform_estimation.ekf import constants as kc
 from tplatform_estimation.ekf.recovery import RecoveryEvent
@@ -106,7 +107,6 @@ def describe_flags(flags: int) -> str:
 
 def chi2_band(dof: int, window: int, probability: float) -> tuple[float, float]:
     """Two-sided band of the window mean of NIS/dof for a consistent filter [-]."""
-    from scipy.stats import chi2  # noqa: PLC0415
     k = dof * window
     lo = chi2.ppf(0.5 * (1.0 - probability), k) / k
     hi = chi2.ppf(0.5 * (1.0 + probability), k) / k

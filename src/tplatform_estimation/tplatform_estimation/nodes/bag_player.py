@@ -23,6 +23,7 @@ from pathlib import Path
 import rclpy
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosbags.highlevel import AnyReader
 
 from tplatform_core import bagio
 from tplatform_estimation.nodes.recorder import import_message_type
@@ -72,8 +73,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def play(node, args: argparse.Namespace) -> int:
-    from rosbags.highlevel import AnyReader
-
     if not args.bag.exists():
         raise bagio.BagError(f'bag {args.bag} does not exist')
     try:

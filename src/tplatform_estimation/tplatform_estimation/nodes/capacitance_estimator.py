@@ -72,8 +72,8 @@ def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
     if path.is_absolute():
         return (path, '') if path.is_file() else (None, f'length map file {path} not found')
     tried = [Path.cwd() / path]
-    try:
-        from ament_index_python.packages import get_package_share_directory
+    try:   # the ament index is there only where the package is installed
+        from ament_index_python.packages import get_package_share_directory  # noqa: PLC0415
         tried.append(Path(get_package_share_directory(PACKAGE)) / path)
     except (ImportError, LookupError, ValueError):
         pass

@@ -19,8 +19,9 @@ def main(argv: list[str] | None = None) -> int:
     argparse.ArgumentParser(
         prog='warm_kernels', description=__doc__.split('\n\n')[0].split(': ', 1)[1],
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args(argv)
-    from tplatform_hw_sim.parameters import load_values
-    from tplatform_hw_sim.simulator import HardwareSimulator
+    # the simulator loads after argument parsing, so that --help answers at once
+    from tplatform_hw_sim.parameters import load_values  # noqa: PLC0415
+    from tplatform_hw_sim.simulator import HardwareSimulator  # noqa: PLC0415
     t0 = time.perf_counter()
     HardwareSimulator(load_values(None)).next_block()
     print(f'warm_kernels: amplifier_sim ready ({time.perf_counter() - t0:.1f} s)', flush=True)
