@@ -13,18 +13,23 @@ map between its own state and the 6-state ``[q; q_dot]`` of eq. (1):
 * :func:`generic_model`: any njit kernels with the filter signature and an
   identity map (stand-in models in tests).
 
-The platform model (``tplatform_core.model``) is imported only when an
-EKF2/EKF3 model is built, so this module works without it.
+The platform model's kernels come from ``tplatform_core.model``; a generic model needs none
+of its parameters.
 """
 from __future__ import annotations
 
+import importlib
 import math
 from dataclasses import dataclass, field
 from typing import Callable, NamedTuple
 
 import numpy as np
 
-from tplatform_estimation.ekf.kernels import FilterKernels, build_filter_kernels, platform_kernels
+from tplatform_core import model as platform
+from tplatform_core.paths import resolve_platform_file
+from tplatform_estimation.ekf.ekf2_map import ekf2_to_full, ekf2_to_full_many
+from tplatform_estimation.ekf.kernels import (PLATFORM_KERNEL_MODULES, FilterKernels,
+                                              build_filter_kernels, platform_kernels)
 from tplatform_estimation.ekf.kinematic import KinematicInverter
 
 #: Plausible upper bound of an actuator length l_DE [m] (the platform's are ~40 mm).
@@ -116,7 +121,6 @@ def generic_model(name: str, f: Callable, A: Callable, h: Callable, C: Callable,
 # -- the platform models --------------------------------------------------------------
 def _platform_module():
     """The platform model package (kernel contract of docs/ARCHITECTURE.md)."""
-    from tplatform_core import model as platform  # noqa: PLC0415
     missing = [name for name in ('full_f', 'full_A', 'full_h', 'full_C', 'reduced_f',
                                  'reduced_A', 'reduced_h', 'reduced_C', 'q_of_r', 'J_qr',
                                  'load_platform')
@@ -129,15 +133,12 @@ def _platform_module():
 
 def _platform_functions(model: str) -> ModelFunctions:
     """The generated module's model functions (filter signature)."""
-    import importlib  # noqa: PLC0415
-    from tplatform_estimation.ekf.kernels import PLATFORM_KERNEL_MODULES  # noqa: PLC0415
     mod = importlib.import_module(PLATFORM_KERNEL_MODULES[model])
     return ModelFunctions(mod.model_f, mod.model_A, mod.model_h, mod.model_C)
 
 
 def platform_p(platform_file: str, model: str, ekf2_d_y: float = 0.0) -> np.ndarray:
     """The p-vector for ``model`` from a platform file (EKF2: d_y replaced unless negative)."""
-    from tplatform_estimation.ekf.config import resolve_platform_file  # noqa: PLC0415
     pm = _platform_module()
     params = pm.load_platform(resolve_platform_file(platform_file))
     if model == 'EKF2' and ekf2_d_y >= 0.0:
@@ -161,7 +162,6 @@ def ekf2_model(p: np.ndarray) -> EstimatorModel:
     """EKF2: reduced model (17), xi = [q_x, alpha, q_x_dot, alpha_dot], outputs l_DE(q(r))."""
     p = np.ascontiguousarray(p, dtype=np.float64)
     _platform_module()
-    from tplatform_estimation.ekf.ekf2_map import ekf2_to_full, ekf2_to_full_many  # noqa: PLC0415
     kernels = platform_kernels('EKF2')
     inverter = KinematicInverter(p)
 
