@@ -42,6 +42,13 @@ def run_node(factory, doc: str, argv: list[str] | None = None, *, name: str,
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:  # noqa: BLE001 - only the shutdown's own failures are swallowed
+        # SIGINT/SIGTERM shut the context down while a callback was running: its publish or
+        # take on the invalidated handles fails ('context is invalid', 'Unable to convert
+        # call argument'). That is the shutdown the user asked for, not an error; with the
+        # context still up the exception is a real one.
+        if rclpy.ok():
+            raise
     finally:
         if on_stop is not None:
             on_stop(node)

@@ -1,0 +1,48 @@
+"""The nodes' shared entry point: a callback that the shutdown interrupts ends the node
+cleanly (exit code 0); any other exception in a callback still surfaces. Each case runs
+in its own process (rclpy.init once per process, and the session may hold a context)."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+NODE = '''
+import sys
+import rclpy
+from rclpy.node import Node
+from std_msgs.msg import Empty
+from tplatform_core.ros.cli import run_node
+
+SHUTDOWN_FIRST = {shutdown_first}
+
+
+def factory():
+    node = Node('run_node_test')
+    pub = node.create_publisher(Empty, 'run_node_test', 1)
+
+    def tick():
+        if SHUTDOWN_FIRST:
+            rclpy.shutdown()          # what the SIGINT handler does
+            pub.publish(Empty())      # fails on the invalidated context
+        raise ValueError('a real failure in a callback')
+
+    node.create_timer(0.01, tick)
+    return node
+
+
+sys.exit(run_node(factory, 'doc', [], name='run_node_test'))
+'''
+
+
+@pytest.mark.parametrize('shutdown_first, code, text', [
+    (True, 0, ''), (False, 1, 'a real failure in a callback')],
+    ids=['interrupted by the shutdown', 'a real error'])
+def test_callback_failures_at_shutdown_and_otherwise(shutdown_first, code, text):
+    proc = subprocess.run([sys.executable, '-c', NODE.format(shutdown_first=shutdown_first)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == code, proc.stderr
+    assert text in proc.stderr
+    if code == 0:
+        assert 'Traceback' not in proc.stderr, proc.stderr
