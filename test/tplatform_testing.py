@@ -2,6 +2,7 @@
 pytest pythonpath). Fixtures live in conftest.py."""
 from __future__ import annotations
 
+import copy
 import os
 import subprocess
 import sys
@@ -47,3 +48,16 @@ def spin_until(node, predicate, timeout: float = 10.0) -> bool:
 
 def python_exe() -> str:
     return sys.executable
+
+
+class Capture:
+    """Stands in for a publisher: keeps what would have been published."""
+
+    def __init__(self) -> None:
+        self.messages: list = []
+
+    def publish(self, msg) -> None:
+        self.messages.append(copy.deepcopy(msg))     # nodes may reuse one message object
+
+    def get_subscription_count(self) -> int:
+        return 1

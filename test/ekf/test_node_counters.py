@@ -7,11 +7,11 @@ report is read from what it publishes on /diagnostics (publishers replaced by re
 """
 from __future__ import annotations
 
-import copy
 
 import numpy as np
 import pytest
 
+from tplatform_testing import Capture
 from tplatform_estimation.ekf.estimator import EstimatorStatus
 from tplatform_estimation.ekf.models import platform_p
 from tplatform_estimation.ekf.simulation import synthetic_run
@@ -19,19 +19,6 @@ from tplatform_estimation.ekf.simulation import synthetic_run
 STAMP0 = 1_765_000_000_000_000_000
 MS = 1_000_000
 GAP_NS = 1_000_000_000          # an input gap far beyond staleness_timeout: a re-initialisation
-
-
-class Capture:
-    """Stands in for a publisher: keeps what would have been published."""
-
-    def __init__(self) -> None:
-        self.messages: list = []
-
-    def publish(self, msg) -> None:
-        self.messages.append(copy.deepcopy(msg))     # the node reuses its message objects
-
-    def get_subscription_count(self) -> int:
-        return 1
 
 
 @pytest.fixture(scope='module')

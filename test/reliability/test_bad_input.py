@@ -14,7 +14,6 @@ stream of good and bad messages:
 """
 from __future__ import annotations
 
-import copy
 import math
 import time
 
@@ -23,6 +22,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from tplatform_testing import Capture
 from tplatform_estimation.rls import synthetic
 
 SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
@@ -34,19 +34,6 @@ STAMP0 = 1_765_000_000_000_000_000
 FAULTS = ('short_array', 'long_array', 'unequal_arrays', 'nan', 'inf', 'extreme', 'period_zero',
           'period_negative', 'period_nan', 'period_off', 'duplicate', 'reorder', 'missing',
           'time_backwards', 'empty')
-
-
-class Capture:
-    """Stands in for a publisher: keeps what would have been published."""
-
-    def __init__(self) -> None:
-        self.messages: list = []
-
-    def publish(self, msg) -> None:
-        self.messages.append(copy.deepcopy(msg))     # nodes may reuse one message object
-
-    def get_subscription_count(self) -> int:
-        return 1
 
 
 # --------------------------------------------------------------------------- RLS node
