@@ -41,11 +41,10 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
-from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.executor import LeanExecutor
 from tplatform_interfaces.msg import CameraMeasurement
 
 POSE_TOPIC = '/tplatform/pose'
@@ -175,13 +174,13 @@ class Probe:
                               reliability=ReliabilityPolicy.RELIABLE)
         sensor = QoSProfile(depth=QUEUE_DEPTH, history=HistoryPolicy.KEEP_LAST,
                             reliability=ReliabilityPolicy.BEST_EFFORT)
-        create_draining_subscription(self.node, PoseWithCovarianceStamped, POSE_TOPIC,
-                                     self._on_pose, reliable, limit=200)
-        create_draining_subscription(self.node, CameraMeasurement, CAMERA_TOPIC,
-                                     self._on_frame, sensor, limit=200)
+        self.node.create_subscription(PoseWithCovarianceStamped, POSE_TOPIC, self._on_pose,
+                                      reliable)
+        self.node.create_subscription(CameraMeasurement, CAMERA_TOPIC, self._on_frame, sensor)
         self.node.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, self._on_diagnostics,
                                       QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE))
-        self.executor = SingleThreadedExecutor()
+        # drains every queue per wake-up (200 messages each at most)
+        self.executor = LeanExecutor(batch_limit=200)
         self.executor.add_node(self.node)
 
     def _on_pose(self, msg) -> None:

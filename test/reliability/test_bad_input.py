@@ -22,6 +22,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from rclpy.serialization import serialize_message
 from tplatform_testing import Capture
 from tplatform_estimation.rls import synthetic
 
@@ -41,8 +42,9 @@ FAULTS = ('short_array', 'long_array', 'unequal_arrays', 'nan', 'inf', 'extreme'
 @pytest.fixture(scope='module')
 def rls_node(rclpy_context):
     from tplatform_estimation.nodes.capacitance_estimator import CapacitanceEstimatorNode
+    from tplatform_interfaces.msg import ActuatorState
     node = CapacitanceEstimatorNode()
-    node._pub = Capture()
+    node._pub = Capture(ActuatorState)
     node._diagnostics.publisher = Capture()
     yield node
     node.destroy_node()
@@ -130,7 +132,7 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
     node._pub.messages.clear()
     block = 0
     for _ in range(30):                                  # a settled, valid stream
-        node._on_samples(electrical(rec, block))
+        node._on_samples(serialize_message(electrical(rec, block)))
         block += 1
     last_stamp = None
     for fault, where, value in faults:
@@ -138,7 +140,7 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
         msgs = corrupt(rec, block, fault, where, value, last_stamp)
         reports = []
         for msg in msgs:
-            node._on_samples(msg)                         # must not raise
+            node._on_samples(serialize_message(msg))                         # must not raise
             reports.extend(node._last.messages)
             last_stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
         assert reports, f'{fault}: not reported by the handler'
@@ -148,7 +150,7 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
     node._pub.messages.clear()
     follow = list(range(block + 5, block + 45))         # after a jump: a reported gap, then clean
     for b in follow:
-        node._on_samples(electrical(rec, b))
+        node._on_samples(serialize_message(electrical(rec, b)))
         assert node._last.accepted
     out = node._pub.messages
     assert [m.last_sequence for m in out] == [b * N + N - 1 for b in follow]
@@ -165,9 +167,12 @@ def test_rls_handler_survives_reports_and_keeps_the_data_after(rls_node, rc_reco
 @pytest.fixture(scope='module')
 def ekf_node(rclpy_context):
     from tplatform_estimation.nodes.pose_estimator import PoseEstimatorNode
+    from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
+    from tplatform_interfaces.msg import PlatformState
     node = PoseEstimatorNode()
-    for name in ('_state_pub', '_pose_pub', '_twist_pub'):
-        setattr(node, name, Capture())
+    for name, msg_type in (('_state_pub', PlatformState), ('_pose_pub', PoseWithCovarianceStamped),
+                           ('_twist_pub', TwistWithCovarianceStamped)):
+        setattr(node, name, Capture(msg_type))
     node._diagnostics.publisher = Capture()
     est = node._estimator
     z = np.zeros(est.model.m)
@@ -206,7 +211,7 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
     t = STAMP0
     dt = 1_000_000
     for _ in range(20):
-        node._on_actuator_state(actuator_state(t, z, v))
+        node._on_actuator_state(serialize_message(actuator_state(t, z, v)))
         t += dt
     for fault, j, bad in faults:
         totals = dict(node._diagnostics.counters)
@@ -225,7 +230,8 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
             stamp = t - (5 + j) * dt
         elif fault == 'time_jump':
             stamp = t + 10**9                          # 1 s gap: beyond the staleness timeout
-        node._on_actuator_state(actuator_state(stamp, length, volt, valid))   # must not raise
+        # must not raise
+        node._on_actuator_state(serialize_message(actuator_state(stamp, length, volt, valid)))
         changed = {k for k in totals
                    if node._diagnostics.counters[k] != totals[k]} - {'messages',
                                                                      'estimates_published'}
@@ -239,7 +245,7 @@ def test_ekf_handler_survives_reports_and_keeps_the_data_after(ekf_node, faults)
     n_before = len(pub.messages)
     follow = 50
     for _ in range(follow):
-        node._on_actuator_state(actuator_state(t, z, v))
+        node._on_actuator_state(serialize_message(actuator_state(t, z, v)))
         t += dt
     out = pub.messages[n_before:]
     assert len(out) >= follow - 1
@@ -261,7 +267,7 @@ def test_ekf_counts_missing_actuator_states_from_last_sequence(ekf_node):
     for k, seq in enumerate(seqs):
         msg = actuator_state(STAMP0 + k * 1_000_000, z, v)
         msg.last_sequence = seq
-        node._on_actuator_state(msg)
+        node._on_actuator_state(serialize_message(msg))
     totals = node._diagnostics.counters
     assert totals['input_gaps'] - before['input_gaps'] == 2
     assert totals['input_missing'] - before['input_missing'] == 4
@@ -269,43 +275,6 @@ def test_ekf_counts_missing_actuator_states_from_last_sequence(ekf_node):
               for kv in node._filter_status(node._diagnostics.state.summary()).values}
     assert int(values['input_missing_total']) == totals['input_missing']
     assert {'latency_p50 [s]', 'latency_p99 [s]', 'latency_max [s]'} <= set(values)
-
-
-def test_a_callback_drains_what_is_queued_behind_its_message(rclpy_context):
-    """ros.queued: one executor wake-up handles every message already waiting."""
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import QoSProfile
-    from std_msgs.msg import Int32
-
-    from tplatform_core.ros.queued import create_draining_subscription
-
-    node = rclpy.create_node('queued_test')
-    got = []
-    create_draining_subscription(node, Int32, 'queued_test', lambda msg: got.append(msg.data),
-                                 QoSProfile(depth=50), limit=5)
-    pub = node.create_publisher(Int32, 'queued_test', QoSProfile(depth=50))
-    ex = SingleThreadedExecutor()
-    ex.add_node(node)
-    try:
-        deadline = time.monotonic() + 10.0
-        while pub.get_subscription_count() == 0 and time.monotonic() < deadline:
-            ex.spin_once(timeout_sec=0.05)
-        for k in range(8):
-            pub.publish(Int32(data=k))
-        time.sleep(0.5)                                   # all eight queued before any spin
-        batches = []
-        deadline = time.monotonic() + 10.0
-        while len(got) < 8 and time.monotonic() < deadline:
-            before = len(got)
-            ex.spin_once(timeout_sec=0.05)
-            if len(got) > before:
-                batches.append(len(got) - before)
-        assert got == list(range(8))                      # in order, none lost, none twice
-        assert batches == [6, 2]                          # limit 5: one wake-up for 6, then 2
-    finally:
-        ex.remove_node(node)
-        node.destroy_node()
 
 
 # --------------------------------------------------------------------------- driver
@@ -317,8 +286,10 @@ def driver_node(rclpy_context):
     from tplatform_hw_sim.nodes.amplifier_sim import AmplifierSim
     node = AmplifierSim()
     node.stop()                                   # no pacing thread: blocks are stepped here
-    for name in ('pub_electrical', 'pub_applied', 'pub_camera'):
-        setattr(node, name, Capture())
+    from tplatform_interfaces.msg import CameraMeasurement, ElectricalSamples, VoltageCommand
+    for name, msg_type in (('pub_electrical', ElectricalSamples), ('pub_applied', VoltageCommand),
+                           ('pub_camera', CameraMeasurement)):
+        setattr(node, name, Capture(msg_type))
     node._diagnostics.publisher = Capture()
     # blocks are stepped faster than real time here, so the simulated clock runs ahead of the
     # command receive times: a long timeout keeps the (separately tested) ramp-down out of it

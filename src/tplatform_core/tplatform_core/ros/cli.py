@@ -17,17 +17,22 @@ def print_help_if_asked(doc: str, argv: list[str] | None = None) -> bool:
 
 def run_node(factory, doc: str, argv: list[str] | None = None, *, name: str,
              startup_errors: tuple[type[BaseException], ...] = (),
-             on_stop=None) -> int:
+             on_stop=None, executor_options: dict | None = None) -> int:
     """The entry point every node shares: ``--help``, rclpy.init, build the node, spin until
     Ctrl-C or shutdown, clean up.
 
     A node that cannot start because of its configuration (one of ``startup_errors``, e.g. a
     ParameterError naming the key) prints the reason without a traceback and returns 2.
     ``on_stop(node)`` runs before the node is destroyed (stop threads, close files).
+    The node spins on a :class:`~tplatform_core.ros.executor.LeanExecutor` (same semantics as
+    rclpy's single-threaded executor, a fraction of its cost per message), made with
+    ``executor_options``.
     """
     # rclpy is imported here so that a node's --help works (and is fast) without ROS set up
     import rclpy  # noqa: PLC0415
     from rclpy.executors import ExternalShutdownException  # noqa: PLC0415
+
+    from tplatform_core.ros.executor import LeanExecutor  # noqa: PLC0415
 
     if print_help_if_asked(doc, argv):
         return 0
@@ -39,7 +44,7 @@ def run_node(factory, doc: str, argv: list[str] | None = None, *, name: str,
         rclpy.try_shutdown()
         return 2
     try:
-        rclpy.spin(node)
+        rclpy.spin(node, executor=LeanExecutor(context=node.context, **(executor_options or {})))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception:  # noqa: BLE001 - only the shutdown's own failures are swallowed

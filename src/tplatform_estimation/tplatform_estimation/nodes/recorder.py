@@ -1,10 +1,12 @@
 """recorder: write the system's topics to a rosbag2 (MCAP, zstd), for machines without ``ros2 bag``.
 
 Messages are stored as the CDR bytes that arrived (raw subscriptions), stamped
-with the receive time on the node clock, as ``ros2 bag record`` does. Each topic
-is subscribed with the publishers' reliability (reliable only when every
-publisher offers it), so the sensor-data streams match and reliable streams
-lose nothing.
+with their receive time: the time DDS received them (system clock), or the node
+clock's time of the take under use_sim_time. Each topic is subscribed with the
+publishers' reliability (reliable only when every publisher offers it), so the
+sensor-data streams match and reliable streams lose nothing. The node wakes at most
+every BATCH_PERIOD and then writes what has queued (QUEUE_DEPTH per topic): a
+recorder's latency does not matter, its cost per wake-up does.
 
 Example:
     ros2 run tplatform_estimation recorder --ros-args -p output:=bags/demo \\
@@ -24,7 +26,6 @@ from tplatform_core import bagio
 from tplatform_core import topics
 from tplatform_core.params import ParameterError, ParamSpec, ParamTable
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
 DEFAULT_TOPICS = (
@@ -33,6 +34,12 @@ DEFAULT_TOPICS = (
     topics.POSE_TOPIC, topics.TWIST_TOPIC,
     topics.DIAGNOSTICS_TOPIC,      # what the nodes ran and reported (the demo reads it)
 )
+
+#: Time between two wake-ups [s]: every topic's queue is written out in one go.
+BATCH_PERIOD = 0.02
+#: Messages each subscription queues (2 s of a 1 kHz stream: a pause of the recorder, a
+#: slow disk, loses nothing).
+QUEUE_DEPTH = 2000
 
 RECORDER_PARAMS = ParamTable('recorder', (
     ParamSpec('output', '', '-', 'Bag folder to create (must not exist); empty: bags/recording_<time>',
@@ -59,6 +66,7 @@ class Recorder(Node):
         self.bag.__enter__()
         self.counts: dict[str, int] = {}
         self._subs = {}
+        self._sim_time = bool(self.get_parameter('use_sim_time').value)
         self._discover()
         self.create_timer(self.params['discovery_period'], self._discover)
         self.get_logger().info(f'recording {len(self.params["topics"])} topics to {self.path}')
@@ -73,18 +81,18 @@ class Recorder(Node):
             if not infos:
                 continue
             reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
-            qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE if reliable
-                             else ReliabilityPolicy.BEST_EFFORT)
+            qos = QoSProfile(depth=QUEUE_DEPTH, reliability=ReliabilityPolicy.RELIABLE
+                             if reliable else ReliabilityPolicy.BEST_EFFORT)
             self.bag.add_topic(topic, msgtype, sensor_data=not reliable)
             self.counts[topic] = 0
-            # drains its queue (ros.queued): at 6 kHz of input the executor's wake-ups are
-            # most of this node's CPU
-            self._subs[topic] = create_draining_subscription(
-                self, import_message_type(msgtype), topic,
-                lambda data, t=topic: self._store(t, data), qos, raw=True)
+            self._subs[topic] = self.create_subscription(
+                import_message_type(msgtype), topic,
+                lambda data, info, t=topic: self._store(t, data, info), qos, raw=True)
 
-    def _store(self, topic: str, data: bytes) -> None:
-        self.bag.write_raw(topic, data, self.get_clock().now().nanoseconds)
+    def _store(self, topic: str, data: bytes, info: dict) -> None:
+        stamp = (self.get_clock().now().nanoseconds if self._sim_time
+                 else info['received_timestamp'])
+        self.bag.write_raw(topic, data, stamp)
         self.counts[topic] += 1
 
     def close(self) -> None:
@@ -97,7 +105,9 @@ def main(argv: list[str] | None = None) -> int:
     # a bad parameter or an unwritable/existing bag: say so, no traceback
     return run_node(Recorder, __doc__, argv, name='recorder',
                     startup_errors=(ParameterError, bagio.BagError, OSError, WriterError),
-                    on_stop=Recorder.close)
+                    on_stop=Recorder.close,
+                    executor_options={'min_wake_interval': BATCH_PERIOD,
+                                      'batch_limit': QUEUE_DEPTH})
 
 
 if __name__ == '__main__':
