@@ -51,12 +51,18 @@ def python_exe() -> str:
 
 
 class Capture:
-    """Stands in for a publisher: keeps what would have been published."""
+    """Stands in for a publisher: keeps what would have been published. A node that
+    publishes raw CDR bytes (tplatform_core.cdr templates) is read back as ``msg_type``."""
 
-    def __init__(self) -> None:
+    def __init__(self, msg_type: type | None = None) -> None:
         self.messages: list = []
+        self.msg_type = msg_type
 
     def publish(self, msg) -> None:
+        if isinstance(msg, bytes):
+            from rclpy.serialization import deserialize_message  # noqa: PLC0415 - rclpy set up by the test
+            assert self.msg_type is not None, 'raw bytes published: give Capture the message type'
+            msg = deserialize_message(msg, self.msg_type)
         self.messages.append(copy.deepcopy(msg))     # nodes may reuse one message object
 
     def get_subscription_count(self) -> int:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from rclpy.serialization import serialize_message
 from tplatform_testing import Capture
 from tplatform_estimation.ekf.estimator import EstimatorStatus
 from tplatform_estimation.ekf.models import platform_p
@@ -31,8 +32,11 @@ def sim():
 def node(rclpy_context):
     from tplatform_estimation.nodes.pose_estimator import PoseEstimatorNode
     node = PoseEstimatorNode()
-    for name in ('_state_pub', '_pose_pub', '_twist_pub'):
-        setattr(node, name, Capture())
+    from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
+    from tplatform_interfaces.msg import PlatformState
+    for name, msg_type in (('_state_pub', PlatformState), ('_pose_pub', PoseWithCovarianceStamped),
+                           ('_twist_pub', TwistWithCovarianceStamped)):
+        setattr(node, name, Capture(msg_type))
     node._diagnostics.publisher = Capture()
     yield node
     node.destroy_node()
@@ -76,7 +80,7 @@ def test_recoveries_total_counts_recoveries_across_a_reconfiguration(node, sim):
     def feed(ks):
         nonlocal stamp
         for k in ks:
-            node._on_actuator_state(actuator_state(sim, k, stamp))
+            node._on_actuator_state(serialize_message(actuator_state(sim, k, stamp)))
             stamp += MS
 
     feed(range(0, 50))

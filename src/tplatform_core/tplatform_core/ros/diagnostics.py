@@ -260,6 +260,29 @@ class StaleWatch:
 StatusBuilder = Callable[[PeriodSummary], Sequence[DiagnosticStatus]]
 
 
+class CpuMeter:
+    """CPU time [s] of the calling thread inside measured sections (a node's numerics: the
+    core calls), since the meter was made; reported beside the process's CPU time, their
+    ratio is the numerics' share of the node's cost."""
+
+    __slots__ = ('total', '_start')
+
+    def __init__(self) -> None:
+        self.total = 0.0
+        self._start = 0.0
+
+    def start(self) -> None:
+        self._start = time.thread_time()
+
+    def stop(self) -> None:
+        self.total += time.thread_time() - self._start
+
+    def values(self) -> dict[str, float]:
+        """The /diagnostics keys: process CPU time and the measured part [s], since start."""
+        return {'cpu_time_total [s]': time.process_time(),
+                'numerics_cpu_time_total [s]': self.total}
+
+
 class DiagnosticsReporter:
     """Publishes the node's DiagnosticArray every ``period`` [s] and on due events.
 

@@ -40,6 +40,7 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 from rcl_interfaces.msg import SetParametersResult
 from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
 
+from tplatform_core.cdr import CdrError, MessageReader, MessageTemplate
 from tplatform_core.topics import ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC
 from tplatform_core.params import ParameterError, Value
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
@@ -47,9 +48,8 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NodeDiagnostics, OneShotTimer,
-                                            PeriodSummary, StaleWatch, key_values)
-from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.diagnostics import (CpuMeter, DiagnosticsReporter, NodeDiagnostics,
+                                            OneShotTimer, PeriodSummary, StaleWatch, key_values)
 from tplatform_core.ros.parameters import DeclaredParameters
 
 PACKAGE = 'tplatform_estimation'
@@ -60,7 +60,9 @@ STALE_BLOCK_PERIODS = 3
 INPUT_QUEUE_DEPTH = 100
 # The node's own counters of /diagnostics (<name>_total), since the node started; the fault
 # counters are the estimator's (since its last reset).
-COUNTERS = ('states_published', 'stale_events', 'resumes')
+COUNTERS = ('states_published', 'stale_events', 'resumes', 'undecodable_blocks')
+SAMPLE_FIELDS = ('voltage_1', 'current_1', 'voltage_2', 'current_2')
+NS = 1_000_000_000
 
 
 def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
@@ -108,13 +110,17 @@ class CapacitanceEstimatorNode(Node):
         self._pub = self.create_publisher(
             ActuatorState, ACTUATOR_STATE_TOPIC, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
-        # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
-        self._sub = create_draining_subscription(
-            self, ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
+        # raw: the block is read from its CDR bytes into the buffers below (tplatform_core.cdr),
+        # and the state is published from a template's bytes; no message objects per block
+        self._sub = self.create_subscription(
+            ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
-            qos_overriding_options=QoSOverridingOptions.with_default_policies())
+            qos_overriding_options=QoSOverridingOptions.with_default_policies(), raw=True)
+        self._reader = MessageReader(ElectricalSamples)
+        self._samples = np.zeros((4, 0))          # v1, i1, v2, i2 of the block [V, A]
         self._last: BlockResult | None = None
-        self._state_msg = ActuatorState()
+        self._state_out = MessageTemplate(ActuatorState)
+        self._numerics = CpuMeter()
         self._diagnostics = DiagnosticsReporter(
             self, self._statuses, float(self._params['diagnostics_period']),
             NodeDiagnostics(COUNTERS))
@@ -180,21 +186,31 @@ class CapacitanceEstimatorNode(Node):
                             f'(timeout {self._stale_timeout() * 1e3:g} ms)')
         self._diagnostics.report_if_due()
 
-    def _on_samples(self, msg: ElectricalSamples) -> None:
+    def _on_samples(self, data: bytes) -> None:
+        """One ElectricalSamples block, as its serialized (CDR) bytes."""
         t0 = time.perf_counter()
         diag = self._diagnostics.state
+        try:
+            block = self._reader.read(data)
+        except CdrError as exc:
+            diag.count('undecodable_blocks')
+            diag.tick('faulty_blocks')
+            diag.event(f'block not decodable, dropped: {exc}')
+            self._diagnostics.report_if_due()
+            return
         silence = self._input.arrived()
         if silence is not None:
             diag.count('resumes')
             self._resume_note = f'input resumed after {silence * 1e3:.1f} ms of silence'
-        self._stale_timer.arm(self._stale_timeout(len(msg.voltage_1)))
-        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-        res = self._estimator.process_block(
-            np.asarray(msg.voltage_1, dtype=np.float64), np.asarray(msg.current_1, dtype=np.float64),
-            np.asarray(msg.voltage_2, dtype=np.float64), np.asarray(msg.current_2, dtype=np.float64),
-            msg.first_sequence, stamp_ns, msg.sample_period)
+        samples = self._block_samples(block)
+        self._stale_timer.arm(self._stale_timeout(samples[0].shape[0]))
+        stamp_ns = int(block['header.stamp.sec'][0]) * NS + int(block['header.stamp.nanosec'][0])
+        self._numerics.start()
+        res = self._estimator.process_block(*samples, int(block['first_sequence'][0]), stamp_ns,
+                                            float(block['sample_period'][0]))
+        self._numerics.stop()
         if res.accepted:
-            self._pub.publish(self._to_message(res, self._state_msg))
+            self._pub.publish(self._to_bytes(res))
             diag.count('states_published')
             # measurement time (the output's stamp: the block's last sample) -> actuator_state
             # published, on the node clock [s]: driver, transport, queue and RLS together
@@ -209,20 +225,32 @@ class CapacitanceEstimatorNode(Node):
         if res.messages or silence is not None:       # a fault, or the end of a silence
             self._diagnostics.report_if_due()
 
-    @staticmethod
-    def _to_message(res: BlockResult, out: ActuatorState | None = None) -> ActuatorState:
-        """Fill ``out`` (reused: publish serialises at once, and building a message costs
-        ~4x filling one) or a new ActuatorState from ``res``."""
-        out = ActuatorState() if out is None else out
-        out.header.stamp.sec, out.header.stamp.nanosec = divmod(res.stamp_ns, 1_000_000_000)
-        out.last_sequence = max(0, res.last_sequence)
-        out.capacitance = res.capacitance
-        out.resistance = res.resistance
-        out.length = res.length
-        out.drive_voltage = res.drive_voltage
-        out.excitation_amplitude = res.excitation_amplitude
-        out.valid = [bool(res.valid[0]), bool(res.valid[1])]
-        return out
+    def _block_samples(self, block: dict[str, np.ndarray]) -> tuple[np.ndarray, ...]:
+        """v1, i1, v2, i2 of a read block in aligned buffers, reused while the block length
+        stays (the views into the received bytes are unaligned); arrays of unequal length are
+        passed as copies, for the estimator to reject the block."""
+        views = [block[name] for name in SAMPLE_FIELDS]
+        n = views[0].shape[0]
+        if any(v.shape[0] != n for v in views):
+            return tuple(np.array(v, dtype=np.float64) for v in views)
+        if self._samples.shape[1] != n:
+            self._samples = np.zeros((4, n))
+        for row, view in zip(self._samples, views):
+            row[:] = view
+        return tuple(self._samples)
+
+    def _to_bytes(self, res: BlockResult) -> bytes:
+        """The ActuatorState of ``res`` as CDR bytes, from the reused template."""
+        out = self._state_out
+        out.set_stamp(res.stamp_ns)
+        out.set('last_sequence', max(0, res.last_sequence))
+        out['capacitance'][:] = res.capacitance
+        out['resistance'][:] = res.resistance
+        out['length'][:] = res.length
+        out['drive_voltage'][:] = res.drive_voltage
+        out['excitation_amplitude'][:] = res.excitation_amplitude
+        out['valid'][:] = res.valid
+        return out.tobytes()
 
     # ---------------------------------------------------------------------- diagnostics
     def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
@@ -299,6 +327,8 @@ class CapacitanceEstimatorNode(Node):
             'latency_p99 [s]': latency.p99,
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
+            **self._numerics.values(),
+            'undecodable_blocks_total': totals['undecodable_blocks'],
             'stale': self._input.stale,
             'stale_timeout [s]': self._stale_timeout(),
             'input_age [s]': self._input.age(),

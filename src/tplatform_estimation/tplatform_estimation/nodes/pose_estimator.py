@@ -56,6 +56,7 @@ from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
 from tplatform_interfaces.srv import SetState
 
+from tplatform_core.cdr import CdrError, MessageReader, MessageTemplate
 from tplatform_core.topics import ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC, TWIST_TOPIC
 from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileError,
                                                  ConfigurationRefused, ResolvedConfig,
@@ -66,9 +67,9 @@ from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_c
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NodeDiagnostics,
-                                            OneShotTimer, PeriodSummary, StaleWatch, key_values)
-from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.ros.diagnostics import (CpuMeter, DiagnosticsReporter, InputPeriod,
+                                            NodeDiagnostics, OneShotTimer, PeriodSummary,
+                                            StaleWatch, key_values)
 from tplatform_core.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
@@ -84,7 +85,12 @@ MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
 # the filter (reset, reconfigure) does not restart them.
 COUNTERS = ('messages', 'estimates_published', 'poses_published', 'dropped_timestamps',
             'invalid_inputs', 'partial_inputs', 'no_valid_inputs', 'recoveries', 'stale_events',
-            'input_gaps', 'input_missing', 'became_invalid', 'became_valid')
+            'input_gaps', 'input_missing', 'became_invalid', 'became_valid', 'undecodable_inputs')
+# Validity changes are logged at most once a second each way (counted exactly on /diagnostics);
+# the throttle is the node's own: rclpy's inspects the caller's frame on every call, also the
+# suppressed ones, which costs milliseconds when the input flaps.
+VALIDITY_LOG_PERIOD = 1.0
+NS = 1_000_000_000
 # Step outcomes that are counted (<counter>_total) and reported as events.
 STATUS_COUNTERS = {
     EstimatorStatus.BAD_TIMESTAMP: 'dropped_timestamps',
@@ -117,11 +123,17 @@ class PoseEstimatorNode(Node):
         self._warm_up()
         self._origin_ns: int | None = None   # stamps enter the core relative to the first one
 
-        self._out_state = PlatformState()
-        self._out_pose = PoseWithCovarianceStamped()
-        self._out_twist = TwistWithCovarianceStamped()
+        # the outputs are CDR templates (tplatform_core.cdr), filled in place and published
+        # raw; rebuilt when the frame or the model name (their strings) change
+        self._out_key: tuple[str, str] | None = None
+        self._out_state = self._out_pose = self._out_twist = None
         self._cov_pose = np.zeros(36)
         self._cov_twist = np.zeros(36)
+        self._reader = MessageReader(ActuatorState)
+        self._z = np.zeros(2)            # l_DE [m]
+        self._u = np.zeros(2)            # u = v_DE^2 [V^2]
+        self._numerics = CpuMeter()
+        self._validity_logged = {True: -math.inf, False: -math.inf}
         self._state_pub = self.create_publisher(
             PlatformState, STATE_TOPIC, 10,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
@@ -129,11 +141,11 @@ class PoseEstimatorNode(Node):
         self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
-        # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
-        self._sub = create_draining_subscription(
-            self, ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
+        # raw: read from its CDR bytes (tplatform_core.cdr), no message object per input
+        self._sub = self.create_subscription(
+            ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
-            qos_overriding_options=QoSOverridingOptions.with_default_policies())
+            qos_overriding_options=QoSOverridingOptions.with_default_policies(), raw=True)
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
 
@@ -211,22 +223,33 @@ class PoseEstimatorNode(Node):
         self._diagnostics.event(f'parameters {sorted(changed)} changed: {text}')
 
     # ---------------------------------------------------------------------- streaming
-    def _on_actuator_state(self, msg: ActuatorState) -> None:
+    def _on_actuator_state(self, data: bytes) -> None:
+        """One ActuatorState, as its serialized (CDR) bytes."""
         t_cb = time.perf_counter()
-        self._input.arrived()
         diag = self._diagnostics.state
+        try:
+            msg = self._reader.read(data)
+        except CdrError as exc:
+            diag.count('undecodable_inputs')
+            self._diagnostics.event(f'actuator_state not decodable, dropped: {exc}')
+            return
+        self._input.arrived()
         diag.count('messages')
-        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        stamp_ns = int(msg['header.stamp.sec'][0]) * NS + int(msg['header.stamp.nanosec'][0])
         self._rearm_stale_timer(stamp_ns)
-        self._count_gaps(int(msg.last_sequence))
+        self._count_gaps(int(msg['last_sequence'][0]))
         if self._origin_ns is None:
             self._origin_ns = stamp_ns
         t = (stamp_ns - self._origin_ns) * 1e-9
-        v = np.asarray(msg.drive_voltage, dtype=np.float64)
+        self._z[:] = msg['length']
+        self._u[:] = msg['drive_voltage']
         with np.errstate(over='ignore', invalid='ignore'):
-            u = v * v       # u = V^2 of (12); a non-finite u is the estimator's to report
-        rep = self._estimator.step(t, np.asarray(msg.length, dtype=np.float64), u,
-                                   [bool(b) for b in msg.valid])
+            # u = V^2 of (12); a non-finite u is the estimator's to report
+            np.multiply(self._u, self._u, out=self._u)
+        valid = msg['valid']
+        self._numerics.start()
+        rep = self._estimator.step(t, self._z, self._u, [bool(valid[0]), bool(valid[1])])
+        self._numerics.stop()
         if rep.status is EstimatorStatus.RECOVERED:
             last = self._estimator.recoveries[-1]
             self._last_recovery = f'{last.reason} -> {last.source}'
@@ -236,7 +259,10 @@ class PoseEstimatorNode(Node):
             self._diagnostics.event(rep.text)
         if rep.steps > 0 or rep.status in (EstimatorStatus.INITIALISED,
                                            EstimatorStatus.RECOVERED):
-            self._publish_estimate(self._estimator.estimate(), rep.text)
+            self._numerics.start()
+            est = self._estimator.estimate()       # the published covariance is computed here
+            self._numerics.stop()
+            self._publish_estimate(est, rep.text)
             # measurement time (actuator_state stamp: its block's last sample) -> pose
             # published, on the node clock [s]: the latency of the whole pipeline up to here
             diag.sample('latency', (self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
@@ -267,55 +293,66 @@ class PoseEstimatorNode(Node):
         status = self._estimator.status.value
         # the counters are exact; the log lines at most one a second each (a flapping
         # input would flood the log), with the count so far
+        now = time.monotonic()
+        log = now - self._validity_logged[valid] >= VALIDITY_LOG_PERIOD
+        if log:
+            self._validity_logged[valid] = now
         if valid:
             n = self._diagnostics.state.count('became_valid')
-            self.get_logger().info(f'estimate valid ({status}): pose and twist published '
-                                   f'[{n} times so far]', throttle_duration_sec=1.0)
+            if log:
+                self.get_logger().info(f'estimate valid ({status}): pose and twist published '
+                                       f'[{n} times so far]')
             self._diagnostics.event(f'estimate valid ({status})')
         else:
             n = self._diagnostics.state.count('became_invalid')
-            self.get_logger().warning(f'estimate invalid ({status}: {cause}): pose and twist '
-                                      f'not published until it recovers [{n} times so far]',
-                                      throttle_duration_sec=1.0)
+            if log:
+                self.get_logger().warning(f'estimate invalid ({status}: {cause}): pose and '
+                                          f'twist not published until it recovers '
+                                          f'[{n} times so far]')
             self._diagnostics.event(f'estimate invalid ({status}: {cause})')
 
+    def _templates(self, frame: str, model: str) -> None:
+        """The output templates for this frame id and model name (their only strings)."""
+        if self._out_key == (frame, model):
+            return
+        self._out_key = (frame, model)
+        self._out_state = MessageTemplate(PlatformState, {'header.frame_id': frame, 'model': model})
+        self._out_pose = MessageTemplate(PoseWithCovarianceStamped, {'header.frame_id': frame})
+        self._out_twist = MessageTemplate(TwistWithCovarianceStamped, {'header.frame_id': frame})
+
     def _publish_estimate(self, est: Estimate, cause: str = '') -> None:
-        # the three messages are filled in place and reused: publish serialises at once,
-        # and building them anew costs more than the filter step (1 kHz path)
+        # the three messages are CDR templates filled in place (1 kHz path: building and
+        # converting message objects costs more than the filter step)
+        self._templates(self._estimator.config.frame_id, est.model)
         st, pose, twist = self._out_state, self._out_pose, self._out_twist
-        sec, nanosec = divmod(self._stamp_ns(est.t), 1_000_000_000)
-        frame = self._estimator.config.frame_id
-        for header in (st.header, pose.header, twist.header):
-            header.stamp.sec = sec
-            header.stamp.nanosec = nanosec
-            header.frame_id = frame
-        st.q = est.q            # numpy float64 arrays: no per-element checks
-        st.q_dot = est.q_dot
-        st.covariance = est.covariance.ravel()
-        st.model = est.model
-        st.innovation = est.innovation
-        st.nis = float(est.nis)
-        st.valid = bool(est.valid)
-        self._state_pub.publish(st)
+        stamp_ns = self._stamp_ns(est.t)
+        st.set_stamp(stamp_ns)
+        st['q'][:] = est.q
+        st['q_dot'][:] = est.q_dot
+        st['covariance'][:] = est.covariance.ravel()
+        st['innovation'][:] = est.innovation
+        st.set('nis', est.nis)
+        st.set('valid', bool(est.valid))
+        self._state_pub.publish(st.tobytes())
         self._diagnostics.state.count('estimates_published')
         self._track_validity(bool(est.valid), cause or self._estimator.status_text)
         if not est.valid:
             return
-        p = pose.pose.pose
-        p.position.x = float(est.q[0])
-        p.position.y = float(est.q[1])
-        p.orientation.z = math.sin(0.5 * est.q[2])
-        p.orientation.w = math.cos(0.5 * est.q[2])
+        pose.set_stamp(stamp_ns)
+        pose.set('pose.pose.position.x', est.q[0])
+        pose.set('pose.pose.position.y', est.q[1])
+        pose.set('pose.pose.orientation.z', math.sin(0.5 * est.q[2]))
+        pose.set('pose.pose.orientation.w', math.cos(0.5 * est.q[2]))
         ros_pose_covariance(est.covariance, self._cov_pose)
-        pose.pose.covariance = self._cov_pose
-        self._pose_pub.publish(pose)
-        v = twist.twist.twist
-        v.linear.x = float(est.q_dot[0])
-        v.linear.y = float(est.q_dot[1])
-        v.angular.z = float(est.q_dot[2])
+        pose['pose.covariance'][:] = self._cov_pose
+        self._pose_pub.publish(pose.tobytes())
+        twist.set_stamp(stamp_ns)
+        twist.set('twist.twist.linear.x', est.q_dot[0])
+        twist.set('twist.twist.linear.y', est.q_dot[1])
+        twist.set('twist.twist.angular.z', est.q_dot[2])
         ros_twist_covariance(est.covariance, self._cov_twist)
-        twist.twist.covariance = self._cov_twist
-        self._twist_pub.publish(twist)
+        twist['twist.covariance'][:] = self._cov_twist
+        self._twist_pub.publish(twist.tobytes())
         self._diagnostics.state.count('poses_published')
 
     # ---------------------------------------------------------------------- services
@@ -420,6 +457,7 @@ class PoseEstimatorNode(Node):
             'latency_p99 [s]': latency.p99,
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
+            **self._numerics.values(),
             # the totals, recoveries_total among them: since the node started
             **period.total_values(),
         }

@@ -19,7 +19,6 @@ Example:
 """
 from __future__ import annotations
 
-import array
 import collections
 import sys
 import threading
@@ -37,9 +36,10 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 
 from tplatform_core.topics import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC,
                                    VOLTAGE_COMMAND_TOPIC)
+from tplatform_core.cdr import MessageTemplate
 from tplatform_core.params import ParameterError
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import DiagnosticsReporter, PeriodSummary, key_values
+from tplatform_core.ros.diagnostics import CpuMeter, DiagnosticsReporter, PeriodSummary, key_values
 from tplatform_core.ros.parameters import DeclaredParameters
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
@@ -53,8 +53,7 @@ LAG_WARN_S = 5e-3
 LAG_ERROR_S = 50e-3
 
 
-def _stamp(msg_header, stamp_ns: int) -> None:
-    msg_header.stamp.sec, msg_header.stamp.nanosec = divmod(int(stamp_ns), NS)
+SAMPLE_FIELDS = ('voltage_1', 'current_1', 'voltage_2', 'current_2')
 
 
 def _plain(value):
@@ -89,6 +88,12 @@ class AmplifierSim(Node):
         self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
                                  QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._pending: collections.deque[CameraFrame] = collections.deque()
+        # the outputs are CDR templates (tplatform_core.cdr) filled in place and published
+        # raw: no message objects per block (the electrical one is rebuilt if n changes)
+        self._out_electrical: MessageTemplate | None = None
+        self._out_applied = MessageTemplate(VoltageCommand)
+        self._out_camera = MessageTemplate(CameraMeasurement, {'header.frame_id': BASE_FRAME})
+        self._numerics = CpuMeter()        # measured in the pacing thread
         self._blocks = 0
         self._frames = 0
         self._max_lag = 0.0
@@ -152,7 +157,9 @@ class AmplifierSim(Node):
                 continue
             try:
                 with self._lock:
+                    self._numerics.start()
                     out = self.sim.next_block()
+                    self._numerics.stop()
                     timed_out = self.sim.timed_out
             except FloatingPointError as exc:
                 # no more data: say so on /diagnostics (ERROR) rather than go quiet
@@ -178,30 +185,33 @@ class AmplifierSim(Node):
 
     def _publish_block(self, out: BlockOutput) -> None:
         b = out.electrical
-        msg = ElectricalSamples()
-        _stamp(msg.header, b.stamp_ns)
-        msg.sample_period = b.sample_period
-        msg.first_sequence = b.first_sequence
-        msg.voltage_1 = array.array('d', b.voltage_1.tobytes())
-        msg.current_1 = array.array('d', b.current_1.tobytes())
-        msg.voltage_2 = array.array('d', b.voltage_2.tobytes())
-        msg.current_2 = array.array('d', b.current_2.tobytes())
-        self.pub_electrical.publish(msg)
-        applied = VoltageCommand()
-        _stamp(applied.header, out.applied.stamp_ns)
-        applied.voltage = out.applied.voltage
-        self.pub_applied.publish(applied)
+        n = b.voltage_1.shape[0]
+        msg = self._out_electrical
+        if msg is None or msg['voltage_1'].shape[0] != n:
+            msg = self._out_electrical = MessageTemplate(
+                ElectricalSamples, {name: n for name in SAMPLE_FIELDS})
+        msg.set_stamp(b.stamp_ns)
+        msg.set('sample_period', b.sample_period)
+        msg.set('first_sequence', b.first_sequence)
+        msg['voltage_1'][:] = b.voltage_1
+        msg['current_1'][:] = b.current_1
+        msg['voltage_2'][:] = b.voltage_2
+        msg['current_2'][:] = b.current_2
+        self.pub_electrical.publish(msg.tobytes())
+        applied = self._out_applied
+        applied.set_stamp(out.applied.stamp_ns)
+        applied['voltage'][:] = out.applied.voltage
+        self.pub_applied.publish(applied.tobytes())
         self._blocks += 1
         self._pending.extend(out.frames)
         now = self.get_clock().now().nanoseconds
+        cam = self._out_camera
         while self._pending and self._pending[0].publish_ns <= now:
             frame = self._pending.popleft()
-            cam = CameraMeasurement()
-            _stamp(cam.header, frame.stamp_ns)
-            cam.header.frame_id = BASE_FRAME
-            cam.q = frame.q
-            cam.length = frame.length
-            self.pub_camera.publish(cam)
+            cam.set_stamp(frame.stamp_ns)
+            cam['q'][:] = frame.q
+            cam['length'][:] = frame.length
+            self.pub_camera.publish(cam.tobytes())
             self._frames += 1
 
     # -- diagnostics -------------------------------------------------------------------------
@@ -233,7 +243,8 @@ class AmplifierSim(Node):
                   'frames_published': self._frames, 'next_sequence': sequence,
                   'lag_p50_ms': lag.p50 * 1e3, 'lag_p99_ms': lag.p99 * 1e3,
                   'lag_max_ms_since_start': self._max_lag * 1e3, 'timed_out': timed_out,
-                  'events_since_last_report': period.event_count, **counters}
+                  'events_since_last_report': period.event_count,
+                  'cpu_share': period.cpu_share, **self._numerics.values(), **counters}
         status.values = key_values(values)
         return [status]
 
