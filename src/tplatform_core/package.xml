@@ -12,11 +12,19 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
   <exec_depend>tplatform_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-sympy</exec_depend>
+  <exec_depend>python3-numba</exec_depend>
+  <!-- rosbags and mcap have no Ubuntu package: their rosdep keys (rosdistro python.yaml)
+       are pip keys, which rosdep installs with pip. rosdistro has no key for mcap itself;
+       mcap-ros2-support is the key whose pip package depends on it (bagio.salvage reads
+       damaged MCAP files with mcap's stream reader). -->
+  <exec_depend>python3-rosbags-pip</exec_depend>
+  <exec_depend>mcap-ros2-support</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

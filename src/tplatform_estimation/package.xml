@@ -14,6 +14,7 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
   <exec_depend>tplatform_interfaces</exec_depend>
   <exec_depend>tplatform_core</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
@@ -21,7 +22,11 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
-  <exec_depend>python3-sympy</exec_depend>
+  <exec_depend>python3-numba</exec_depend>
+  <!-- filterpy and rosbags have no Ubuntu package: their rosdep keys (rosdistro
+       python.yaml) are pip keys, which rosdep installs with pip. -->
+  <exec_depend>python3-filterpy-pip</exec_depend>
+  <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>ros2launch</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
