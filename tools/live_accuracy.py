@@ -48,7 +48,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO
-from tplatform import DomainLease
+
+from domain_lease import NoFreeDomain, ros_environment
 
 from live_pipeline.processes import (CONFIG, RELIABLE_STREAM_PARAMS, NodeRun, installed_executable,
                                      workspace_env)
@@ -440,17 +441,6 @@ def table(measurements: list[Measurement]) -> str:
     return '\n'.join([TABLE_HEADER] + [m.row() for m in measurements])
 
 
-def domain_env() -> tuple[dict[str, str], object | None]:
-    """The nodes' environment: DDS on this host, and a leased ROS_DOMAIN_ID of its own unless
-    the caller set one (the lease of ./tplatform test; hold the returned lease while running)."""
-    env = workspace_env()
-    if 'ROS_DOMAIN_ID' in env:
-        return env, None
-    lease = DomainLease.acquire()
-    env['ROS_DOMAIN_ID'] = str(lease.domain_id)
-    return env, lease
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog='live_accuracy', description=__doc__.split('\n\n')[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -484,19 +474,21 @@ def main(argv: list[str] | None = None) -> int:
                       reliable_streams=args.reliable_streams, **chosen)
     workdir = (args.keep or Path(tempfile.mkdtemp(prefix='tplatform_live_accuracy_'))).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
-    env, lease = domain_env()
-    print(f'live_accuracy: {len(cases)} run(s) on ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}, '
-          f'ROS_AUTOMATIC_DISCOVERY_RANGE={env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}; '
-          f'launch file {launch_file()}; logs in {workdir}', flush=True)
+    # The nodes' environment: DDS on this host, and a leased ROS_DOMAIN_ID of its own unless
+    # the caller set one (./tplatform test's), held until the last run ends.
     try:
-        measurements = run_cases(cases, workdir, env=env)
+        with ros_environment(workspace_env()) as env:
+            print(f'live_accuracy: {len(cases)} run(s) on ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}, '
+                  f'ROS_AUTOMATIC_DISCOVERY_RANGE={env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}; '
+                  f'launch file {launch_file()}; logs in {workdir}', flush=True)
+            measurements = run_cases(cases, workdir, env=env)
+    except NoFreeDomain as exc:
+        print(f'live_accuracy: {exc}', file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print('live_accuracy: interrupted (the processes of the current run were stopped)',
               file=sys.stderr)
         return 130
-    finally:
-        if lease is not None:
-            lease.handle.close()
     print('\n' + table(measurements))
     for m in measurements:
         for err in m.errors:

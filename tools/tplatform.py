@@ -28,7 +28,6 @@ import subprocess
 import sys
 import sysconfig
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -275,31 +274,6 @@ def workspace_env() -> dict[str, str]:
     return env
 
 
-@dataclass
-class DomainLease:
-    """A ROS_DOMAIN_ID held (by file lock) for one test run, so parallel runs never meet."""
-
-    domain_id: int
-    handle: object
-
-    @classmethod
-    def acquire(cls) -> 'DomainLease':
-        lock_dir = Path(tempfile.gettempdir()) / 'tplatform-ros-domains'
-        lock_dir.mkdir(exist_ok=True)
-        start = os.getpid() % 80
-        for k in range(80):
-            domain = 20 + (start + k) % 80   # 20..99: clear of the default 0 and of user habits
-            handle = open(lock_dir / f'{domain}.lock', 'w')
-            try:
-                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError:
-                handle.close()
-                continue
-            return cls(domain, handle)
-        raise StepError('choose ROS_DOMAIN_ID', 'all test domains 20..99 are in use',
-                        'wait for the other test runs to finish')
-
-
 def exec_in_workspace(argv: list[str], env: dict[str, str]) -> int:
     try:
         return subprocess.call(argv, env=env)
@@ -331,14 +305,14 @@ def cmd_bootstrap(args: argparse.Namespace) -> int:
 def cmd_test(args: argparse.Namespace) -> int:
     bootstrap()
     env = workspace_env()
-    lease = None
-    if 'ROS_DOMAIN_ID' not in os.environ:
-        lease = DomainLease.acquire()
-        env['ROS_DOMAIN_ID'] = str(lease.domain_id)
-    say(f'tests on ROS_DOMAIN_ID={env.get("ROS_DOMAIN_ID")}, '
-        f'ROS_AUTOMATIC_DISCOVERY_RANGE={env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}')
-    pytest_args = args.pytest_args or ['test']
-    return exec_in_workspace([str(venv_python()), '-m', 'pytest', *pytest_args], env)
+    # tools/domain_lease.py takes the ROS_DOMAIN_ID lease with domain_coordinator, which is
+    # in the venv (this script is standard library only). It replaces this process, so that
+    # the process holding the lease is the one that waits for pytest, Ctrl-C included.
+    argv = [str(venv_python()), str(ROOT / 'tools' / 'domain_lease.py'), '--label', 'tplatform',
+            '--', str(venv_python()), '-m', 'pytest', *(args.pytest_args or ['test'])]
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execve(argv[0], argv, env)
 
 
 def cmd_run(args: argparse.Namespace) -> int:
