@@ -39,11 +39,11 @@ def test_demo_node_environment(monkeypatch, given, expected):
     assert demo.node_environment()['ROS_AUTOMATIC_DISCOVERY_RANGE'] == expected
 
 
-def test_every_process_of_the_demo_runs_localhost_only(tmp_path):
+def test_every_process_of_the_demo_runs_localhost_only(tmp_path, spare_domain_id):
     """The real demo, started without the variable: every node process it starts (from the
     installed launch file) has ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST in its environment."""
     env = _env_without_range()
-    env['ROS_DOMAIN_ID'] = str((int(os.environ.get('ROS_DOMAIN_ID', '0')) + 2) % 100)
+    env['ROS_DOMAIN_ID'] = str(spare_domain_id)
     demo = subprocess.Popen([str(ROOT / 'tplatform'), 'demo', '--duration', '6', '--out',
                              str(tmp_path / 'demo')], env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)

@@ -130,7 +130,8 @@ def test_rejected_parameter_updates_name_the_key_and_leave_the_node_unchanged(li
     print(f'{node_name}: {cases} bad updates rejected, values unchanged')
 
 
-def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_file, tmp_path):
+def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_file, tmp_path,
+                                                               spare_domain_id):
     """One bad value per node on the command line (the params files are checked key by key
     in test_parameter_files.py): the process exits with code 2 and names key and range."""
     import subprocess
@@ -147,7 +148,7 @@ def test_bad_start_values_refuse_to_start_naming_key_and_range(live, length_map_
     }
     procs = []
     env = workspace_env()
-    env['ROS_DOMAIN_ID'] = str((int(env.get('ROS_DOMAIN_ID', '0')) + 1) % 100)   # not the live one
+    env['ROS_DOMAIN_ID'] = str(spare_domain_id)   # not the live one
     for (pkg, exe, params_file), (key, value, range_text) in cases.items():
         argv = [str(installed_executable(pkg, exe)), '--ros-args']
         if params_file is not None:
