@@ -8,7 +8,8 @@ The pure part (no rclpy, testable on its own):
   of the period and the event log (recent texts for the status message; a report is due at
   most every ``EVENT_MIN_INTERVAL``);
 * ``InputPeriod``: the input period learnt from the message stamps;
-* ``StaleWatch``: arrival times, the stale flag, stale events and the silence on resume.
+* ``StaleWatch``: arrival times, the stale flag, stale events and the silence on resume, on
+  a clock of the node's choice (``ros.node_time``: the ROS clock under use_sim_time).
 
 The rclpy-facing part is thin: ``DiagnosticsReporter`` publishes a DiagnosticArray built by
 the node's callback from a ``PeriodSummary``, on a timer and on events; ``OneShotTimer`` is
@@ -221,17 +222,31 @@ class InputPeriod:
 class StaleWatch:
     """Input arrivals and staleness: ``stale`` once marked, until the next arrival; measures
     the silence [s] that an arrival ends. It counts nothing: the node counts stale events
-    and resumes in its NodeDiagnostics, the one source of its totals."""
+    and resumes in its NodeDiagnostics, the one source of its totals.
 
-    def __init__(self, clock: Clock = time.monotonic) -> None:
+    ``clock`` [s] is the time the input is judged by: monotonic by default; a node passes
+    ``NodeTime.now`` (ros.node_time), which is its ROS clock under use_sim_time, so that a
+    paused replay is not stale. ``resolution`` [s] is how coarsely that clock advances
+    (``NodeTime.resolution``: the /clock step): an input that arrived just before a step
+    reads one step older than it is, so ages and silences are the smallest consistent with
+    the readings, ``now - arrival - resolution`` (at least 0). A clock that cannot tell the
+    time yet (NaN: no /clock received) gives NaN ages, which are never stale.
+    """
+
+    def __init__(self, clock: Clock = time.monotonic,
+                 resolution: Clock | None = None) -> None:
         self._clock = clock
-        self.last_arrival = math.nan        # monotonic [s]; NaN before the first input
+        self._resolution = resolution
+        self.last_arrival = math.nan        # clock [s]; NaN before the first input
+        self.seen = False                   # an input has arrived
         self.stale = False
         self.last_silence = math.nan        # [s]
 
-    @property
-    def seen(self) -> bool:
-        return math.isfinite(self.last_arrival)
+    def _since(self, t: float, now: float) -> float:
+        age = now - t
+        if self._resolution is not None and age > 0.0:
+            age = max(0.0, age - self._resolution())
+        return age
 
     def arrived(self) -> float | None:
         """An input arrived now; returns the silence [s] it ends if the input was stale."""
@@ -239,13 +254,15 @@ class StaleWatch:
         silence = None
         if self.stale:
             self.stale = False
-            silence = self.last_silence = now - self.last_arrival
+            silence = self.last_silence = self._since(self.last_arrival, now)
         self.last_arrival = now
+        self.seen = True
         return silence
 
     def age(self) -> float:
-        """Time since the last input [s] (inf before the first)."""
-        return self._clock() - self.last_arrival if self.seen else math.inf
+        """Time since the last input [s] (inf before the first, NaN while the clock cannot
+        tell)."""
+        return self._since(self.last_arrival, self._clock()) if self.seen else math.inf
 
     def mark_stale(self) -> bool:
         """Mark the input stale; True if it was not already (a new stale event)."""
