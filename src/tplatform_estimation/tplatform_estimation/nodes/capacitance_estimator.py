@@ -20,6 +20,11 @@ holds INPUT_QUEUE_DEPTH blocks (best effort), so that a pause of the node of up 
 100 ms loses no samples; depth and reliability can be overridden by parameters
 (qos_overrides./tplatform/electrical.subscription.*).
 
+Time: staleness is judged on the steady clock and latency on the system clock; with
+use_sim_time true (a replay with bag_player --clock), both on the ROS clock that /clock
+drives, resolved to its step (tplatform_core.ros.node_time). Stamps far from the node clock
+(a replay without use_sim_time) give no latency sample and one warning.
+
 Example:
     ros2 run tplatform_estimation capacitance_estimator --ros-args \\
         --params-file config/estimation/capacitance_estimator.yaml \\
@@ -49,6 +54,7 @@ from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NodeDiagnostics, OneShotTimer,
                                             PeriodSummary, StaleWatch, key_values)
+from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
@@ -118,7 +124,9 @@ class CapacitanceEstimatorNode(Node):
         self._diagnostics = DiagnosticsReporter(
             self, self._statuses, float(self._params['diagnostics_period']),
             NodeDiagnostics(COUNTERS))
-        self._input = StaleWatch()
+        # staleness and latency on the ROS clock under use_sim_time (a replay), else steady
+        self._time = NodeTime.of(self)
+        self._input = StaleWatch(self._time.now, self._time.resolution)
         self._stale_note = ''
         self._resume_note = ''
         self._stale_timer = OneShotTimer(self, self._on_stale, self._stale_timeout())
@@ -173,8 +181,14 @@ class CapacitanceEstimatorNode(Node):
         """No block for _stale_timeout(): every status to STALE, at once unless an event was
         reported less than EVENT_MIN_INTERVAL ago (a flapping stream would flood
         /diagnostics; the flag and the count still show in the next report)."""
-        if self._last is None or not self._input.mark_stale():
+        if self._last is None or self._input.stale:
             return
+        if self._time.sim and not self._input.age() >= self._stale_timer.timeout:
+            # a ROS clock driven by /clock jumps by whole steps, so the timer fires at a
+            # step although a block came within the timeout: look again one timeout later
+            self._stale_timer.arm(self._stale_timer.timeout)
+            return
+        self._input.mark_stale()
         self._diagnostics.state.count('stale_events')
         self._stale_note = (f'input stale: no block for {self._input.age() * 1e3:.1f} ms '
                             f'(timeout {self._stale_timeout() * 1e3:g} ms)')
@@ -198,7 +212,7 @@ class CapacitanceEstimatorNode(Node):
             diag.count('states_published')
             # measurement time (the output's stamp: the block's last sample) -> actuator_state
             # published, on the node clock [s]: driver, transport, queue and RLS together
-            diag.sample('latency', (self.get_clock().now().nanoseconds - res.stamp_ns) * 1e-9)
+            self._time.sample_latency(diag, res.stamp_ns)
         diag.sample('processing_time', time.perf_counter() - t0)
         diag.tick('blocks')
         self._last = res
@@ -299,6 +313,7 @@ class CapacitanceEstimatorNode(Node):
             'latency_p99 [s]': latency.p99,
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
+            **self._time.values(),
             'stale': self._input.stale,
             'stale_timeout [s]': self._stale_timeout(),
             'input_age [s]': self._input.age(),

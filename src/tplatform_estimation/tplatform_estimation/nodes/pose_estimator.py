@@ -34,6 +34,11 @@ diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
 platform file at run time re-initialises the filter cleanly. All numerics are in
 tplatform_estimation.ekf; this node only translates.
 
+Time: staleness is judged on the steady clock and latency on the system clock; with
+use_sim_time true (a replay with bag_player --clock), both on the ROS clock that /clock
+drives, resolved to its step (tplatform_core.ros.node_time). Stamps far from the node clock
+(a replay without use_sim_time) give no latency sample and one warning.
+
 Example:
     ros2 run tplatform_estimation pose_estimator --ros-args \\
         --params-file config/estimation/pose_estimator.yaml -p model:=EKF3
@@ -68,6 +73,7 @@ from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NodeDiagnostics,
                                             OneShotTimer, PeriodSummary, StaleWatch, key_values)
+from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
@@ -146,7 +152,9 @@ class PoseEstimatorNode(Node):
         self._diagnostics = DiagnosticsReporter(
             self, self._statuses, float(self._params['diagnostics_period']),
             NodeDiagnostics(COUNTERS))
-        self._input = StaleWatch()
+        # staleness and latency on the ROS clock under use_sim_time (a replay), else steady
+        self._time = NodeTime.of(self)
+        self._input = StaleWatch(self._time.now, self._time.resolution)
         self._stale_timer = self.create_timer(0.05, self._check_staleness)
         self._input_period = InputPeriod(1.0 / config.update_rate)   # learnt from the stamps
         self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
@@ -239,7 +247,7 @@ class PoseEstimatorNode(Node):
             self._publish_estimate(self._estimator.estimate(), rep.text)
             # measurement time (actuator_state stamp: its block's last sample) -> pose
             # published, on the node clock [s]: the latency of the whole pipeline up to here
-            diag.sample('latency', (self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
+            self._time.sample_latency(diag, stamp_ns)
         diag.sample('processing_time', time.perf_counter() - t_cb)
 
     def _count_gaps(self, seq: int) -> None:
@@ -345,8 +353,14 @@ class PoseEstimatorNode(Node):
 
     def _on_fast_stale(self) -> None:
         """No input for STALE_INPUT_PERIODS periods: mark the output stale on /diagnostics."""
-        if not self._estimator.initialised or not self._input.mark_stale():
+        if not self._estimator.initialised or self._input.stale:
             return
+        if self._time.sim and not self._input.age() >= self._fast_stale_timer.timeout:
+            # a ROS clock driven by /clock jumps by whole steps, so the timer fires at a
+            # step although input came within the timeout: look again one timeout later
+            self._fast_stale_timer.arm(self._fast_stale_timer.timeout)
+            return
+        self._input.mark_stale()
         self._diagnostics.state.count('stale_events')
         self._diagnostics.event(
             f'input stale: no {ACTUATOR_STATE_TOPIC} for {self._input.age() * 1e3:.1f} ms '
@@ -420,6 +434,7 @@ class PoseEstimatorNode(Node):
             'latency_p99 [s]': latency.p99,
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
+            **self._time.values(),
             # the totals, recoveries_total among them: since the node started
             **period.total_values(),
         }
