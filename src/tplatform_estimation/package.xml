@@ -14,6 +14,7 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tplatform_interfaces</exec_depend>
   <exec_depend>tplatform_core</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -71,3 +71,42 @@ def test_bad_bag_is_refused_with_a_message(tmp_path):
     assert res.returncode == 2 and 'bag_player:' in res.stderr
     res = subprocess.run([exe, '--help'], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0 and 'Examples:' in res.stdout
+
+
+def test_clock_advances_with_the_bag(tmp_path, rclpy_context):
+    """--clock: /clock carries the bag's log times, from the first to the last, in ticks of
+    rate / HZ of bag time (their order against the messages: test_bag_clock)."""
+    rclpy = rclpy_context
+    from rosgraph_msgs.msg import Clock
+    from tplatform_interfaces.msg import ActuatorState
+
+    bag = tmp_path / 'bag'
+    t0 = _write(bag)
+    log0, log_end = t0 + 50_000, t0 + (N - 1) * 1_000_000 + 50_000    # _write's log times
+    node = rclpy.create_node('clock_probe')
+    clocks, got = [], []
+    reliable = QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE)
+    node.create_subscription(Clock, topics.CLOCK_TOPIC,
+                             lambda m: clocks.append(m.clock.sec * 10**9 + m.clock.nanosec),
+                             reliable)
+    node.create_subscription(ActuatorState, topics.ACTUATOR_STATE_TOPIC, got.append, reliable)
+    player = subprocess.Popen([str(installed_executable('tplatform_estimation', 'bag_player')),
+                               str(bag), '--clock', '100', '--reliable',
+                               '--wait-for-subscribers', '1'],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert spin_until(node, lambda: len(got) == N and clocks and clocks[-1] == log_end,
+                          timeout=60.0), f'{len(got)} of {N}, clocks {clocks[-3:]}'
+        out = player.communicate(timeout=30)[0]
+    finally:
+        node.destroy_node()
+        if player.poll() is None:
+            player.kill()
+    assert player.returncode == 0 and '/clock ticks at 100 Hz' in out, out
+    step = 10_000_000                                  # --rate 1 at 100 Hz: 10 ms of bag time
+    assert clocks[0] == log0 and clocks == sorted(clocks)
+    assert all((c - log0) % step == 0 for c in clocks[:-1])
+    # reliable, depth 1 on the player's side: a tick may be replaced by the next, not lost
+    # at the ends; 0.3 s at 100 Hz is 30 ticks after the first
+    assert len(clocks) >= 16 and len(set(clocks)) == len(clocks)
+    print(f'{len(clocks)} /clock ticks from {clocks[0]} to {clocks[-1]} ns')

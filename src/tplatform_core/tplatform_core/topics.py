@@ -9,3 +9,6 @@ STATE_TOPIC = '/tplatform/state'
 POSE_TOPIC = '/tplatform/pose'
 TWIST_TOPIC = '/tplatform/twist'
 DIAGNOSTICS_TOPIC = '/diagnostics'
+# ROS-wide names, absolute by convention (tf2 and rclpy's TimeSource use them so).
+TF_TOPIC = '/tf'
+CLOCK_TOPIC = '/clock'

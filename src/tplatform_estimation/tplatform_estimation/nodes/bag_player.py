@@ -8,10 +8,22 @@ within RELIABLE_DEPTH messages (and within its own subscription depth). Each top
 ``--reliable`` asks for reliable delivery on every topic (pair it with a
 ``qos_overrides`` reliability override on the subscribing node for a lossless replay).
 
+``--clock [HZ]`` also publishes rosgraph_msgs/Clock on /clock, as ``ros2 bag play --clock``
+does: the bag's log times, HZ ticks per second of wall time (default 40, ros2 bag play's),
+each tick the exact bag time of its place in the replay, also through gaps between
+messages, and a tick due before a message sent before it (nodes/bag_clock.py: Pacer). With
+``--rate 0``, a tick every 1/HZ s of bag time. Run the nodes with use_sim_time:=true: their
+staleness and latency then follow the replay, not the wall clock. Give the bag before
+--clock (``--clock BAG`` would read BAG as the rate).
+
 Examples:
     ros2 run tplatform_estimation bag_player bags/steps
     ros2 run tplatform_estimation bag_player bags/sine --rate 2 --topics /tplatform/electrical
     ros2 run tplatform_estimation bag_player bags/sine --rate 0 --reliable --wait-for-subscribers 1
+    # a replay through the live estimators on the bag's time, each line in its own shell:
+    ros2 run tplatform_estimation capacitance_estimator --ros-args -p use_sim_time:=true
+    ros2 run tplatform_estimation pose_estimator --ros-args -p use_sim_time:=true
+    ros2 run tplatform_estimation bag_player bags/sine --clock 100 --topics /tplatform/electrical
 """
 from __future__ import annotations
 
@@ -24,8 +36,11 @@ import rclpy
 from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
+from rosgraph_msgs.msg import Clock
 
 from tplatform_core import bagio
+from tplatform_core.topics import CLOCK_TOPIC
+from tplatform_estimation.nodes.bag_clock import DEFAULT_CLOCK_HZ, NS_PER_S, Pacer
 from tplatform_estimation.nodes.recorder import import_message_type
 
 # Reliable history per topic: how far the player may run ahead of a subscriber
@@ -48,10 +63,32 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     ap.add_argument('--wait-for-subscribers', type=int, default=0, metavar='N',
                     help='wait until every played topic has at least N subscribers (default 0)')
     ap.add_argument('--wait-timeout', type=float, default=30.0, help='seconds to wait for them (default 30)')
+    ap.add_argument('--clock', type=float, nargs='?', const=DEFAULT_CLOCK_HZ, default=None,
+                    metavar='HZ', help='publish /clock (rosgraph_msgs/Clock) from the log times, '
+                    f'HZ ticks per wall second (default {DEFAULT_CLOCK_HZ:g}; with --rate 0, per '
+                    'bag second); with --wait-for-subscribers, /clock waits for its N too')
     args = ap.parse_args(argv)
     if args.rate < 0:
         ap.error('--rate must be >= 0')
+    if args.clock is not None and not args.clock > 0:
+        ap.error('--clock must be > 0 Hz')
     return args
+
+
+def clock_pacer(node, args: argparse.Namespace) -> tuple[Pacer, object | None]:
+    """The replay's Pacer and, with --clock, its /clock publisher (reliable, depth 1: a
+    late subscriber needs only the newest time, and reliable matches best-effort
+    subscriptions such as rclpy's TimeSource as well as reliable ones)."""
+    if args.clock is None:
+        return Pacer(args.rate), None
+    pub = node.create_publisher(Clock, CLOCK_TOPIC,
+                                QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+    msg = Clock()
+
+    def publish(t_ns: int) -> None:
+        msg.clock.sec, msg.clock.nanosec = divmod(t_ns, NS_PER_S)
+        pub.publish(msg)
+    return Pacer(args.rate, args.clock, publish), pub
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -113,27 +150,22 @@ def play(node, args: argparse.Namespace) -> int:
             qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT if best_effort
                              else ReliabilityPolicy.RELIABLE)
         pubs[conn.topic] = node.create_publisher(import_message_type(conn.msgtype), conn.topic, qos)
+    pacer, clock_pub = clock_pacer(node, args)
 
     if args.wait_for_subscribers:
+        waited = list(pubs.values()) + ([clock_pub] if clock_pub is not None else [])
         deadline = time.monotonic() + args.wait_timeout
-        while any(p.get_subscription_count() < args.wait_for_subscribers for p in pubs.values()):
+        while any(p.get_subscription_count() < args.wait_for_subscribers for p in waited):
             if time.monotonic() > deadline:
                 print('bag_player: timed out waiting for subscribers', file=sys.stderr)
                 return 3
             time.sleep(0.05)
 
     count = 0
-    t_bag0 = None
-    t_wall0 = time.monotonic()
+    log_time = None
     try:
         for conn, log_time, raw in reader.messages(connections=conns):
-            if t_bag0 is None:
-                t_bag0 = log_time
-            if args.rate > 0:
-                due = t_wall0 + (log_time - t_bag0) * 1e-9 / args.rate
-                delay = due - time.monotonic()
-                if delay > 0:
-                    time.sleep(delay)
+            pacer.before(log_time)
             pub = pubs[conn.topic]
             pub.publish(bytes(raw))
             count += 1
@@ -141,11 +173,20 @@ def play(node, args: argparse.Namespace) -> int:
         raise bagio.BagError(f'bag {args.bag} is unreadable after {count} messages: {exc}') from exc
     finally:
         reader.close()
+    pacer.finish(log_time)
     for pub in pubs.values():
         # Let reliable subscribers receive the tail before the publishers vanish.
         pub.wait_for_all_acked(Duration(seconds=FINAL_ACK_TIMEOUT_S if args.reliable else 1))
-    print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
+    print(f'bag_player: published {count} messages on {len(pubs)} topics'
+          + _clock_text(pacer), flush=True)
     return 0
+
+
+def _clock_text(pacer: Pacer) -> str:
+    if pacer.clock_hz is None or pacer.last_clock_ns is None:
+        return ''
+    return (f'; {pacer.ticks_sent} /clock ticks at {pacer.clock_hz:g} Hz, the last '
+            f'{pacer.last_clock_ns / NS_PER_S:.9f} s')
 
 
 def play_records(node, args: argparse.Namespace) -> int:
@@ -157,8 +198,8 @@ def play_records(node, args: argparse.Namespace) -> int:
     pubs: dict = {}
     skipped: set[str] = set()
     count = 0
-    t_bag0 = None
-    t_wall0 = time.monotonic()
+    pacer, _ = clock_pacer(node, args)
+    last_log_time = None
     for rec in bagio.read_raw_mcap(args.bag, args.topics, problems):
         if rec.topic in skipped:
             continue
@@ -175,19 +216,17 @@ def play_records(node, args: argparse.Namespace) -> int:
                              reliability=ReliabilityPolicy.RELIABLE if reliable
                              else ReliabilityPolicy.BEST_EFFORT)
             pubs[rec.topic] = node.create_publisher(cls, rec.topic, qos)
-        if t_bag0 is None:
-            t_bag0 = rec.log_time_ns
-        if args.rate > 0:
-            delay = t_wall0 + (rec.log_time_ns - t_bag0) * 1e-9 / args.rate - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
+        pacer.before(rec.log_time_ns)
+        last_log_time = rec.log_time_ns
         pubs[rec.topic].publish(rec.msg)
         count += 1
+    pacer.finish(last_log_time)
     for pub in pubs.values():
         pub.wait_for_all_acked(Duration(seconds=FINAL_ACK_TIMEOUT_S if args.reliable else 1))
     for text in problems:
         print(f'bag_player: {text}', file=sys.stderr, flush=True)
-    print(f'bag_player: published {count} messages on {len(pubs)} topics', flush=True)
+    print(f'bag_player: published {count} messages on {len(pubs)} topics'
+          + _clock_text(pacer), flush=True)
     return 2 if any('damaged' in p or 'not an MCAP' in p for p in problems) else 0
 
 
