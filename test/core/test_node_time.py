@@ -32,11 +32,11 @@ class Clocks:
 def test_without_sim_time_staleness_is_steady_and_latency_is_system_time():
     c = Clocks(sim=False)
     t = c.node_time()
-    w = StaleWatch(t.now, t.resolution)
+    w = StaleWatch(t.now, t.age_slack)
     w.arrived()
     c.ros_ns += 10 * NS                     # a step of the system clock: no effect on age
     c.steady += 0.004
-    assert w.age() == pytest.approx(0.004) and t.resolution() == 0.0
+    assert w.age() == pytest.approx(0.004) and t.resolution() == 0.0 == t.age_slack()
     assert t.latency(c.ros_ns - 2_000_000) == pytest.approx(0.002)
     assert t.values()['clock'].startswith('system')
 
@@ -58,7 +58,7 @@ def test_with_sim_time_staleness_follows_clock_in_its_steps():
     # seconds of ROS time near 1.7e9 s carry 0.24 us of rounding: hence US
     c = Clocks(sim=True)
     t = c.node_time()
-    w = StaleWatch(t.now, t.resolution)
+    w = StaleWatch(t.now, t.age_slack)
     assert math.isnan(t.now()) and t.latency(BAG_T0_NS) is None      # no /clock yet
     w.arrived()
     assert math.isnan(w.age()) and not w.age() > 0.0                 # unknown: never stale
@@ -70,6 +70,9 @@ def test_with_sim_time_staleness_follows_clock_in_its_steps():
     # the arrival may have been just before this step: the smallest age consistent is 0
     assert w.age() == pytest.approx(0.0, abs=US)
     assert t.resolution() == pytest.approx(0.025, abs=US)     # learnt from the readings
+    # and this step's input may still be on its way: two steps read as no age
+    c.ros_ns += 25_000_000
+    assert w.age() == pytest.approx(0.0, abs=US) and t.age_slack() == pytest.approx(0.05)
     c.ros_ns += 25_000_000
     assert w.age() == pytest.approx(0.025, abs=US)
     c.ros_ns += 10 * 25_000_000             # steps missed between readings: still 25 ms

@@ -226,17 +226,16 @@ class StaleWatch:
 
     ``clock`` [s] is the time the input is judged by: monotonic by default; a node passes
     ``NodeTime.now`` (ros.node_time), which is its ROS clock under use_sim_time, so that a
-    paused replay is not stale. ``resolution`` [s] is how coarsely that clock advances
-    (``NodeTime.resolution``: the /clock step): an input that arrived just before a step
-    reads one step older than it is, so ages and silences are the smallest consistent with
-    the readings, ``now - arrival - resolution`` (at least 0). A clock that cannot tell the
-    time yet (NaN: no /clock received) gives NaN ages, which are never stale.
+    paused replay is not stale. ``slack`` [s] is how much older than it is an arrival may
+    read on that clock (``NodeTime.age_slack``: /clock steps), so ages and silences are the
+    smallest consistent with the readings, ``now - arrival - slack`` (at least 0). A clock
+    that cannot tell the time yet (NaN: no /clock received) gives NaN ages, which are never
+    stale.
     """
 
-    def __init__(self, clock: Clock = time.monotonic,
-                 resolution: Clock | None = None) -> None:
+    def __init__(self, clock: Clock = time.monotonic, slack: Clock | None = None) -> None:
         self._clock = clock
-        self._resolution = resolution
+        self._slack = slack
         self.last_arrival = math.nan        # clock [s]; NaN before the first input
         self.seen = False                   # an input has arrived
         self.stale = False
@@ -244,8 +243,8 @@ class StaleWatch:
 
     def _since(self, t: float, now: float) -> float:
         age = now - t
-        if self._resolution is not None and age > 0.0:
-            age = max(0.0, age - self._resolution())
+        if self._slack is not None and age > 0.0:
+            age = max(0.0, age - self._slack())
         return age
 
     def arrived(self) -> float | None:

@@ -12,9 +12,12 @@
 A ROS clock driven by /clock holds its value between two /clock messages (rclpy sets it on
 each), so it advances in steps: 25 ms at ``ros2 bag play``'s default 40 Hz. ``resolution``
 is that step, learnt from the readings (the lower envelope of their forward steps, as
-``InputPeriod`` learns an input period); an input that arrived just before a step reads one
-step older than it is, so ``StaleWatch`` subtracts it and reports the smallest age
-consistent with the readings. A latency is resolved to the same step.
+``InputPeriod`` learns an input period). An arrival can read older than it is by up to two
+steps (``age_slack``): one because the clock holds, and one because the input and /clock
+come on different topics: a player sends a step's messages after the step's /clock, the
+node may take them before that /clock, and at the instant /clock jumps to the next step the
+messages of that step are still on their way. ``StaleWatch`` subtracts the slack and
+reports the smallest age consistent with the readings. A latency is resolved to one step.
 
 Before the first /clock message the ROS time of a node under use_sim_time is 0 ("not set"):
 ``now()`` is NaN then, and no latency is measured.
@@ -35,6 +38,8 @@ from tplatform_core.ros.diagnostics import InputPeriod
 
 #: |ROS now - stamp| above which the stamp is taken to be on another timeline [s].
 LATENCY_LIMIT = 60.0
+#: /clock steps by which an arrival may read older than it is (module docstring).
+AGE_SLACK_STEPS = 2
 SECONDS_PER_YEAR = 365.25 * 86400.0
 
 
@@ -105,6 +110,11 @@ class NodeTime:
             return 0.0
         step = self._step.period
         return step if math.isfinite(step) else 0.0
+
+    def age_slack(self) -> float:
+        """How much older than it is an input may read on :meth:`now` [s]: two /clock steps
+        under use_sim_time (module docstring), 0 otherwise."""
+        return AGE_SLACK_STEPS * self.resolution()
 
     def latency(self, stamp_ns: int) -> float | None:
         """ROS now - ``stamp_ns`` [s], or None when it is no latency: under use_sim_time

@@ -126,7 +126,7 @@ class CapacitanceEstimatorNode(Node):
             NodeDiagnostics(COUNTERS))
         # staleness and latency on the ROS clock under use_sim_time (a replay), else steady
         self._time = NodeTime.of(self)
-        self._input = StaleWatch(self._time.now, self._time.resolution)
+        self._input = StaleWatch(self._time.now, self._time.age_slack)
         self._stale_note = ''
         self._resume_note = ''
         self._stale_timer = OneShotTimer(self, self._on_stale, self._stale_timeout())

@@ -154,7 +154,7 @@ class PoseEstimatorNode(Node):
             NodeDiagnostics(COUNTERS))
         # staleness and latency on the ROS clock under use_sim_time (a replay), else steady
         self._time = NodeTime.of(self)
-        self._input = StaleWatch(self._time.now, self._time.resolution)
+        self._input = StaleWatch(self._time.now, self._time.age_slack)
         self._stale_timer = self.create_timer(0.05, self._check_staleness)
         self._input_period = InputPeriod(1.0 / config.update_rate)   # learnt from the stamps
         self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
