@@ -30,6 +30,7 @@ from tplatform_estimation.ekf.covariance import (CovarianceSettings, ros_pose_co
                                                  ros_twist_covariance)
 from tplatform_estimation.ekf.kernel_args import AdvanceCall, FilterSettings, OnlineMeasurements
 from tplatform_estimation.ekf.models import EstimatorModel, build_model
+from tplatform_estimation.ekf.odometry import body_twist, ros_body_twist_covariance
 from tplatform_estimation.ekf.recovery import (LastGoodTracker, RecoveryEvent, no_last_good,
                                                reinitialise)
 from tplatform_estimation.ekf.reports import (Estimate, EstimatorStatus, OfflineResult,
@@ -177,6 +178,9 @@ class PoseEstimator:
         if cov.shape == (6, 6):   # the ROS layouts of the published covariance (node)
             ros_pose_covariance(cov, np.empty(36))
             ros_twist_covariance(cov, np.empty(36))
+            q, q_dot = est.estimate().q, est.estimate().q_dot     # the odometry (node)
+            body_twist(q, q_dot, np.empty(3))
+            ros_body_twist_covariance(q, q_dot, cov, np.empty(36))
         t = h * np.arange(3)
         est.run_offline(t, np.tile(z, (3, 1)), np.zeros((3, 2)), x_init=est.x0)
 
