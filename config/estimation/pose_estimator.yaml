@@ -97,9 +97,18 @@ pose_estimator:
     # default: [1.0e-10, 1.0e-10]; allowed: 2 numbers, each in [1e-20, 0.0001]
     # normally from the calibration; uncomment to override it
     # ekf2_constraint_variance: [1.0e-10, 1.0e-10]
-    # frame_id of the published messages
+    # frame_id of the published messages: the fixed frame of q (x horizontal towards DEA 2, y up against gravity, z out of the plane; origin at the plate centre of mass with the beam straight)
     # default: tplatform_base; allowed: any str
     frame_id: tplatform_base
+    # The moving plate's frame (origin at its centre of mass, axes turned by alpha about z): child frame of the /tf transform and of the odometry; must differ from frame_id
+    # default: tplatform_plate; allowed: any str
+    child_frame_id: tplatform_plate
+    # Publish the transform frame_id -> child_frame_id (translation q_x, q_y, 0; rotation alpha about z) on /tf with every valid pose. Needs tf2_msgs (in every apt ROS 2 install; no PyPI wheel): without it /tf is off, and the node says so once
+    # default: true; allowed: any bool
+    publish_tf: true
+    # Also publish nav_msgs/Odometry on /tplatform/odom with every valid pose: pose and its covariance in frame_id, twist and its covariance in child_frame_id (REP 105; ekf/odometry.py)
+    # default: false; allowed: any bool
+    publish_odom: false
     # Period of /diagnostics messages [s]
     # default: 1.0; allowed: [0.05, 60]
     diagnostics_period: 1.0

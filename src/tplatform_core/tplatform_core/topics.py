@@ -12,3 +12,5 @@ DIAGNOSTICS_TOPIC = '/diagnostics'
 # ROS-wide names, absolute by convention (tf2 and rclpy's TimeSource use them so).
 TF_TOPIC = '/tf'
 CLOCK_TOPIC = '/clock'
+# The pose estimator's optional nav_msgs/Odometry (publish_odom).
+ODOMETRY_TOPIC = '/tplatform/odom'

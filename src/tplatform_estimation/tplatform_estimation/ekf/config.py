@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from tplatform_core.params import ParamSpec, ParamTable, Value
+from tplatform_core.params import ParameterError, ParamSpec, ParamTable, Value
 from tplatform_core.paths import resolve_platform_file  # noqa: F401 - part of this module's API
 
 MODELS = ('EKF2', 'EKF3')
@@ -121,7 +121,19 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
               'covariance full rank). Fitted by calibrate on the identified full model; '
               'default (10 um)^2, (10 um/s)^2, the order measured on the calibration run',
               low=1e-20, high=1e-4, length=2, calibrated=True),
-    ParamSpec('frame_id', 'tplatform_base', '-', 'frame_id of the published messages'),
+    ParamSpec('frame_id', 'tplatform_base', '-', 'frame_id of the published messages: the '
+              'fixed frame of q (x horizontal towards DEA 2, y up against gravity, z out of '
+              'the plane; origin at the plate centre of mass with the beam straight)'),
+    ParamSpec('child_frame_id', 'tplatform_plate', '-', 'The moving plate\'s frame (origin at '
+              'its centre of mass, axes turned by alpha about z): child frame of the /tf '
+              'transform and of the odometry; must differ from frame_id'),
+    ParamSpec('publish_tf', True, '-', 'Publish the transform frame_id -> child_frame_id '
+              '(translation q_x, q_y, 0; rotation alpha about z) on /tf with every valid '
+              'pose. Needs tf2_msgs (in every apt ROS 2 install; no PyPI wheel): without it '
+              '/tf is off, and the node says so once'),
+    ParamSpec('publish_odom', False, '-', 'Also publish nav_msgs/Odometry on /tplatform/odom '
+              'with every valid pose: pose and its covariance in frame_id, twist and its '
+              'covariance in child_frame_id (REP 105; ekf/odometry.py)'),
     ParamSpec('diagnostics_period', 1.0, 's', 'Period of /diagnostics messages', low=0.05,
               high=60.0),
 ))
@@ -161,9 +173,16 @@ class PoseEstimatorConfig:
     covariance_nis_state_share: float
     ekf2_constraint_variance: tuple[float, ...]
     frame_id: str
+    child_frame_id: str
+    publish_tf: bool
+    publish_odom: bool
     diagnostics_period: float
 
     def __post_init__(self) -> None:
+        if not self.frame_id or not self.child_frame_id or self.frame_id == self.child_frame_id:
+            # tf2 refuses a transform without a frame name or from a frame to itself
+            raise ParameterError(f"'child_frame_id' ({self.child_frame_id!r}) and 'frame_id' "
+                                 f'({self.frame_id!r}) must be two different, non-empty names')
         if self.integrator == 'auto':
             object.__setattr__(self, 'integrator', TABLE_INTEGRATOR[self.model])
 

@@ -11,10 +11,14 @@ x = [q; q_dot], stamped at the (interpolated) measurement time:
   orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z), full
   rank (ekf.covariance: the filter's covariance made consistent by the calibration; z, rot x,
   rot y, which the planar platform does not move in, with a large documented variance);
-* /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
-Pose and twist are published only while the estimate is valid (initialised, updated, not
-diverged or re-initialising; nothing is published without input): a consumer never receives
-a diverged estimate as a pose.
+* /tplatform/twist (TwistWithCovarianceStamped, frame tplatform_base): (q_x_dot, q_y_dot, 0),
+  (0, 0, alpha_dot);
+* /tf (publish_tf, default on where tf2_msgs is installed): tplatform_base -> the plate frame
+  (child_frame_id, default tplatform_plate), and /tplatform/odom (nav_msgs/Odometry,
+  publish_odom, default off) with the twist in the plate frame (nodes/frame_outputs.py).
+Pose, twist, /tf and odometry are published only while the estimate is valid (initialised,
+updated, not diverged or re-initialising; nothing is published without input): a consumer
+never receives a diverged estimate as a pose.
 Every valid -> invalid -> valid transition is logged with its cause and counted.
 
 What runs is resolved by tplatform_estimation.ekf.calibrated: the calibration folder
@@ -69,6 +73,7 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, resolve_platform_file
 from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_covariance
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
+from tplatform_estimation.nodes.frame_outputs import FrameOutputs
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NodeDiagnostics,
@@ -86,6 +91,7 @@ STALE_INPUT_PERIODS = 3
 # and a 5 ms pause of this process then loses measurements.
 INPUT_QUEUE_DEPTH = 100
 MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
+FRAME_KEYS = ('frame_id', 'child_frame_id', 'publish_tf', 'publish_odom')
 # The counters of /diagnostics (<name>_total), since the node started: a re-initialisation of
 # the filter (reset, reconfigure) does not restart them.
 COUNTERS = ('messages', 'estimates_published', 'poses_published', 'dropped_timestamps',
@@ -133,6 +139,8 @@ class PoseEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
         self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
+        self._frames = FrameOutputs(self)       # /tf and odometry, publishers only while on
+        self._frames.configure(config)
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
         # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
@@ -215,6 +223,8 @@ class PoseEstimatorNode(Node):
             return
         if any(k in changed for k in MODEL_KEYS):
             self._warm_up()
+        if any(k in changed for k in FRAME_KEYS):
+            self._frames.configure(self._resolved.config)
         self.get_logger().info(f'{sorted(changed)}: {text}; now {self._resolved.describe()}')
         self._diagnostics.event(f'parameters {sorted(changed)} changed: {text}')
 
@@ -324,6 +334,8 @@ class PoseEstimatorNode(Node):
         ros_twist_covariance(est.covariance, self._cov_twist)
         twist.twist.covariance = self._cov_twist
         self._twist_pub.publish(twist)
+        if self._frames.active:
+            self._frames.publish(sec, nanosec, est.q, est.q_dot, est.covariance, self._cov_pose)
         self._diagnostics.state.count('poses_published')
 
     # ---------------------------------------------------------------------- services
@@ -435,6 +447,7 @@ class PoseEstimatorNode(Node):
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
             **self._time.values(),
+            **self._frames.values(),
             # the totals, recoveries_total among them: since the node started
             **period.total_values(),
         }
