@@ -96,3 +96,17 @@ def test_with_sim_time_latency_is_on_the_bag_timeline():
 def test_offset_text_uses_years_only_when_it_is_that_large():
     assert offset_text(2.5) == '2.5 s'
     assert '56.0 years' in offset_text(56.0 * 365.25 * 86400)
+
+
+def test_of_a_node_follows_a_change_of_use_sim_time(rclpy_context):
+    from rclpy.parameter import Parameter
+    node = rclpy_context.create_node('node_time_probe')
+    try:
+        t = NodeTime.of(node)
+        assert not t.sim and t.latency(node.get_clock().now().nanoseconds) is not None
+        assert node.set_parameters([Parameter('use_sim_time', value=True)])[0].successful
+        assert t.sim and math.isnan(t.now()) and t.latency(BAG_T0_NS) is None   # no /clock
+        assert node.set_parameters([Parameter('use_sim_time', value=False)])[0].successful
+        assert not t.sim
+    finally:
+        node.destroy_node()

@@ -54,11 +54,11 @@ class NodeTime:
     """Seconds for staleness, the /clock resolution and latencies of one node.
 
     ``ros_ns()``: the node's ROS clock [ns]; ``sim()``: whether it follows /clock
-    (use_sim_time, read at every call, so that a run-time change of use_sim_time takes
-    effect: the arrival before the change is then on the other timeline, and the age of
-    the input is wrong until the next arrival); ``steady()``: the clock for staleness
-    without sim time [s]; ``warn(text)``: where the one warning about stamps off the clock
-    goes. All injectable for tests; :meth:`of` takes them from an rclpy node.
+    (use_sim_time; a run-time change takes effect, and the arrival before it is then on the
+    other timeline, so the age of the input is wrong until the next arrival); ``steady()``:
+    the clock for staleness without sim time [s]; ``warn(text)``: where the one warning
+    about stamps off the clock goes. All injectable for tests; :meth:`of` takes them from
+    an rclpy node.
     """
 
     def __init__(self, ros_ns: Callable[[], int], sim: Callable[[], bool], *,
@@ -77,10 +77,21 @@ class NodeTime:
 
     @classmethod
     def of(cls, node: Any) -> 'NodeTime':
-        """The NodeTime of an rclpy node (its ROS clock, its logger for the warning)."""
+        """The NodeTime of an rclpy node (its ROS clock, its logger for the warning).
+
+        Whether the clock follows /clock is read once and again after every change of
+        use_sim_time (rclpy's TimeSource switches the clock in its set-parameters callback,
+        before the post-set callbacks run), not on every message: reading it costs 1.5 us,
+        the 1 kHz callbacks read the time twice."""
         clock = node.get_clock()
         logger = node.get_logger()
-        return cls(lambda: clock.now().nanoseconds, lambda: clock.ros_time_is_active,
+        sim = [clock.ros_time_is_active]
+
+        def refresh(params: list[Any]) -> None:
+            if any(p.name == 'use_sim_time' for p in params):
+                sim[0] = clock.ros_time_is_active
+        node.add_post_set_parameters_callback(refresh)
+        return cls(lambda: clock.now().nanoseconds, lambda: sim[0],
                    warn=lambda text: logger.warning(text))
 
     @property
@@ -88,19 +99,19 @@ class NodeTime:
         """True while the ROS clock follows /clock (use_sim_time)."""
         return bool(self._sim())
 
-    def _ros_reading(self) -> int:
-        """ROS time [ns]; learns the /clock step from it under sim time (0: no /clock yet)."""
+    def _sim_reading(self) -> int:
+        """ROS time [ns] under sim time, learning the /clock step (0: no /clock yet)."""
         ns = self._ros_ns()
-        if ns > 0 and self.sim:
+        if ns > 0:
             self._step.update(ns)
         return ns
 
     def now(self) -> float:
         """The time staleness is judged by [s]: ROS time under use_sim_time (NaN before the
         first /clock), else ``steady()``."""
-        if not self.sim:
+        if not self._sim():
             return self._steady()
-        ns = self._ros_reading()
+        ns = self._sim_reading()
         return ns * 1e-9 if ns > 0 else math.nan
 
     def resolution(self) -> float:
@@ -120,8 +131,9 @@ class NodeTime:
         """ROS now - ``stamp_ns`` [s], or None when it is no latency: under use_sim_time
         before the first /clock, or a stamp off the clock's timeline (module docstring;
         counted, the first one logged)."""
-        now_ns = self._ros_reading()
-        if now_ns <= 0 and self.sim:
+        sim = self._sim()
+        now_ns = self._sim_reading() if sim else self._ros_ns()
+        if sim and now_ns <= 0:
             return None
         latency = (now_ns - stamp_ns) * 1e-9
         if abs(latency) <= self.latency_limit:
