@@ -11,10 +11,14 @@ x = [q; q_dot], stamped at the (interpolated) measurement time:
   orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z), full
   rank (ekf.covariance: the filter's covariance made consistent by the calibration; z, rot x,
   rot y, which the planar platform does not move in, with a large documented variance);
-* /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
-Pose and twist are published only while the estimate is valid (initialised, updated, not
-diverged or re-initialising; nothing is published without input): a consumer never receives
-a diverged estimate as a pose.
+* /tplatform/twist (TwistWithCovarianceStamped, frame tplatform_base): (q_x_dot, q_y_dot, 0),
+  (0, 0, alpha_dot);
+* /tf (publish_tf, default on where tf2_msgs is installed): tplatform_base -> the plate frame
+  (child_frame_id, default tplatform_plate), and /tplatform/odom (nav_msgs/Odometry,
+  publish_odom, default off) with the twist in the plate frame (nodes/frame_outputs.py).
+Pose, twist, /tf and odometry are published only while the estimate is valid (initialised,
+updated, not diverged or re-initialising; nothing is published without input): a consumer
+never receives a diverged estimate as a pose.
 Every valid -> invalid -> valid transition is logged with its cause and counted.
 
 What runs is resolved by tplatform_estimation.ekf.calibrated: the calibration folder
@@ -33,6 +37,11 @@ diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
 ~/set_state (tplatform_interfaces/SetState). Changing model, integrator, rate or
 platform file at run time re-initialises the filter cleanly. All numerics are in
 tplatform_estimation.ekf; this node only translates.
+
+Time: staleness is judged on the steady clock and latency on the system clock; with
+use_sim_time true (a replay with bag_player --clock), both on the ROS clock that /clock
+drives, resolved to its step (tplatform_core.ros.node_time). Stamps far from the node clock
+(a replay without use_sim_time) give no latency sample and one warning.
 
 Example:
     ros2 run tplatform_estimation pose_estimator --ros-args \\
@@ -65,11 +74,13 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
 from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, resolve_platform_file
 from tplatform_estimation.ekf.covariance import ros_pose_covariance, ros_twist_covariance
 from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEstimator
+from tplatform_estimation.nodes.frame_outputs import FrameOutputs
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import (CpuMeter, DiagnosticsReporter, InputPeriod,
                                             NodeDiagnostics, OneShotTimer, PeriodSummary,
                                             StaleWatch, key_values)
+from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.parameters import DeclaredParameters
 
 NODE_NAME = 'pose_estimator'
@@ -81,6 +92,7 @@ STALE_INPUT_PERIODS = 3
 # and a 5 ms pause of this process then loses measurements.
 INPUT_QUEUE_DEPTH = 100
 MODEL_KEYS = ('model', 'platform_file', 'ekf2_d_y')
+FRAME_KEYS = ('frame_id', 'child_frame_id', 'publish_tf', 'publish_odom')
 # The counters of /diagnostics (<name>_total), since the node started: a re-initialisation of
 # the filter (reset, reconfigure) does not restart them.
 COUNTERS = ('messages', 'estimates_published', 'poses_published', 'dropped_timestamps',
@@ -139,6 +151,8 @@ class PoseEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
         self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
+        self._frames = FrameOutputs(self)       # /tf and odometry, publishers only while on
+        self._frames.configure(config)
         # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
         # so that a bag replay can run lossless (reliable, deep queue)
         # raw: read from its CDR bytes (tplatform_core.cdr), no message object per input
@@ -158,7 +172,9 @@ class PoseEstimatorNode(Node):
         self._diagnostics = DiagnosticsReporter(
             self, self._statuses, float(self._params['diagnostics_period']),
             NodeDiagnostics(COUNTERS))
-        self._input = StaleWatch()
+        # staleness and latency on the ROS clock under use_sim_time (a replay), else steady
+        self._time = NodeTime.of(self)
+        self._input = StaleWatch(self._time.now, self._time.age_slack)
         self._stale_timer = self.create_timer(0.05, self._check_staleness)
         self._input_period = InputPeriod(1.0 / config.update_rate)   # learnt from the stamps
         self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
@@ -219,6 +235,8 @@ class PoseEstimatorNode(Node):
             return
         if any(k in changed for k in MODEL_KEYS):
             self._warm_up()
+        if any(k in changed for k in FRAME_KEYS):
+            self._frames.configure(self._resolved.config)
         self.get_logger().info(f'{sorted(changed)}: {text}; now {self._resolved.describe()}')
         self._diagnostics.event(f'parameters {sorted(changed)} changed: {text}')
 
@@ -265,7 +283,7 @@ class PoseEstimatorNode(Node):
             self._publish_estimate(est, rep.text)
             # measurement time (actuator_state stamp: its block's last sample) -> pose
             # published, on the node clock [s]: the latency of the whole pipeline up to here
-            diag.sample('latency', (self.get_clock().now().nanoseconds - stamp_ns) * 1e-9)
+            self._time.sample_latency(diag, stamp_ns)
         diag.sample('processing_time', time.perf_counter() - t_cb)
 
     def _count_gaps(self, seq: int) -> None:
@@ -353,6 +371,9 @@ class PoseEstimatorNode(Node):
         ros_twist_covariance(est.covariance, self._cov_twist)
         twist['twist.covariance'][:] = self._cov_twist
         self._twist_pub.publish(twist.tobytes())
+        if self._frames.active:
+            sec, nanosec = divmod(stamp_ns, NS)
+            self._frames.publish(sec, nanosec, est.q, est.q_dot, est.covariance, self._cov_pose)
         self._diagnostics.state.count('poses_published')
 
     # ---------------------------------------------------------------------- services
@@ -382,8 +403,14 @@ class PoseEstimatorNode(Node):
 
     def _on_fast_stale(self) -> None:
         """No input for STALE_INPUT_PERIODS periods: mark the output stale on /diagnostics."""
-        if not self._estimator.initialised or not self._input.mark_stale():
+        if not self._estimator.initialised or self._input.stale:
             return
+        if self._time.sim and not self._input.age() >= self._fast_stale_timer.timeout:
+            # a ROS clock driven by /clock jumps by whole steps, so the timer fires at a
+            # step although input came within the timeout: look again one timeout later
+            self._fast_stale_timer.arm(self._fast_stale_timer.timeout)
+            return
+        self._input.mark_stale()
         self._diagnostics.state.count('stale_events')
         self._diagnostics.event(
             f'input stale: no {ACTUATOR_STATE_TOPIC} for {self._input.age() * 1e3:.1f} ms '
@@ -458,6 +485,8 @@ class PoseEstimatorNode(Node):
             'latency_max [s]': latency.max,
             'cpu_share': period.cpu_share,
             **self._numerics.values(),
+            **self._time.values(),
+            **self._frames.values(),
             # the totals, recoveries_total among them: since the node started
             **period.total_values(),
         }
