@@ -124,16 +124,20 @@ def test_frames_must_be_two_names(values):
 def test_node_publishes_odometry_consistent_with_pose_and_twist(rclpy_context):
     """The node in this process (publishers replaced by recorders): odometry only when
     switched on, for every valid pose, with the pose's stamp, pose and covariance."""
+    from geometry_msgs.msg import PoseWithCovarianceStamped, TwistWithCovarianceStamped
     from rclpy.parameter import Parameter
-    from tplatform_interfaces.msg import ActuatorState
+    from rclpy.serialization import serialize_message
+    from tplatform_interfaces.msg import ActuatorState, PlatformState
     from tplatform_estimation.nodes.pose_estimator import PoseEstimatorNode
 
     sim = synthetic_run(platform_p('paper_appendix.yaml', 'EKF2'), duration=0.2,
                         frequency=1.0, noise_std=1e-5, seed=3)
     node = PoseEstimatorNode()
     try:
-        for name in ('_state_pub', '_pose_pub', '_twist_pub'):
-            setattr(node, name, Capture())
+        for name, msg_type in (('_state_pub', PlatformState),
+                               ('_pose_pub', PoseWithCovarianceStamped),
+                               ('_twist_pub', TwistWithCovarianceStamped)):
+            setattr(node, name, Capture(msg_type))
         assert node._frames.values()['odometry'] == 'off' and node._frames._odom_pub is None
         assert node.set_parameters([Parameter('publish_odom', value=True)])[0].successful
         assert node._frames._odom_pub is not None
@@ -144,7 +148,7 @@ def test_node_publishes_odometry_consistent_with_pose_and_twist(rclpy_context):
             msg.length = sim.z[k].tolist()
             msg.drive_voltage = np.sqrt(sim.u[k]).tolist()
             msg.valid = [True, True]
-            node._on_actuator_state(msg)
+            node._on_actuator_state(serialize_message(msg))
         poses, twists = node._pose_pub.messages, node._twist_pub.messages
         assert len(poses) > 100 and len(odom.messages) == len(poses)
         for od, pose, twist in zip(odom.messages, poses, twists):

@@ -51,6 +51,9 @@ ROSDEP_KEYS: dict[str, str] = {
     'filterpy': 'python3-filterpy-pip',
     'rosbags': 'python3-rosbags-pip',
     'mcap': 'mcap-ros2-support',
+    # ROS packages that are optional here (no PyPI wheel; apt Jazzy has them), so not in
+    # this machine's ament index: their rosdep key is their package name
+    'tf2_msgs': 'tf2_msgs',
 }
 
 # setup.py runs at build time; setuptools comes with ament_python's build.
