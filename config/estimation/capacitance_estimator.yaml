@@ -1,4 +1,4 @@
-capacitance_estimator:
+/**/capacitance_estimator:
   ros__parameters:
     # RLS exponential forgetting factor lambda; memory ~ T_s/(1-lambda) (0.92: 1.25 ms, lag ~1.2 ms, C noise ~0.1 %)
     # default: 0.92; allowed: [0.5, 1]

@@ -1,4 +1,4 @@
-pose_estimator:
+/**/pose_estimator:
   ros__parameters:
     # Estimator model: EKF3 = full model (12), 6 states; EKF2 = reduced model (17), 4 states
     # default: EKF2; allowed: one of 'EKF2', 'EKF3'

@@ -3,7 +3,7 @@
 #   python -m tplatform_hw_sim.parameters --write config/hw_sim/amplifier_sim.yaml
 # Each comment gives the meaning, unit and the reason or source of the value;
 # "assumed" marks values typical of the instrument class, not from a datasheet.
-amplifier_sim:
+/**/amplifier_sim:
   ros__parameters:
     # Built-in drive/push profile (paper Figs. 5 and 7); external follows /tplatform/voltage_command
     # default: sine; allowed: one of 'sine', 'modulated_sine', 'steps', 'stairs', 'manual_pushing', 'external'

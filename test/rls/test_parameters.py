@@ -6,7 +6,7 @@ import math
 import pytest
 import yaml
 
-from tplatform_core.params import ParameterError
+from tplatform_core.params import ParameterError, node_section
 from tplatform_estimation.rls.parameters import (CAPACITANCE_ESTIMATOR_PARAMS, NODE_NAME,
                                                  CapacitanceEstimatorConfig)
 
@@ -16,7 +16,8 @@ CONFIG_FILE = 'config/estimation/capacitance_estimator.yaml'
 def test_config_file_validates_against_table(repo_root):
     path = repo_root / CONFIG_FILE
     values = CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(path)
-    raw = yaml.safe_load(path.read_text())[NODE_NAME]['ros__parameters']
+    # the section of the node in any namespace (rcl's /** wildcard)
+    raw = yaml.safe_load(path.read_text())[node_section(NODE_NAME)]['ros__parameters']
     # Every parameter is written out (the file documents the whole table) ...
     assert set(raw) == set(CAPACITANCE_ESTIMATOR_PARAMS.names())
     # ... and the file's values make a consistent configuration.

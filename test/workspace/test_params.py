@@ -50,6 +50,18 @@ def test_yaml_template_round_trips(tmp_path):
         TABLE.load_yaml(path)
 
 
+def test_files_name_the_node_in_any_namespace(tmp_path):
+    """rcl applies a plain 'demo_node:' section to /demo_node only: a node started with
+    -r __ns:=/robot_a would run its defaults. The files written here use '/**/demo_node',
+    and the offline reader takes the sections rcl applies to the node."""
+    assert TABLE.to_yaml().startswith('/**/demo_node:\n  ros__parameters:\n')
+    path = tmp_path / 'p.yaml'
+    path.write_text('/**:\n  ros__parameters:\n    gain: 0.1\n    count: 3\n'
+                    '/**/demo_node:\n  ros__parameters:\n    gain: 0.2\n'
+                    'other_node:\n  ros__parameters:\n    count: 5\n')
+    assert TABLE.load_yaml(path) == {**TABLE.defaults(), 'gain': 0.2, 'count': 3}
+
+
 def test_node_rejects_bad_update_and_keeps_running(rclpy_context):
     rclpy = rclpy_context
     from tplatform_core.ros.parameters import DeclaredParameters

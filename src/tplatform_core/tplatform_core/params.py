@@ -4,8 +4,8 @@ Nodes declare their ROS parameters from a :class:`ParamTable` (see
 ``tplatform_core.ros.parameters``); command-line tools and tests read the
 same YAML files through :meth:`ParamTable.load_yaml`, so a value means the same
 thing everywhere and is checked by the same code. The YAML files are ROS 2
-parameter files (``node_name: {ros__parameters: {...}}``) so that
-``--ros-args --params-file FILE`` takes them unchanged.
+parameter files (``/**/node_name: {ros__parameters: {...}}``, the node in any namespace) so
+that ``--ros-args --params-file FILE`` takes them unchanged.
 
 This module imports no rclpy.
 """
@@ -185,9 +185,13 @@ class ParamTable:
             raise ParameterError(f'{exc}{where}') from None
 
     def to_yaml(self, values: Mapping[str, Any] | None = None) -> str:
-        """A commented ROS 2 parameter file: meaning, unit, default and range of each key."""
+        """A commented ROS 2 parameter file: meaning, unit, default and range of each key.
+
+        The section is ``/**/<node>``: rcl matches a plain ``<node>`` key to the root
+        namespace only, so a node started in /robot_a would silently run its defaults; the
+        wildcard matches the node in any namespace, the root included."""
         vals = self.validate(values or {})
-        lines = [f'{self.node}:', '  ros__parameters:']
+        lines = [f'{node_section(self.node)}:', '  ros__parameters:']
         for spec in self.specs:
             unit = '' if spec.unit in ('', '-') else f' [{spec.unit}]'
             lines.append(f'    # {spec.doc}{unit}')
@@ -230,8 +234,16 @@ def _yaml_scalar(value: Value) -> str:
     return yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()
 
 
+def node_section(node: str) -> str:
+    """The key of ``node``'s section in the parameter files this project writes: the node in
+    any namespace (rcl's ``/**`` wildcard)."""
+    return f'/**/{node}'
+
+
 def read_ros_params_file(path: str | Path, node: str) -> dict[str, Any]:
-    """The ``ros__parameters`` of ``node`` (and of ``/**``) in a ROS 2 parameter file."""
+    """The ``ros__parameters`` of ``node`` in a ROS 2 parameter file: the sections ``/**``,
+    ``/**/<node>``, ``<node>`` and ``/<node>`` (the ones rcl applies to the node in the root
+    namespace), later ones winning as the more specific."""
     path = Path(path)
     try:
         doc = load_yaml_text(path.read_text())
@@ -244,7 +256,7 @@ def read_ros_params_file(path: str | Path, node: str) -> dict[str, Any]:
     if not isinstance(doc, dict):
         raise ParameterError(f'parameter file {path}: top level must map node names to sections')
     values: dict[str, Any] = {}
-    for key in ('/**', node, '/' + node):
+    for key in ('/**', node_section(node), node, '/' + node):
         section = doc.get(key)
         if section is None:
             continue
