@@ -5,7 +5,7 @@
 # "assumed" marks values typical of the instrument class, not from a datasheet.
 /**/amplifier_sim:
   ros__parameters:
-    # Built-in drive/push profile (paper Figs. 5 and 7); external follows /tplatform/voltage_command
+    # Built-in drive/push profile (paper Figs. 5 and 7); external follows tplatform/voltage_command (in the node's namespace)
     # default: sine; allowed: one of 'sine', 'modulated_sine', 'steps', 'stairs', 'manual_pushing', 'external'
     scenario: sine
     # Restart the built-in profile when it ends (live node); false holds the end values

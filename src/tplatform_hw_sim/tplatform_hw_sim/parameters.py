@@ -33,7 +33,7 @@ AMPLIFIER_SIM_PARAMS = ParamTable(NODE_NAME, (
     # -- scenario and run ------------------------------------------------------------------
     ParamSpec('scenario', 'sine', '-',
               'Built-in drive/push profile (paper Figs. 5 and 7); external follows '
-              '/tplatform/voltage_command', choices=SCENARIOS),
+              'tplatform/voltage_command (in the node\'s namespace)', choices=SCENARIOS),
     ParamSpec('scenario_repeat', True, '-',
               'Restart the built-in profile when it ends (live node); false holds the end values'),
     ParamSpec('seed', 0, '-', 'Seed of every noise source; same seed, same samples', low=0,

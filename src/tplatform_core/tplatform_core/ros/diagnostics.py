@@ -8,7 +8,8 @@ The pure part (no rclpy, testable on its own):
   of the period and the event log (recent texts for the status message; a report is due at
   most every ``EVENT_MIN_INTERVAL``);
 * ``InputPeriod``: the input period learnt from the message stamps;
-* ``StaleWatch``: arrival times, the stale flag, stale events and the silence on resume.
+* ``StaleWatch``: arrival times, the stale flag, stale events and the silence on resume;
+* ``status_name`` / ``hardware_id``: the names that keep the statuses of two namespaces apart.
 
 The rclpy-facing part is thin: ``DiagnosticsReporter`` publishes a DiagnosticArray built by
 the node's callback from a ``PeriodSummary``, on a timer and on events; ``OneShotTimer`` is
@@ -26,7 +27,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
-from tplatform_core.topics import DIAGNOSTICS_TOPIC
+from tplatform_core.topics import DIAGNOSTICS_TOPIC, normalise_namespace, qualified
 
 # Event-driven reports go out at most this often [s]: a flapping input must not flood
 # /diagnostics; what happened in between is carried by the next report.
@@ -56,6 +57,30 @@ class Spread:
             return cls()
         a = np.asarray(samples, dtype=np.float64)
         return cls(float(np.median(a)), float(np.percentile(a, 99)), float(np.max(a)))
+
+
+def qualified_node_name(namespace: str, name: str) -> str:
+    """A node's fully qualified name without its leading '/': 'robot_a/pose_estimator', and
+    'pose_estimator' in the root namespace."""
+    ns = normalise_namespace(namespace).strip('/')
+    return f'{ns}/{name}' if ns else name
+
+
+def status_name(namespace: str, node_name: str, task: str) -> str:
+    """'<node>: <task>' with the node's fully qualified name (without the leading '/').
+
+    /diagnostics is one absolute topic for the whole robot, so two platforms in two
+    namespaces must differ in the status names. In the root namespace this is
+    diagnostic_updater's own '<node name>: <task>', so dashboards and aggregator
+    configurations written for a single platform keep matching."""
+    return f'{qualified_node_name(namespace, node_name)}: {task}'
+
+
+def hardware_id(namespace: str, hardware: str) -> str:
+    """The hardware_id of a status: ``hardware`` (a namespace-relative name such as
+    'tplatform/dea1') under the node's namespace, without the leading '/' ('tplatform/dea1' in
+    the root namespace, 'robot_a/tplatform/dea1' in /robot_a)."""
+    return qualified(hardware, namespace).lstrip('/')
 
 
 def value_text(value: Any) -> str:
@@ -264,7 +289,8 @@ class DiagnosticsReporter:
     """Publishes the node's DiagnosticArray every ``period`` [s] and on due events.
 
     ``build`` turns a PeriodSummary into the node's statuses (level, message and values are
-    the node's). The periodic report closes the period; event reports do not.
+    the node's; names from :meth:`status_name`, hardware ids from :meth:`hardware_id`). The
+    periodic report closes the period; event reports do not.
     """
 
     def __init__(self, node: Any, build: StatusBuilder, period: float,
@@ -279,6 +305,14 @@ class DiagnosticsReporter:
     @property
     def counters(self) -> dict[str, int]:
         return self.state.counters
+
+    def status_name(self, task: str) -> str:
+        """The status name of ``task`` for this node (:func:`status_name`)."""
+        return status_name(self._node.get_namespace(), self._node.get_name(), task)
+
+    def hardware_id(self, hardware: str) -> str:
+        """``hardware`` under this node's namespace (:func:`hardware_id`)."""
+        return hardware_id(self._node.get_namespace(), hardware)
 
     def set_period(self, period: float) -> None:
         """A new report period [s] (the diagnostics_period parameter changed)."""

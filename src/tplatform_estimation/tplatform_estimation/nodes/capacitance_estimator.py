@@ -1,13 +1,16 @@
 """capacitance_estimator: actuator-level self-sensing (Section IV-A), eqs. (18), (19), (25).
 
-Subscribes /tplatform/electrical (ElectricalSamples, blocks of 10 kHz samples, sensor-data
-QoS); for every accepted block publishes one /tplatform/actuator_state (ActuatorState,
+Subscribes tplatform/electrical (ElectricalSamples, blocks of 10 kHz samples, sensor-data
+QoS); for every accepted block publishes one tplatform/actuator_state (ActuatorState,
 stamped at the block's last sample: first stamp + (n-1) T_s) with the RLS capacitance and
 resistance of both DEAs, the drive voltage and the length from the calibrated map (25).
 /diagnostics carries one status per actuator and one for the input stream (fault
 counters, rate, processing time, latency from the block's last sample to the published
 state p50/p99/max, CPU share), every diagnostics_period and when a fault
 occurs. All numerics are in tplatform_estimation.rls; this node only translates.
+Topic names are relative to the node's namespace (/tplatform/... in the root namespace,
+/robot_a/tplatform/... with ``-r __ns:=/robot_a``); /diagnostics is absolute, and the status
+names carry the node's namespace (robot_a/capacitance_estimator: actuator 1).
 
 Staleness: when no block arrives for STALE_BLOCK_PERIODS block periods (block_length x
 sample_period, 3 ms at the defaults) a timer re-armed by every block fires, and every
@@ -18,7 +21,8 @@ every report until a periodic one has carried it, and counts it in resumes_total
 last_silence [s] (counters survive a lost or rate-limited report). The input queue
 holds INPUT_QUEUE_DEPTH blocks (best effort), so that a pause of the node of up to
 100 ms loses no samples; depth and reliability can be overridden by parameters
-(qos_overrides./tplatform/electrical.subscription.*).
+(qos_overrides.<resolved topic>.subscription.*, e.g.
+qos_overrides./tplatform/electrical.subscription.depth in the root namespace).
 
 Example:
     ros2 run tplatform_estimation capacitance_estimator --ros-args \\
@@ -40,7 +44,7 @@ from rclpy.qos_overriding_options import QoSOverridingOptions
 from rcl_interfaces.msg import SetParametersResult
 from tplatform_interfaces.msg import ActuatorState, ElectricalSamples
 
-from tplatform_core.topics import ACTUATOR_STATE_TOPIC, ELECTRICAL_TOPIC
+from tplatform_core import topics
 from tplatform_core.params import ParameterError, Value
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       CapacitanceEstimator, ChannelStatus, CapacitanceEstimatorConfig,
@@ -103,16 +107,17 @@ class CapacitanceEstimatorNode(Node):
         self._map_path: Path | None = None
         self._load_length_map(str(self._params['length_map_file']))
 
-        # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.publisher.*)
-        # so that a bag replay can run lossless into a reliable pose_estimator subscription
+        # QoS overridable by parameters (qos_overrides.<resolved name>.publisher.*) so that a
+        # bag replay can run lossless into a reliable pose_estimator subscription
         self._pub = self.create_publisher(
-            ActuatorState, ACTUATOR_STATE_TOPIC, qos_profile_sensor_data,
+            ActuatorState, topics.ACTUATOR_STATE, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
         self._sub = create_draining_subscription(
-            self, ElectricalSamples, ELECTRICAL_TOPIC, self._on_samples,
+            self, ElectricalSamples, topics.ELECTRICAL, self._on_samples,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
+        self._input_topic = self._sub.topic_name     # resolved: for the log and /diagnostics
         self._last: BlockResult | None = None
         self._state_msg = ActuatorState()
         self._diagnostics = DiagnosticsReporter(
@@ -123,7 +128,7 @@ class CapacitanceEstimatorNode(Node):
         self._resume_note = ''
         self._stale_timer = OneShotTimer(self, self._on_stale, self._stale_timeout())
         self.get_logger().info(
-            f'estimating C, R of both DEAs from {ELECTRICAL_TOPIC}; '
+            f'estimating C, R of both DEAs from {self._input_topic}; '
             f'f_e = {config.excitation_frequency:g} Hz, T_s = {config.sample_period:g} s, '
             f'lambda = {config.forgetting_factor:g}; '
             + (f'length map {self._map_path}' if self._map_path else self._map_status))
@@ -235,7 +240,8 @@ class CapacitanceEstimatorNode(Node):
         return statuses
 
     def _actuator_status(self, j: int) -> DiagnosticStatus:
-        st = DiagnosticStatus(name=f'{NODE_NAME}: actuator {j + 1}', hardware_id=f'tplatform/dea{j + 1}')
+        st = DiagnosticStatus(name=self._diagnostics.status_name(f'actuator {j + 1}'),
+                              hardware_id=self._diagnostics.hardware_id(f'tplatform/dea{j + 1}'))
         res = self._last
         if res is None:
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'
@@ -269,7 +275,8 @@ class CapacitanceEstimatorNode(Node):
 
     def _input_status(self, period: PeriodSummary) -> DiagnosticStatus:
         c = self._estimator.counters
-        st = DiagnosticStatus(name=f'{NODE_NAME}: input {ELECTRICAL_TOPIC}', hardware_id='tplatform')
+        st = DiagnosticStatus(name=self._diagnostics.status_name(f'input {self._input_topic}'),
+                              hardware_id=self._diagnostics.hardware_id('tplatform'))
         faulty = period.counts.get('faulty_blocks', 0)
         if self._last is None:
             st.level, st.message = DiagnosticStatus.WARN, 'no electrical samples received yet'

@@ -1,17 +1,21 @@
 """pose_estimator: system-level self-sensing (Section IV-B), the EKF2/EKF3 of eqs. (20)-(24).
 
-Subscribes /tplatform/actuator_state (ActuatorState, sensor-data QoS): the lengths l_DE
+Topic names are relative to the node's namespace (tplatform_core.topics; /tplatform/... in
+the root namespace, /robot_a/tplatform/... with ``-r __ns:=/robot_a``); only /diagnostics is
+absolute, with the node's namespace in the status names.
+
+Subscribes tplatform/actuator_state (ActuatorState, sensor-data QoS): the lengths l_DE
 [m] and drive voltages v_DE [V] of both DEAs (u = v_DE^2), with their validity. For
 every update-grid step that a message completes it publishes the estimate of
 x = [q; q_dot], stamped at the (interpolated) measurement time:
 
-* /tplatform/state (PlatformState): q, q_dot, 6x6 covariance, innovation, NIS, validity
+* tplatform/state (PlatformState): q, q_dot, 6x6 covariance, innovation, NIS, validity
   (published for every estimate, valid or not);
-* /tplatform/pose (PoseWithCovarianceStamped, frame tplatform_base): position (q_x, q_y, 0),
+* tplatform/pose (PoseWithCovarianceStamped, frame tplatform_base): position (q_x, q_y, 0),
   orientation = rotation alpha about z, covariance of (x, y, z, rot x, rot y, rot z), full
   rank (ekf.covariance: the filter's covariance made consistent by the calibration; z, rot x,
   rot y, which the planar platform does not move in, with a large documented variance);
-* /tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
+* tplatform/twist (TwistWithCovarianceStamped): (q_x_dot, q_y_dot, 0), (0, 0, alpha_dot).
 Pose and twist are published only while the estimate is valid (initialised, updated, not
 diverged or re-initialising; nothing is published without input): a consumer never receives
 a diverged estimate as a pose.
@@ -29,7 +33,8 @@ uncalibrated.
 chi-square band), recoveries (re-initialisations since the node started, a reconfiguration
 included), missing inputs (from last_sequence), processing time,
 latency (measurement stamp -> pose published, p50/p99/max) and CPU share; every
-diagnostics_period and on events. Services: ~/reset (std_srvs/Trigger) and
+diagnostics_period and on events. Services (private, so under the node's own name in any
+namespace: /robot_a/pose_estimator/reset): ~/reset (std_srvs/Trigger) and
 ~/set_state (tplatform_interfaces/SetState). Changing model, integrator, rate or
 platform file at run time re-initialises the filter cleanly. All numerics are in
 tplatform_estimation.ekf; this node only translates.
@@ -56,7 +61,7 @@ from std_srvs.srv import Trigger
 from tplatform_interfaces.msg import ActuatorState, PlatformState
 from tplatform_interfaces.srv import SetState
 
-from tplatform_core.topics import ACTUATOR_STATE_TOPIC, POSE_TOPIC, STATE_TOPIC, TWIST_TOPIC
+from tplatform_core import topics
 from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileError,
                                                  ConfigurationRefused, ResolvedConfig,
                                                  find_calibration, load_calibration,
@@ -123,17 +128,19 @@ class PoseEstimatorNode(Node):
         self._cov_pose = np.zeros(36)
         self._cov_twist = np.zeros(36)
         self._state_pub = self.create_publisher(
-            PlatformState, STATE_TOPIC, 10,
+            PlatformState, topics.STATE, 10,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
-        self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, POSE_TOPIC, 10)
-        self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, TWIST_TOPIC, 10)
-        # QoS overridable by parameters (qos_overrides./tplatform/actuator_state.subscription.*)
-        # so that a bag replay can run lossless (reliable, deep queue)
+        self._pose_pub = self.create_publisher(PoseWithCovarianceStamped, topics.POSE, 10)
+        self._twist_pub = self.create_publisher(TwistWithCovarianceStamped, topics.TWIST, 10)
+        # QoS overridable by parameters (qos_overrides.<resolved name>.subscription.*, e.g.
+        # qos_overrides./tplatform/actuator_state.subscription.reliability in the root
+        # namespace) so that a bag replay can run lossless (reliable, deep queue)
         # callback drains its queue (ros.queued: one executor wake-up per batch when behind)
         self._sub = create_draining_subscription(
-            self, ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator_state,
+            self, ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state,
             QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
+        self._input_topic = self._sub.topic_name     # resolved: for the log and /diagnostics
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
 
@@ -152,7 +159,7 @@ class PoseEstimatorNode(Node):
         self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
                                               STALE_INPUT_PERIODS * self._input_period.period)
         self.get_logger().info(f'estimating [q; q_dot] with {self._resolved.describe()}; '
-                               f'input {ACTUATOR_STATE_TOPIC}')
+                               f'input {self._input_topic}')
         self._log_warnings(self._resolved)
 
     # ---------------------------------------------------------------------- set-up
@@ -349,7 +356,7 @@ class PoseEstimatorNode(Node):
             return
         self._diagnostics.state.count('stale_events')
         self._diagnostics.event(
-            f'input stale: no {ACTUATOR_STATE_TOPIC} for {self._input.age() * 1e3:.1f} ms '
+            f'input stale: no {self._input_topic} for {self._input.age() * 1e3:.1f} ms '
             f'({STALE_INPUT_PERIODS} input periods of {self._input_period.period * 1e3:.2f} ms)')
 
     def _check_staleness(self) -> None:
@@ -361,7 +368,7 @@ class PoseEstimatorNode(Node):
         age = self._input.age()
         if age > est.config.staleness_timeout and self._input.mark_stale():
             self._diagnostics.state.count('stale_events')
-            self._diagnostics.event(f'input stale: no {ACTUATOR_STATE_TOPIC} for {age:.3f} s')
+            self._diagnostics.event(f'input stale: no {self._input_topic} for {age:.3f} s')
 
     def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
         return [self._filter_status(period)]
@@ -369,7 +376,8 @@ class PoseEstimatorNode(Node):
     def _filter_status(self, period: PeriodSummary) -> DiagnosticStatus:
         est = self._estimator
         cfg = est.config
-        st = DiagnosticStatus(name=f'{NODE_NAME}: filter', hardware_id='tplatform')
+        st = DiagnosticStatus(name=self._diagnostics.status_name('filter'),
+                              hardware_id=self._diagnostics.hardware_id('tplatform'))
         staleness = self._input.age()
         lo, hi = est.nis_band
         nis_mean = est.nis_mean

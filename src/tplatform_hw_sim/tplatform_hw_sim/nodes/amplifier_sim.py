@@ -1,10 +1,12 @@
 """amplifier_sim: the simulated two-channel HV amplifier driver with the T-Platform behind it.
 
 Stands in for the real hardware: publishes 10 kHz voltage/current monitor samples
-in blocks on /tplatform/electrical (ElectricalSamples, sensor-data QoS), the drive
-actually applied on /tplatform/applied_voltage, and the camera's ground truth on
-/tplatform/ground_truth; follows /tplatform/voltage_command when
-scenario:=external. The simulation itself is tplatform_hw_sim.simulator (no
+in blocks on tplatform/electrical (ElectricalSamples, sensor-data QoS), the drive
+actually applied on tplatform/applied_voltage, and the camera's ground truth on
+tplatform/ground_truth; follows tplatform/voltage_command when
+scenario:=external. The names are relative to the node's namespace (/tplatform/... in the
+root namespace, /robot_a/tplatform/... with ``-r __ns:=/robot_a``), as a real driver's are,
+so that each platform's driver publishes into its own namespace. The simulation itself is tplatform_hw_sim.simulator (no
 rclpy); this node only paces it on the node clock and translates.
 
 Pacing: a thread produces block k when the node clock passes the time its last
@@ -35,8 +37,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.qos_overriding_options import QoSOverridingOptions
 
-from tplatform_core.topics import (APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC,
-                                   VOLTAGE_COMMAND_TOPIC)
+from tplatform_core import topics
 from tplatform_core.params import ParameterError
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import DiagnosticsReporter, PeriodSummary, key_values
@@ -75,18 +76,20 @@ class AmplifierSim(Node):
         self.sim = HardwareSimulator(values, start_ns=start_ns)
         self.add_on_set_parameters_callback(self._check_rating)
         # Sensor-data QoS by default, as a DAQ driver; overridable by parameters
-        # (qos_overrides./tplatform/electrical.publisher.reliability etc.) for lossless runs.
+        # (qos_overrides.<resolved name>.publisher.reliability etc., e.g.
+        # qos_overrides./tplatform/electrical.publisher.depth in the root namespace) for
+        # lossless runs.
         overridable = QoSOverridingOptions.with_default_policies()
-        self.pub_electrical = self.create_publisher(ElectricalSamples, ELECTRICAL_TOPIC,
+        self.pub_electrical = self.create_publisher(ElectricalSamples, topics.ELECTRICAL,
                                                     qos_profile_sensor_data,
                                                     qos_overriding_options=overridable)
-        self.pub_applied = self.create_publisher(VoltageCommand, APPLIED_VOLTAGE_TOPIC,
+        self.pub_applied = self.create_publisher(VoltageCommand, topics.APPLIED_VOLTAGE,
                                                  qos_profile_sensor_data,
                                                  qos_overriding_options=overridable)
-        self.pub_camera = self.create_publisher(CameraMeasurement, GROUND_TRUTH_TOPIC,
+        self.pub_camera = self.create_publisher(CameraMeasurement, topics.GROUND_TRUTH,
                                                 qos_profile_sensor_data,
                                                 qos_overriding_options=overridable)
-        self.create_subscription(VoltageCommand, VOLTAGE_COMMAND_TOPIC, self._on_command,
+        self.create_subscription(VoltageCommand, topics.VOLTAGE_COMMAND, self._on_command,
                                  QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._pending: collections.deque[CameraFrame] = collections.deque()
         self._blocks = 0
@@ -211,7 +214,9 @@ class AmplifierSim(Node):
             timed_out = self.sim.timed_out
             scenario = self.sim.values['scenario']
             sequence = self.sim.sequence
-        status = DiagnosticStatus(name=f'{self.get_name()}: driver', hardware_id='tplatform_hw_sim')
+        # hardware: this platform's (simulated) amplifier, under the node's namespace
+        status = DiagnosticStatus(name=self._diagnostics.status_name('driver'),
+                                  hardware_id=self._diagnostics.hardware_id('tplatform/amplifier'))
         lag = period.spread('lag')
         level, message = DiagnosticStatus.OK, 'publishing on time'
         if lag.p99 > LAG_ERROR_S:          # NaN (no block this period) compares False
