@@ -71,3 +71,50 @@ def test_bad_bag_is_refused_with_a_message(tmp_path):
     assert res.returncode == 2 and 'bag_player:' in res.stderr
     res = subprocess.run([exe, '--help'], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0 and 'Examples:' in res.stdout
+
+
+def test_replay_into_a_namespace_is_recorded_there(tmp_path, rclpy_context):
+    """A root-namespace bag played with --namespace /robot_b arrives on /robot_b/tplatform/...
+    only, and a recorder started in /robot_b (default topics: relative names, default bag
+    name: <prefix>_robot_b_<time>) records it under that name."""
+    bag = tmp_path / 'bag'
+    _write(bag)
+    recorder = subprocess.Popen(
+        [str(installed_executable('tplatform_estimation', 'recorder')), '--ros-args',
+         '-r', '__ns:=/robot_b', '-p', f'output_prefix:={tmp_path / "rec"}',
+         '-p', 'discovery_period:=0.1'],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        res = subprocess.run([str(installed_executable('tplatform_estimation', 'bag_player')),
+                              str(bag), '--rate', '0', '--reliable', '--namespace', 'robot_b',
+                              '--wait-for-subscribers', '1'],
+                             capture_output=True, text=True, timeout=120)
+        assert res.returncode == 0 and f'published {N} messages' in res.stdout, res.stderr
+    finally:
+        recorder.send_signal(subprocess.signal.SIGINT)
+        out = recorder.communicate(timeout=30)[0]
+    written = list(tmp_path.glob('rec_robot_b_*'))
+    assert len(written) == 1, out
+    counts = {}
+    for rec in bagio.read_messages(written[0]):
+        counts[rec.topic] = counts.get(rec.topic, 0) + 1
+    assert counts == {'/robot_b/tplatform/actuator_state': N}, (counts, out)
+
+
+def test_published_name_moves_platform_topics_only():
+    from tplatform_estimation.nodes.bag_player import published_name
+    assert published_name('/tplatform/electrical', None) == '/tplatform/electrical'
+    assert published_name('/tplatform/electrical', 'robot_b') == '/robot_b/tplatform/electrical'
+    assert published_name('/robot_a/tplatform/pose', '/') == '/tplatform/pose'
+    assert published_name('/diagnostics', '/robot_b') == '/diagnostics'
+
+
+def test_default_bag_names_never_collide(tmp_path):
+    from tplatform_estimation.nodes.recorder import default_bag_path
+    prefix = str(tmp_path / 'self_sensing')
+    first = default_bag_path(prefix, '/', '20260101_120000')
+    assert first == tmp_path / 'self_sensing_20260101_120000'
+    first.mkdir()
+    assert default_bag_path(prefix, '/', '20260101_120000') == tmp_path / 'self_sensing_20260101_120000_2'
+    assert default_bag_path(prefix, '/robot_a/arm', '20260101_120000') == \
+        tmp_path / 'self_sensing_robot_a_arm_20260101_120000'

@@ -7,11 +7,16 @@ scaled by ``--rate``; ``--rate 0`` publishes as fast as possible, and with
 within RELIABLE_DEPTH messages (and within its own subscription depth). Each topic is offered with the QoS it was recorded with, unless
 ``--reliable`` asks for reliable delivery on every topic (pair it with a
 ``qos_overrides`` reliability override on the subscribing node for a lossless replay).
+Topics are published under the names they were recorded with (a bag recorded in the root
+namespace: /tplatform/...); ``--namespace NS`` moves the platform topics (tplatform/...)
+into NS instead, e.g. a root-namespace bag into /robot_b, and leaves the others (/diagnostics)
+as recorded. ``--topics`` takes the recorded names.
 
 Examples:
     ros2 run tplatform_estimation bag_player bags/steps
     ros2 run tplatform_estimation bag_player bags/sine --rate 2 --topics /tplatform/electrical
     ros2 run tplatform_estimation bag_player bags/sine --rate 0 --reliable --wait-for-subscribers 1
+    ros2 run tplatform_estimation bag_player bags/steps --namespace /robot_b
 """
 from __future__ import annotations
 
@@ -25,7 +30,7 @@ from rclpy.duration import Duration
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
 
-from tplatform_core import bagio
+from tplatform_core import bagio, topics
 from tplatform_estimation.nodes.recorder import import_message_type
 
 # Reliable history per topic: how far the player may run ahead of a subscriber
@@ -43,7 +48,11 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     ap.add_argument('bag', type=Path, help='rosbag2 folder (or .mcap / .db3 file)')
     ap.add_argument('--rate', type=float, default=1.0,
                     help='playback speed factor; 0 = as fast as subscribers keep up (default 1)')
-    ap.add_argument('--topics', nargs='+', default=None, help='only these topics (default: all)')
+    ap.add_argument('--topics', nargs='+', default=None,
+                    help='only these topics, by their recorded names (default: all)')
+    ap.add_argument('--namespace', default=None, metavar='NS',
+                    help='publish the platform topics (tplatform/...) under namespace NS '
+                         'instead of the one they were recorded in (default: as recorded)')
     ap.add_argument('--reliable', action='store_true', help='offer every topic as reliable')
     ap.add_argument('--wait-for-subscribers', type=int, default=0, metavar='N',
                     help='wait until every played topic has at least N subscribers (default 0)')
@@ -52,6 +61,15 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     if args.rate < 0:
         ap.error('--rate must be >= 0')
     return args
+
+
+def published_name(topic: str, namespace: str | None) -> str:
+    """The name a recorded ``topic`` is played on: as recorded, or with ``namespace`` given,
+    a platform topic (tplatform/...) moved under that namespace."""
+    if namespace is None:
+        return topic
+    parts = topics.split_qualified(topic)
+    return topic if parts is None else topics.qualified(parts[1], namespace)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -112,7 +130,8 @@ def play(node, args: argparse.Namespace) -> int:
         else:
             qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT if best_effort
                              else ReliabilityPolicy.RELIABLE)
-        pubs[conn.topic] = node.create_publisher(import_message_type(conn.msgtype), conn.topic, qos)
+        pubs[conn.topic] = node.create_publisher(import_message_type(conn.msgtype),
+                                                 published_name(conn.topic, args.namespace), qos)
 
     if args.wait_for_subscribers:
         deadline = time.monotonic() + args.wait_timeout
@@ -174,7 +193,8 @@ def play_records(node, args: argparse.Namespace) -> int:
             qos = QoSProfile(depth=RELIABLE_DEPTH if args.reliable else 1000,
                              reliability=ReliabilityPolicy.RELIABLE if reliable
                              else ReliabilityPolicy.BEST_EFFORT)
-            pubs[rec.topic] = node.create_publisher(cls, rec.topic, qos)
+            pubs[rec.topic] = node.create_publisher(cls, published_name(rec.topic, args.namespace),
+                                                    qos)
         if t_bag0 is None:
             t_bag0 = rec.log_time_ns
         if args.rate > 0:

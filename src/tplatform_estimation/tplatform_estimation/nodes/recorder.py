@@ -6,14 +6,24 @@ is subscribed with the publishers' reliability (reliable only when every
 publisher offers it), so the sensor-data streams match and reliable streams
 lose nothing.
 
-Example:
+Topic names are resolved as the node's own (relative names under its namespace, remapping
+applied), so the default list records the platform of the recorder's namespace:
+/robot_a/tplatform/... with ``-r __ns:=/robot_a``, and /diagnostics, where the statuses of
+every namespace arrive. Without ``output`` the bag is ``<output_prefix>_<namespace>_<local
+time>`` (namespace left out in the root namespace; a suffix _2, _3, ... when that exists
+already), so that runs never collide; a given ``output`` that exists is an error.
+
+Examples:
     ros2 run tplatform_estimation recorder --ros-args -p output:=bags/demo \\
-        -p topics:="['/tplatform/electrical', '/tplatform/pose']"
+        -p topics:="['tplatform/electrical', 'tplatform/pose']"
+    ros2 run tplatform_estimation recorder --ros-args -r __ns:=/robot_a \\
+        -p output_prefix:=bags/robot_a
 """
 from __future__ import annotations
 
 import importlib
 import sys
+import time
 from pathlib import Path
 
 from rclpy.node import Node
@@ -27,20 +37,37 @@ from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.queued import create_draining_subscription
 from tplatform_core.ros.parameters import DeclaredParameters
 
+# Relative: the platform of the recorder's own namespace.
 DEFAULT_TOPICS = (
-    topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC,
-    topics.VOLTAGE_COMMAND_TOPIC, topics.ACTUATOR_STATE_TOPIC, topics.STATE_TOPIC,
-    topics.POSE_TOPIC, topics.TWIST_TOPIC,
-    topics.DIAGNOSTICS_TOPIC,      # what the nodes ran and reported (the demo reads it)
+    *topics.PLATFORM_TOPICS,
+    topics.DIAGNOSTICS,            # what the nodes ran and reported (the demo reads it)
 )
+DEFAULT_PREFIX = 'bags/recording'
 
 RECORDER_PARAMS = ParamTable('recorder', (
-    ParamSpec('output', '', '-', 'Bag folder to create (must not exist); empty: bags/recording_<time>',
-              read_only=True),
-    ParamSpec('topics', DEFAULT_TOPICS, '-', 'Topics to record', item=str, read_only=True),
+    ParamSpec('output', '', '-', 'Bag folder to create (must not exist); empty: a new '
+              '<output_prefix>_<namespace>_<time>', read_only=True),
+    ParamSpec('output_prefix', DEFAULT_PREFIX, '-', 'Start of the bag folder name when output '
+              'is empty', read_only=True),
+    ParamSpec('topics', DEFAULT_TOPICS, '-', 'Topics to record; relative names are resolved '
+              'in the node\'s namespace', item=str, read_only=True),
     ParamSpec('discovery_period', 0.5, 's', 'How often to look for publishers of topics not yet subscribed',
               low=0.05, high=10.0, read_only=True),
 ))
+
+
+def default_bag_path(prefix: str, namespace: str, stamp: str | None = None) -> Path:
+    """``<prefix>_<namespace>_<stamp>`` (stamp: local time YYYYmmdd_HHMMSS; the namespace with
+    '/' as '_', left out in the root namespace) that does not exist yet: a suffix _2, _3, ...
+    when two recorders start in the same second."""
+    stamp = stamp or time.strftime('%Y%m%d_%H%M%S')
+    ns = namespace.strip('/').replace('/', '_')
+    base = f'{prefix}_{ns}_{stamp}' if ns else f'{prefix}_{stamp}'
+    path, k = Path(base), 1
+    while path.exists():
+        k += 1
+        path = Path(f'{base}_{k}')
+    return path
 
 
 def import_message_type(name: str) -> type:
@@ -53,19 +80,30 @@ class Recorder(Node):
     def __init__(self) -> None:
         super().__init__('recorder')
         self.params = DeclaredParameters(self, RECORDER_PARAMS)
-        out = self.params['output'] or f'bags/recording_{self.get_clock().now().nanoseconds // 10**9}'
-        self.path = Path(out)
+        out = self.params['output']
+        self.path = Path(out) if out else default_bag_path(self.params['output_prefix'],
+                                                           self.get_namespace())
+        self.topics = [self._resolve(t) for t in self.params['topics']]
         self.bag = bagio.BagWriter(self.path)
         self.bag.__enter__()
         self.counts: dict[str, int] = {}
         self._subs = {}
         self._discover()
         self.create_timer(self.params['discovery_period'], self._discover)
-        self.get_logger().info(f'recording {len(self.params["topics"])} topics to {self.path}')
+        self.get_logger().info(f'recording {len(self.topics)} topics to {self.path}: '
+                               + ', '.join(self.topics))
+
+    def _resolve(self, topic: str) -> str:
+        """The fully qualified name of a ``topics`` entry, as a subscription of this node has it."""
+        try:
+            return self.resolve_topic_name(topic)
+        except Exception as exc:  # noqa: BLE001 - rclpy raises RCLError or its own types
+            raise ParameterError(f'recorder: topics: {topic!r} is not a valid topic name '
+                                 f'({exc})') from None
 
     def _discover(self) -> None:
         types = dict(self.get_topic_names_and_types())
-        for topic in self.params['topics']:
+        for topic in self.topics:
             if topic in self._subs or topic not in types:
                 continue
             msgtype = types[topic][0]
