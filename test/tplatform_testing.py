@@ -61,3 +61,25 @@ class Capture:
 
     def get_subscription_count(self) -> int:
         return 1
+
+
+def copy_into_namespaces(source: Path, dest: Path, namespaces: list[str]) -> Path:
+    """A copy of bag ``source`` whose platform topics (/tplatform/...) are recorded once under
+    each of ``namespaces`` (as a recorder in /robot_a writes them), bytes and log times
+    unchanged; other topics once, as they were."""
+    from rosbags.highlevel import AnyReader
+    from tplatform_core import bagio, topics
+
+    with AnyReader([Path(source)], default_typestore=bagio.typestore()) as reader, \
+            bagio.BagWriter(dest) as out:
+        names: dict[str, list[str]] = {}
+        for conn in reader.connections:
+            parts = topics.split_qualified(conn.topic)
+            names[conn.topic] = ([topics.qualified(parts[1], ns) for ns in namespaces]
+                                 if parts is not None else [conn.topic])
+            for name in names[conn.topic]:
+                out.add_topic(name, conn.msgtype, sensor_data=True)
+        for conn, log_time, raw in reader.messages():
+            for name in names[conn.topic]:
+                out.write_raw(name, bytes(raw), log_time)
+    return dest

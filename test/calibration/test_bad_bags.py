@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tplatform_testing import copy_into_namespaces
 from tplatform_estimation.calibration.bagdata import BadBagError, load_calibration_bag
 from tplatform_estimation.calibration.length_map_step import fit_length_map_step
 from tplatform_estimation.calibration.pipeline import CalibrationError, resolve_start_file
@@ -61,6 +62,15 @@ def test_bag_without_sensing_excitation_is_refused_by_step_1(experiment, tmp_pat
     data = load_calibration_bag(bag, short_checks)
     with pytest.raises(BadBagError, match=r'no sensing excitation on actuator 1: only 0\.0 %'):
         fit_length_map_step(data)
+
+
+def test_bag_of_two_namespaces_needs_one_chosen(experiment, tmp_path, short_checks, synth):
+    root = synth.write_experiment_bag(tmp_path / 'root', experiment)
+    two = copy_into_namespaces(root, tmp_path / 'two', ['/robot_a', '/robot_b'])
+    with pytest.raises(BadBagError, match=r'several namespaces \(/robot_a, /robot_b\)'):
+        load_calibration_bag(two, short_checks)
+    data = load_calibration_bag(two, short_checks, namespace='robot_a')
+    assert np.array_equal(data.t_camera, load_calibration_bag(root, short_checks).t_camera)
 
 
 def test_missing_bag_is_refused(tmp_path):

@@ -6,7 +6,7 @@ import json
 import numpy as np
 import pytest
 
-from tplatform_testing import ROOT
+from tplatform_testing import ROOT, copy_into_namespaces
 from tplatform_core import bagio
 from tplatform_core import topics
 from tplatform_estimation.cli import evaluate as evaluate_cli
@@ -48,6 +48,20 @@ def test_slice_keeps_the_recorded_messages(steps_slice):
     assert rec.blocks == len([m for m in part if m.topic == topics.ELECTRICAL_TOPIC])
     assert np.all(np.diff(rec.stamp_ns) == 1_000_000) and np.all(np.diff(rec.t_camera) > 0)
     assert rec.q_camera.shape == (rec.t_camera.shape[0], 3) and 2.4 < rec.duration <= 2.5
+
+
+def test_a_bag_recorded_in_a_namespace_reads_like_the_root_one(steps_slice, tmp_path):
+    root = load_recording(steps_slice[0])
+    one = load_recording(copy_into_namespaces(steps_slice[0], tmp_path / 'steps_a', ['/robot_a']))
+    assert one.blocks == root.blocks and np.array_equal(one.stamp_ns, root.stamp_ns)
+    assert np.array_equal(one.q_camera, root.q_camera)
+    two = copy_into_namespaces(steps_slice[0], tmp_path / 'steps_ab', ['/robot_a', 'robot_b'])
+    with pytest.raises(RecordingError, match=r'several namespaces \(/robot_a, /robot_b\)'):
+        load_recording(two)
+    chosen = load_recording(two, namespace='robot_b')
+    assert np.array_equal(chosen.stamp_ns, root.stamp_ns)
+    with pytest.raises(RecordingError, match='no /robot_c/tplatform/electrical topic'):
+        load_recording(two, namespace='/robot_c')
 
 
 def test_chain_makes_the_node_calls_in_node_order(steps_slice, inputs_and_map):

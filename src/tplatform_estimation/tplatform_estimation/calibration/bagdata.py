@@ -1,10 +1,11 @@
 """Reading a calibration bag into arrays, and refusing bags that cannot calibrate anything.
 
-A calibration recording (paper Section V-B, Fig. 5) has three topics:
+A calibration recording (paper Section V-B, Fig. 5) has three topics, under the
+namespace it was recorded in (/tplatform/... in the root namespace, /robot_a/tplatform/...):
 
-* ``/tplatform/electrical``: blocks of 10 kHz voltage/current samples (the RLS input);
-* ``/tplatform/applied_voltage``: the drive voltage actually applied (1 kHz);
-* ``/tplatform/ground_truth``: the camera's q and optical l_DE (120 fps).
+* ``tplatform/electrical``: blocks of 10 kHz voltage/current samples (the RLS input);
+* ``tplatform/applied_voltage``: the drive voltage actually applied (1 kHz);
+* ``tplatform/ground_truth``: the camera's q and optical l_DE (120 fps).
 
 :func:`load_calibration_bag` returns a :class:`CalibrationData` with times in seconds
 from the first electrical sample, and raises :class:`BadBagError` (a ValueError whose
@@ -25,7 +26,7 @@ from pathlib import Path
 import numpy as np
 from rosbags.highlevel import AnyReader
 
-from tplatform_core.topics import APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC
+from tplatform_core import topics
 from tplatform_core.bagio import BagError, read_messages, stamp_ns, typestore
 from tplatform_core.params import ParamSpec, ParamTable
 
@@ -107,37 +108,45 @@ def bag_digest(path: str | Path) -> str:
     return h.hexdigest()
 
 
-def load_calibration_bag(path: str | Path, checks: dict | None = None) -> CalibrationData:
+def load_calibration_bag(path: str | Path, checks: dict | None = None, *,
+                         namespace: str | None = None) -> CalibrationData:
     """Read and check a calibration bag (see the module docstring). ``checks`` overrides
-    :data:`BAG_CHECK_PARAMS` values. Raises :class:`BadBagError` with the reason."""
+    :data:`BAG_CHECK_PARAMS` values; ``namespace``: the one whose topics to read (None: the
+    one the bag holds). Raises :class:`BadBagError` with the reason."""
     limits = BAG_CHECK_PARAMS.validate(dict(checks or {}), partial=True)
     limits = {**BAG_CHECK_PARAMS.defaults(), **limits}
     path = Path(path)
     try:
-        topics = _topics_of(path)
+        present = _topics_of(path)
     except BagError as exc:
         raise BadBagError(f'calibration bag {path}: {exc}') from None
-    need = {GROUND_TRUTH_TOPIC: 'the camera\'s q and lengths (kinematic, dynamic and noise fits)',
-            ELECTRICAL_TOPIC: 'voltage/current samples (RLS capacitance, length map, model input)'}
+    try:
+        ns = topics.bag_namespace(present, namespace)
+    except topics.NamespaceError as exc:
+        raise BadBagError(f'calibration bag {path}: {exc}') from None
+    electrical, truth, applied = (topics.qualified(t, ns) for t in
+                                  (topics.ELECTRICAL, topics.GROUND_TRUTH, topics.APPLIED_VOLTAGE))
+    need = {truth: 'the camera\'s q and lengths (kinematic, dynamic and noise fits)',
+            electrical: 'voltage/current samples (RLS capacitance, length map, model input)'}
     for topic, why in need.items():
-        if topic not in topics:
+        if topic not in present:
             raise BadBagError(f'calibration bag {path} has no {topic} topic; calibration needs '
-                              f'{why}. Topics in the bag: {", ".join(sorted(topics)) or "none"}')
+                              f'{why}. Topics in the bag: {", ".join(sorted(present)) or "none"}')
     elec_t, seqs, periods, volts, amps = [], [], [], [], []
     app_t, app_v, cam_t, cam_q, cam_l = [], [], [], [], []
-    wanted = [ELECTRICAL_TOPIC, GROUND_TRUTH_TOPIC]
-    if APPLIED_VOLTAGE_TOPIC in topics:
-        wanted.append(APPLIED_VOLTAGE_TOPIC)
+    wanted = [electrical, truth]
+    if applied in present:
+        wanted.append(applied)
     try:
         for rec in read_messages(path, wanted):
             msg = rec.msg
-            if rec.topic == ELECTRICAL_TOPIC:
+            if rec.topic == electrical:
                 elec_t.append(stamp_ns(msg.header.stamp))
                 seqs.append(int(msg.first_sequence))
                 periods.append(float(msg.sample_period))
                 volts.append((np.asarray(msg.voltage_1, float), np.asarray(msg.voltage_2, float)))
                 amps.append((np.asarray(msg.current_1, float), np.asarray(msg.current_2, float)))
-            elif rec.topic == GROUND_TRUTH_TOPIC:
+            elif rec.topic == truth:
                 cam_t.append(stamp_ns(msg.header.stamp))
                 cam_q.append(np.asarray(msg.q, float))
                 cam_l.append(np.asarray(msg.length, float))
@@ -147,7 +156,7 @@ def load_calibration_bag(path: str | Path, checks: dict | None = None) -> Calibr
     except BagError as exc:
         raise BadBagError(f'calibration bag {path}: {exc}') from None
     if not elec_t:
-        raise BadBagError(f'calibration bag {path}: {ELECTRICAL_TOPIC} has no messages')
+        raise BadBagError(f'calibration bag {path}: {electrical} has no messages')
     # blocks in sequence order (a recording may interleave); drop exact duplicates
     order = np.argsort(np.asarray(seqs), kind='stable')
     seq_arr = np.asarray(seqs, dtype=np.int64)[order]

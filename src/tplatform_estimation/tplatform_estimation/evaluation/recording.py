@@ -94,15 +94,25 @@ def scenario_name(path: Path) -> str:
 
 
 def load_recording(path: str | Path, *, require_truth: bool = True,
-                   max_duration: float | None = None) -> Recording:
+                   max_duration: float | None = None, namespace: str | None = None) -> Recording:
     """Read a bag written by ``simulate``, ``recorder`` or ``ros2 bag record``.
 
     ``max_duration`` [s] keeps only the electrical blocks (and frames) of the first
-    that many seconds (a slice for quick runs and tests). Raises RecordingError when
-    the bag has no electrical blocks or, with ``require_truth``, no camera frames.
+    that many seconds (a slice for quick runs and tests). ``namespace``: the one whose
+    platform topics to read (/tplatform/... in the root namespace, /robot_a/tplatform/...);
+    None: the one namespace the bag holds (topics.bag_namespace). Raises RecordingError
+    when the bag has no electrical blocks or, with ``require_truth``, no camera frames,
+    or holds several namespaces and none was chosen.
     """
     path = Path(path)
-    names = [topics.ELECTRICAL_TOPIC, topics.APPLIED_VOLTAGE_TOPIC, topics.GROUND_TRUTH_TOPIC]
+    present = _topics_of(path)
+    try:
+        ns = topics.bag_namespace(present, namespace)
+    except topics.NamespaceError as exc:
+        raise RecordingError(f'bag {path}: {exc}') from None
+    electrical, applied, truth = (topics.qualified(t, ns) for t in
+                                  (topics.ELECTRICAL, topics.APPLIED_VOLTAGE, topics.GROUND_TRUTH))
+    names = [electrical, applied, truth]
     first_seq: list[int] = []
     stamps: list[int] = []
     periods: list[float] = []
@@ -113,18 +123,17 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     cam_t: list[float] = []
     cam_q: list[np.ndarray] = []
     cam_l: list[np.ndarray] = []
-    present = _topics_of(path)
     wanted = [t for t in names if t in present]
-    if topics.ELECTRICAL_TOPIC not in present:
-        raise RecordingError(f'bag {path} has no {topics.ELECTRICAL_TOPIC} topic: nothing to '
+    if electrical not in present:
+        raise RecordingError(f'bag {path} has no {electrical} topic: nothing to '
                              f'evaluate (it has: {", ".join(sorted(present)) or "no topics"})')
-    if require_truth and topics.GROUND_TRUTH_TOPIC not in present:
-        raise RecordingError(f'bag {path} has no {topics.GROUND_TRUTH_TOPIC} topic: errors need '
+    if require_truth and truth not in present:
+        raise RecordingError(f'bag {path} has no {truth} topic: errors need '
                              'the camera')
     end_ns = None
     for rec in bagio.read_messages(path, topics=wanted):
         msg = rec.msg
-        if rec.topic == topics.ELECTRICAL_TOPIC:
+        if rec.topic == electrical:
             s = bagio.stamp_ns(msg.header.stamp)
             if max_duration is not None:
                 if end_ns is None:
@@ -136,7 +145,7 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
             periods.append(float(msg.sample_period))
             volts.append(np.stack([np.asarray(msg.voltage_1, float), np.asarray(msg.voltage_2, float)]))
             amps.append(np.stack([np.asarray(msg.current_1, float), np.asarray(msg.current_2, float)]))
-        elif rec.topic == topics.APPLIED_VOLTAGE_TOPIC:
+        elif rec.topic == applied:
             app_t.append(bagio.stamp_ns(msg.header.stamp) * 1e-9)
             app_v.append(np.asarray(msg.voltage, float))
         else:
