@@ -263,11 +263,10 @@ def launch_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun
     (the recorder, writing workdir/bag, only with ``case.recorder``)."""
 
     desc = load_launch(launch_file(), {'scenario': case.scenario, 'model': case.model,
-                                       'bag': str(workdir / 'bag')})
+                                       'bag': str(workdir / 'bag'),
+                                       'record': 'true' if case.recorder else 'false'})
     runs = []
     for action in desc.nodes:
-        if action.executable == 'recorder' and not case.recorder:
-            continue
         name = action.name or action.executable
         argv = [str(executable_path(action)), *action.ros_arguments(), *stream_args(case, name)]
         runs.append(NodeRun(name, argv, workdir / 'logs' / f'{name}.log', env))

@@ -1,9 +1,41 @@
-# The live self-sensing system: simulated amplifier + plant, actuator-level RLS,
-# system-level EKF, and a recorder so that every run leaves a bag behind.
-#   robot PC:    ros2 launch tplatform_estimation self_sensing.launch.yaml scenario:=steps
+# The live self-sensing system: the simulated amplifier + plant (or, with sim:=false, the real
+# amplifier driver started on its own), actuator-level RLS, system-level EKF and, with
+# record:=true, a recorder; every node in one namespace, so two platforms run side by side.
+#   robot PC:     ros2 launch tplatform_estimation self_sensing.launch.yaml scenario:=steps
+#                 ros2 launch tplatform_estimation self_sensing.launch.yaml sim:=false namespace:=robot_a
 #   this machine: ./tplatform demo --scenario steps   (reads this same file)
-# On the real robot, replace the amplifier_sim node by the amplifier driver.
+# Topics are relative to the namespace: /tplatform/electrical ... with the default (root)
+# namespace, /robot_a/tplatform/electrical ... with namespace:=robot_a; /diagnostics is shared.
 launch:
+- arg:
+    name: sim
+    default: "true"
+    description: >-
+      true: amplifier_sim simulates the amplifier and the platform; false: no simulator, the
+      real amplifier driver publishes tplatform/electrical in the same namespace
+- arg:
+    name: namespace
+    default: ""
+    description: >-
+      namespace of every node (robot_a or /robot_a); empty: the root namespace, topics /tplatform/...
+- arg:
+    name: record
+    default: "false"
+    description: >-
+      true: a recorder writes the namespace's topics and /diagnostics to a bag; off by
+      default, since a robot runs for hours (about 0.6 GB/h) and the recorder costs CPU
+- arg:
+    name: bag
+    default: ""
+    description: >-
+      folder of the bag the recorder writes (must not exist); empty: a new
+      bags/self_sensing_<namespace>_<time>
+- arg:
+    name: use_sim_time
+    default: "false"
+    description: >-
+      use_sim_time parameter of every node: true makes them follow /clock (the simulator
+      then needs a /clock source too, since it paces on the node clock)
 - arg:
     name: scenario
     default: sine
@@ -13,46 +45,64 @@ launch:
     default: "1"
     description: random seed of the simulated noise
 - arg:
-    name: bag
-    default: bags/demo
-    description: folder of the bag that the recorder writes (must not exist)
-- arg:
     name: model
     default: EKF2
     description: pose estimator model (EKF2 or EKF3)
-- node:
-    pkg: tplatform_hw_sim
-    exec: amplifier_sim
-    name: amplifier_sim
-    output: screen
-    param:
-    - from: $(find-pkg-share tplatform_hw_sim)/config/hw_sim/amplifier_sim.yaml
-    - name: scenario
-      value: $(var scenario)
-    - name: seed
-      value: $(var seed)
-- node:
-    pkg: tplatform_estimation
-    exec: capacitance_estimator
-    name: capacitance_estimator
-    output: screen
-    param:
-    - from: $(find-pkg-share tplatform_estimation)/config/estimation/capacitance_estimator.yaml
-- node:
-    pkg: tplatform_estimation
-    exec: pose_estimator
-    name: pose_estimator
-    output: screen
-    param:
-    # the node reads the installed calibration by itself (parameter calibration: auto)
-    - from: $(find-pkg-share tplatform_estimation)/config/estimation/pose_estimator.yaml
-    - name: model
-      value: $(var model)
-- node:
-    pkg: tplatform_estimation
-    exec: recorder
-    name: recorder
-    output: screen
-    param:
-    - name: output
-      value: $(var bag)
+- arg:
+    name: integrator
+    default: auto
+    description: pose estimator integrator (auto = the model's Table I integrator, fwe, rk4, rk45)
+- group:
+    children:
+    - push-ros-namespace:
+        namespace: $(var namespace)
+    - node:
+        if: $(var sim)
+        pkg: tplatform_hw_sim
+        exec: amplifier_sim
+        name: amplifier_sim
+        output: screen
+        param:
+        - from: $(find-pkg-share tplatform_hw_sim)/config/hw_sim/amplifier_sim.yaml
+        - name: scenario
+          value: $(var scenario)
+        - name: seed
+          value: $(var seed)
+        - name: use_sim_time
+          value: $(var use_sim_time)
+    - node:
+        pkg: tplatform_estimation
+        exec: capacitance_estimator
+        name: capacitance_estimator
+        output: screen
+        param:
+        - from: $(find-pkg-share tplatform_estimation)/config/estimation/capacitance_estimator.yaml
+        - name: use_sim_time
+          value: $(var use_sim_time)
+    - node:
+        pkg: tplatform_estimation
+        exec: pose_estimator
+        name: pose_estimator
+        output: screen
+        param:
+        # the node reads the installed calibration by itself (parameter calibration: auto)
+        - from: $(find-pkg-share tplatform_estimation)/config/estimation/pose_estimator.yaml
+        - name: model
+          value: $(var model)
+        - name: integrator
+          value: $(var integrator)
+        - name: use_sim_time
+          value: $(var use_sim_time)
+    - node:
+        if: $(var record)
+        pkg: tplatform_estimation
+        exec: recorder
+        name: recorder
+        output: screen
+        param:
+        - name: output
+          value: $(var bag)
+        - name: output_prefix
+          value: bags/self_sensing
+        - name: use_sim_time
+          value: $(var use_sim_time)
