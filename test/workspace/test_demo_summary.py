@@ -179,3 +179,63 @@ def test_read_bag_of_a_run_that_wrote_none(tmp_path):
     text = _text(demo.explain_no_estimate(RunRecord(content.counts, 0, {}, _exits(), _logs(),
                                                     content.problems)))
     assert 'bag: ' in text and 'was not written' in text
+
+
+# --------------------------------------------------------------------------- in a namespace
+
+def test_a_run_in_a_namespace_reads_its_own_topics_and_statuses():
+    ns_topics = [topics.qualified(t, 'robot_a') for t in
+                 (topics.ELECTRICAL, topics.ACTUATOR_STATE, topics.STATE, topics.POSE,
+                  topics.GROUND_TRUTH)]
+    counts = {**{t: 100 for t in ns_topics}, demo.DIAGNOSTICS_TOPIC: 5,
+              topics.qualified(topics.ACTUATOR_STATE, 'robot_a'): 0}
+    statuses = [Status('robot_a/pose_estimator: filter', 1, 'not initialised', {'messages_total': '0'}),
+                Status('robot_a/capacitance_estimator: input /robot_a/tplatform/electrical', 2,
+                       'no input for 9 s'),
+                # the other platform's, on the shared /diagnostics: not this run's
+                Status('pose_estimator: filter', 0, 'ok', {'messages_total': '999'}),
+                Status('capacitance_estimator: actuator 1', 0, 'valid')]
+    rec = RunRecord(counts, 0, {s.name: s for s in statuses}, _exits(), _logs(), (), '/robot_a')
+    assert rec.filter_status.message == 'not initialised'
+    text = _text(demo.explain_no_estimate(rec))
+    assert '100 /robot_a/tplatform/state messages' in text
+    assert 'pose_estimator never received /robot_a/tplatform/actuator_state' in text
+    assert 'robot_a/capacitance_estimator: input /robot_a/tplatform/electrical: ERROR' in text
+    assert 'capacitance_estimator: actuator 1: OK' not in text
+    assert '/robot_a/tplatform/pose 100' in demo.counts_line(rec)
+
+
+def test_read_bag_takes_the_namespace_of_the_run(tmp_path):
+    store = bagio.typestore()
+    path = tmp_path / 'bag'
+    mine, other = topics.qualified(topics.STATE, '/robot_a'), topics.qualified(topics.STATE)
+    with bagio.BagWriter(path) as bag:
+        for topic in (mine, other):
+            bag.add_topic(topic, 'tplatform_interfaces/msg/PlatformState')
+        bag.write(mine, _state(store, 10**9, valid=True), 10**9)
+        for k in range(3):
+            bag.write(other, _state(store, 10**9 + k, valid=True), 10**9 + k)
+    assert demo.read_bag(path, '/robot_a').valid_states == 1
+    assert demo.read_bag(path).valid_states == 3
+
+
+def test_options_become_launch_arguments(tmp_path):
+    args = demo.parser().parse_args(['--namespace', 'robot_a', '--no-sim', '--use-sim-time',
+                                     '--integrator', 'rk45', '--seed', '3'])
+    assert demo.launch_overrides(args, tmp_path / 'bag') == {
+        'bag': str(tmp_path / 'bag'), 'record': 'true', 'seed': '3', 'integrator': 'rk45',
+        'namespace': 'robot_a', 'sim': 'false', 'use_sim_time': 'true'}
+    plain = demo.parser().parse_args([])
+    assert demo.launch_overrides(plain, tmp_path / 'b') == {'bag': str(tmp_path / 'b'),
+                                                            'record': 'true'}
+
+
+def test_help_lists_the_launch_options_and_sim_time_needs_no_sim(capsys):
+    text = demo.parser().format_help()
+    for option in ('--namespace', '--no-sim', '--use-sim-time', '--integrator', '--seed',
+                   'examples:', './tplatform demo --namespace robot_a'):
+        assert option in text, option
+    import pytest
+    with pytest.raises(SystemExit):
+        demo.main(['--use-sim-time'])
+    assert '--use-sim-time needs --no-sim' in capsys.readouterr().err

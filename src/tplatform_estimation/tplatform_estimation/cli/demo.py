@@ -8,6 +8,10 @@ as the node reports them), the messages the bag holds, and the pose RMS error of
 the live estimate against the simulated camera, with the paths of the bag and the
 plot it wrote. A run without a valid estimate says why (a node that died, an input
 that never arrived, the filter's last diagnostics) and exits with code 1.
+
+With ``--namespace robot_a`` every node runs in /robot_a (topics /robot_a/tplatform/...,
+statuses robot_a/pose_estimator: ...) and the summary reads that namespace's topics and
+statuses from the bag.
 """
 from __future__ import annotations
 
@@ -24,9 +28,9 @@ from typing import Any
 from rosbags.highlevel import AnyReader
 import numpy as np
 
-from tplatform_core import bagio
-from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, DIAGNOSTICS_TOPIC, ELECTRICAL_TOPIC,
-                                   GROUND_TRUTH_TOPIC, POSE_TOPIC, STATE_TOPIC)
+from tplatform_core import bagio, topics
+from tplatform_core.ros.diagnostics import qualified_node_name, status_name
+from tplatform_core.topics import DIAGNOSTICS_TOPIC
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
@@ -34,7 +38,8 @@ LAUNCH_FILE = 'self_sensing.launch.yaml'
 
 POSE_NODE = 'pose_estimator'
 RLS_NODE = 'capacitance_estimator'
-FILTER_STATUS = f'{POSE_NODE}: filter'
+FILTER_TASK = 'filter'
+FILTER_STATUS = status_name('/', POSE_NODE, FILTER_TASK)      # in the root namespace
 STARTUP_LINE = 'estimating [q; q_dot] with'
 STARTED_MARK = '[INFO]'
 NOT_REPORTED = 'not reported'
@@ -169,18 +174,24 @@ class RunRecord:
     """What a demo run left behind, as the summary and the explanation read it."""
 
     counts: Mapping[str, int]            # messages per topic in the bag
-    valid_states: int                    # /tplatform/state messages with valid true
+    valid_states: int                    # tplatform/state messages with valid true
     statuses: Mapping[str, Status]       # the last diagnostics status of each name
     exits: Sequence[NodeExit] = ()
     logs: Mapping[str, str] = field(default_factory=dict)   # node -> its log text
     bag_problems: Sequence[str] = ()     # the bag is missing or partly unreadable
+    namespace: str = '/'                 # of the nodes (launch argument namespace)
+
+    def topic(self, name: str) -> str:
+        """The fully qualified name of a topic of topics (tplatform/state) in the run's namespace."""
+        return topics.qualified(name, self.namespace)
 
     def count(self, topic: str) -> int:
-        return int(self.counts.get(topic, 0))
+        """Messages in the bag of ``topic``: a relative name is taken in the run's namespace."""
+        return int(self.counts.get(self.topic(topic), 0))
 
     @property
     def filter_status(self) -> Status | None:
-        return self.statuses.get(FILTER_STATUS)
+        return self.statuses.get(status_name(self.namespace, POSE_NODE, FILTER_TASK))
 
     def started(self, node: str) -> bool:
         """Whether the node got as far as logging (its first INFO line comes once it runs)."""
@@ -242,9 +253,10 @@ def ran_lines(rec: RunRecord) -> list[str]:
 
 
 def counts_line(rec: RunRecord) -> str:
-    return (f'messages: {STATE_TOPIC} {rec.count(STATE_TOPIC)} ({rec.valid_states} valid), '
-            f'{POSE_TOPIC} {rec.count(POSE_TOPIC)}, {ACTUATOR_STATE_TOPIC} '
-            f'{rec.count(ACTUATOR_STATE_TOPIC)}, camera frames {rec.count(GROUND_TRUTH_TOPIC)}')
+    return (f'messages: {rec.topic(topics.STATE)} {rec.count(topics.STATE)} '
+            f'({rec.valid_states} valid), {rec.topic(topics.POSE)} {rec.count(topics.POSE)}, '
+            f'{rec.topic(topics.ACTUATOR_STATE)} {rec.count(topics.ACTUATOR_STATE)}, '
+            f'camera frames {rec.count(topics.GROUND_TRUTH)}')
 
 
 # --------------------------------------------------------------------------- why no estimate
@@ -270,8 +282,9 @@ def not_started_lines(rec: RunRecord) -> list[str]:
 
 
 def rls_lines(rec: RunRecord) -> list[str]:
-    """Why no /tplatform/actuator_state arrived: capacitance_estimator's last statuses."""
-    rls = [s for name, s in sorted(rec.statuses.items()) if name.startswith(f'{RLS_NODE}:')]
+    """Why no tplatform/actuator_state arrived: capacitance_estimator's last statuses."""
+    prefix = f'{qualified_node_name(rec.namespace, RLS_NODE)}:'
+    rls = [s for name, s in sorted(rec.statuses.items()) if name.startswith(prefix)]
     if rls:
         return [f'  {s.name}: {s.level_name}: {s.message}' for s in rls]
     if DIAGNOSTICS_TOPIC not in rec.counts:
@@ -280,11 +293,11 @@ def rls_lines(rec: RunRecord) -> list[str]:
 
 
 def received_input(rec: RunRecord) -> bool:
-    """Whether pose_estimator got /tplatform/actuator_state: its own count when it reported
+    """Whether pose_estimator got tplatform/actuator_state: its own count when it reported
     one, else the bag's."""
     status = rec.filter_status
     received = to_int(status.values.get('messages_total')) if status is not None else None
-    return received > 0 if received is not None else rec.count(ACTUATOR_STATE_TOPIC) > 0
+    return received > 0 if received is not None else rec.count(topics.ACTUATOR_STATE) > 0
 
 
 def ran(rec: RunRecord, node: str) -> bool:
@@ -296,10 +309,13 @@ def input_lines(rec: RunRecord) -> list[str]:
     """When pose_estimator ran but got no input: what capacitance_estimator reported."""
     if not ran(rec, POSE_NODE) or received_input(rec):
         return []
-    lines = [f'{POSE_NODE} never received {ACTUATOR_STATE_TOPIC}; {RLS_NODE} reported:']
+    lines = [f'{POSE_NODE} never received {rec.topic(topics.ACTUATOR_STATE)}; {RLS_NODE} reported:']
     lines += rls_lines(rec)
-    if rec.counts and rec.count(ELECTRICAL_TOPIC) == 0:
-        lines.append(f'  the bag has no {ELECTRICAL_TOPIC} either: amplifier_sim published nothing')
+    if rec.counts and rec.count(topics.ELECTRICAL) == 0:
+        source = ('amplifier_sim' if any(ex.node == 'amplifier_sim' for ex in rec.exits)
+                  else 'the amplifier driver (no simulator started)')
+        lines.append(f'  the bag has no {rec.topic(topics.ELECTRICAL)} either: '
+                     f'{source} published nothing')
     return lines
 
 
@@ -322,8 +338,9 @@ def filter_lines(rec: RunRecord) -> list[str]:
 def explain_no_estimate(rec: RunRecord) -> list[str]:
     """Why a run published no valid estimate: dead nodes, a missing input, the filter's
     last report. Plain text lines, most telling first."""
-    lines = [f'no valid estimate: {rec.count(STATE_TOPIC)} {STATE_TOPIC} messages, '
-             f'{rec.valid_states} of them valid; {rec.count(POSE_TOPIC)} {POSE_TOPIC} messages']
+    lines = [f'no valid estimate: {rec.count(topics.STATE)} {rec.topic(topics.STATE)} messages, '
+             f'{rec.valid_states} of them valid; {rec.count(topics.POSE)} '
+             f'{rec.topic(topics.POSE)} messages']
     lines += [f'bag: {p}' for p in rec.bag_problems]
     lines += exit_lines(rec)
     lines += not_started_lines(rec)
@@ -364,27 +381,30 @@ def bag_topic_counts(bag: Path) -> dict[str, int] | None:
         return None
 
 
-def read_bag(bag: Path) -> BagContent:
-    """Message counts, valid states, camera and estimated poses, last diagnostics."""
+def read_bag(bag: Path, namespace: str = '/') -> BagContent:
+    """Message counts, valid states, camera and estimated poses (of the platform in
+    ``namespace``), last diagnostics."""
     content = BagContent()
     if not bag.exists():
         content.problems.append(f'{bag} was not written (see the recorder\'s log)')
         return content
     indexed = bag_topic_counts(bag)
-    decoded = (GROUND_TRUTH_TOPIC, STATE_TOPIC, DIAGNOSTICS_TOPIC)
-    topics = None if indexed is None else [t for t in decoded if t in indexed]
+    camera = topics.qualified(topics.GROUND_TRUTH, namespace)
+    state = topics.qualified(topics.STATE, namespace)
+    decoded = (camera, state, DIAGNOSTICS_TOPIC)
+    wanted = None if indexed is None else [t for t in decoded if t in indexed]
     counts: dict[str, int] = {}
     arrays = []
     try:
-        for rec in bagio.read_messages(bag, topics=topics, problems=content.problems):
+        for rec in bagio.read_messages(bag, topics=wanted, problems=content.problems):
             counts[rec.topic] = counts.get(rec.topic, 0) + 1
             if rec.topic == DIAGNOSTICS_TOPIC:
                 arrays.append(rec.msg)
                 continue
-            if rec.topic not in (GROUND_TRUTH_TOPIC, STATE_TOPIC):
+            if rec.topic not in (camera, state):
                 continue
             t = bagio.stamp_ns(rec.msg.header.stamp) * 1e-9
-            if rec.topic == GROUND_TRUTH_TOPIC:
+            if rec.topic == camera:
                 content.t_camera.append(t)
                 content.q_camera.append(np.asarray(rec.msg.q))
             elif rec.msg.valid:
@@ -401,7 +421,7 @@ def read_bag(bag: Path) -> BagContent:
 # --------------------------------------------------------------------------- the summary
 
 def pose_error_lines(content: BagContent, out: Path) -> list[str]:
-    """Pose RMS error of the valid /tplatform/state against /tplatform/ground_truth; writes the plot."""
+    """Pose RMS error of the valid tplatform/state against tplatform/ground_truth; writes the plot."""
 
     order = np.argsort(content.t_est)
     t_est, q_est = np.asarray(content.t_est)[order], np.asarray(content.q_est)[order]
@@ -437,13 +457,16 @@ def plot_poses(t_camera: Any, q_camera: Any, t_est: Any, q_est: Any, err: Any, o
     return png
 
 
-def summarise(bag: Path, out: Path, runs: Sequence[Running]) -> int:
+def summarise(bag: Path, out: Path, runs: Sequence[Running], namespace: str = '/',
+              sim: bool = True) -> int:
     """Print what ran, the message counts and the pose error (or why there is none);
-    0 when valid estimates were compared with the camera and no node died."""
-    content = read_bag(bag)
+    0 when valid estimates were compared with the camera and no node died. Without the
+    simulator (``sim`` false) a run without camera frames is not a failure: the driver has
+    no camera, so there is nothing to compare with."""
+    content = read_bag(bag, namespace)
     rec = RunRecord(content.counts, content.valid_states, content.statuses,
                     [NodeExit(r.node, r.proc.poll(), r.died) for r in runs],
-                    {r.node: read_log(r.log) for r in runs}, content.problems)
+                    {r.node: read_log(r.log) for r in runs}, content.problems, namespace)
     print('\n=== T-Platform self-sensing demo ===')
     for line in ran_lines(rec) + [counts_line(rec)] + stop_notes(rec):
         print(line)
@@ -453,9 +476,13 @@ def summarise(bag: Path, out: Path, runs: Sequence[Running]) -> int:
         print(f'bag:  {bag}\nlogs: {out / "logs"}')
         return 1
     if not content.t_camera:
-        print(f'demo: the simulated camera published no {GROUND_TRUTH_TOPIC}: nothing to compare')
+        camera = rec.topic(topics.GROUND_TRUTH)
+        print(f'demo: the simulated camera published no {camera}: nothing to compare'
+              if sim else f'demo: no {camera} (no simulator): pose error not measured')
+        for line in exit_lines(rec):
+            print(line)
         print(f'bag:  {bag}')
-        return 1
+        return 1 if sim or any(ex.died for ex in rec.exits) else 0
     for line in pose_error_lines(content, out) + exit_lines(rec):
         print(line)
     print(f'bag:  {bag}')
@@ -464,37 +491,79 @@ def summarise(bag: Path, out: Path, runs: Sequence[Running]) -> int:
 
 # --------------------------------------------------------------------------- command line
 
+EPILOG = """\
+The options are the launch file's arguments (sim, namespace, use_sim_time, scenario, seed,
+model, integrator; default: the launch file's); record is always true and bag the run's own
+folder, since the summary reads that bag.
+
+examples:
+  ./tplatform demo --scenario steps --duration 40 --model EKF3
+  ./tplatform demo --namespace robot_a --integrator rk45 --seed 3
+  ./tplatform demo --no-sim --duration 60     # while the driver (or bag_player BAG) publishes
+"""
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog='tplatform demo', description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-        epilog='example:\n  ./tplatform demo --scenario steps --duration 40 --model EKF3')
+        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EPILOG)
     ap.add_argument('--scenario', default=None, help='amplifier_sim scenario (default: the launch file\'s)')
+    ap.add_argument('--seed', default=None, help='seed of the simulated noise (default: the launch file\'s)')
     ap.add_argument('--model', default=None, help='EKF2 or EKF3 (default: the launch file\'s)')
+    ap.add_argument('--integrator', default=None,
+                    help='pose_estimator integrator: auto, fwe, rk4, rk45 (default: the launch file\'s)')
+    ap.add_argument('--namespace', default=None, metavar='NS',
+                    help='namespace of every node, e.g. robot_a (default: the launch file\'s, the root)')
+    ap.add_argument('--sim', action=argparse.BooleanOptionalAction, default=None,
+                    help='start amplifier_sim (default: the launch file\'s, yes); --no-sim: the '
+                         'amplifier driver or a bag_player started by you publishes the samples, '
+                         'and without its camera the pose error is not measured')
+    ap.add_argument('--use-sim-time', action='store_true',
+                    help='use_sim_time:=true for every node; needs --no-sim and a /clock '
+                         'publisher of yours (the simulator paces on the node clock)')
     ap.add_argument('--duration', type=float, default=30.0, help='seconds to run (default 30)')
     ap.add_argument('--out', type=Path, default=None, help='output folder (default out/demo_<time>)')
     ap.add_argument('--launch', type=Path, default=None, help='launch file (default: the installed one)')
     return ap
 
 
+def launch_overrides(args: argparse.Namespace, bag: Path) -> dict[str, str]:
+    """The launch arguments of a demo run: the options given, a recorder into ``bag``."""
+    overrides = {'bag': str(bag), 'record': 'true'}
+    for key in ('scenario', 'seed', 'model', 'integrator', 'namespace'):
+        if getattr(args, key) is not None:
+            overrides[key] = str(getattr(args, key))
+    if args.sim is not None:
+        overrides['sim'] = 'true' if args.sim else 'false'
+    if args.use_sim_time:
+        overrides['use_sim_time'] = 'true'
+    return overrides
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
+    ap = parser()
+    args = ap.parse_args(argv)
+    if args.use_sim_time and args.sim is not False:
+        ap.error('--use-sim-time needs --no-sim: nothing here publishes /clock, and the '
+                 'simulator paces on the node clock, so it would never start')
     out = (args.out or Path('out') / time.strftime('demo_%Y%m%d_%H%M%S')).resolve()
     (out / 'logs').mkdir(parents=True, exist_ok=True)
     bag = out / 'bag'
-    overrides = {'bag': str(bag)}
-    if args.scenario:
-        overrides['scenario'] = args.scenario
-    if args.model:
-        overrides['model'] = args.model
     try:
         launch_file = args.launch or find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE
-        desc = load_launch(launch_file, overrides)
+        desc = load_launch(launch_file, launch_overrides(args, bag))
     except LaunchError as exc:
         print(f'demo: {exc}', file=sys.stderr)
         return 2
+    pose = desc.node(POSE_NODE)
+    namespace = topics.normalise_namespace(pose.namespace if pose is not None else None)
+    sim = desc.node('amplifier_sim') is not None
     print(f'demo: {launch_file} -> {", ".join(n.executable for n in desc.nodes)}; '
-          f'scenario {desc.values.get("scenario")}, {args.duration:.0f} s; logs in {out / "logs"}')
+          + (f'scenario {desc.values.get("scenario")}' if sim else 'no simulator')
+          + f', namespace {namespace}, {args.duration:.0f} s; logs in {out / "logs"}')
+    if not sim:
+        print(f'demo: start the amplifier driver (or bag_player BAG --namespace {namespace}) '
+              f'now: the estimators wait for {topics.qualified(topics.ELECTRICAL, namespace)}')
 
     # The recorder starts first and stops last, so the bag holds the whole run.
     order = sorted(desc.nodes, key=lambda n: n.executable != 'recorder')
@@ -514,7 +583,7 @@ def main(argv: list[str] | None = None) -> int:
         stop(recorder)
     if any(r.died and not_built_reason(r) for r in runs):
         return 3
-    return summarise(bag, out, runs)
+    return summarise(bag, out, runs, namespace, sim)
 
 
 if __name__ == '__main__':
