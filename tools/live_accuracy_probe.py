@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """The measuring process of tools/live_accuracy.py: a plain subscriber of the live service.
 
-Knows only what a user of the running system sees: /tplatform/pose
-(geometry_msgs/PoseWithCovarianceStamped, reliable) and the camera /tplatform/ground_truth
+Knows only what a user of the running system sees: tplatform/pose
+(geometry_msgs/PoseWithCovarianceStamped, reliable) and the camera tplatform/ground_truth
 (tplatform_interfaces/CameraMeasurement, sensor-data QoS: header stamp = exposure time,
 q = [q_x, q_y, alpha] [m, m, rad]). It keeps every message with its header stamp and ends
 by the stamps (the nodes' clocks, which run slower than the wall clock on a loaded
-machine), never by a sleep:
+machine), never by a sleep. The names are relative: the probe watches the platform of its
+namespace (``--namespace``, default the root: /tplatform/pose):
 
 * ``ok``: the camera stamps reach t_end = first pose + settle + duration [s], and the
   poses reach t_end as well (or they stop: they are given ``--pose-lag`` seconds of camera
@@ -24,8 +25,9 @@ stamps more than ``--gap-factor`` median periods apart). It also keeps the lates
 say what each node ran and whether a pose gap was lost inside the pipeline. Progress goes to
 stderr.
 
-Example (with a pipeline running on the same ROS_DOMAIN_ID):
+Examples (with a pipeline running on the same ROS_DOMAIN_ID):
     ./tplatform exec python tools/live_accuracy_probe.py --duration 15 --settle 2
+    ./tplatform exec python tools/live_accuracy_probe.py --namespace /robot_a --save a.npz
 """
 from __future__ import annotations
 
@@ -45,11 +47,13 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
+from tplatform_core.ros.diagnostics import qualified_node_name
 from tplatform_core.ros.queued import create_draining_subscription
+from tplatform_core.topics import normalise_namespace
 from tplatform_interfaces.msg import CameraMeasurement
 
-POSE_TOPIC = '/tplatform/pose'
-CAMERA_TOPIC = '/tplatform/ground_truth'
+POSE_TOPIC = 'tplatform/pose'
+CAMERA_TOPIC = 'tplatform/ground_truth'
 DIAGNOSTICS_TOPIC = '/diagnostics'
 #: Nodes whose latest /diagnostics values the result carries (what they ran, what they
 #: counted), to tell the harness where pose gaps come from.
@@ -166,11 +170,12 @@ def summarise(streams: Streams, window: Window, status: str, gap_factor: float,
 class Probe:
     """The subscriber node; callbacks drain their queues (one executor wake-up per batch)."""
 
-    def __init__(self) -> None:
-
-
+    def __init__(self, namespace: str = '/') -> None:
         self.streams = Streams()
-        self.node = rclpy.create_node('live_accuracy_probe')
+        namespace = normalise_namespace(namespace)
+        self.node = rclpy.create_node('live_accuracy_probe', namespace=namespace)
+        # the nodes of this namespace (statuses carry the node's namespace in their names)
+        self._diagnosed = {qualified_node_name(namespace, n) for n in DIAGNOSED_NODES}
         reliable = QoSProfile(depth=QUEUE_DEPTH, history=HistoryPolicy.KEEP_LAST,
                               reliability=ReliabilityPolicy.RELIABLE)
         sensor = QoSProfile(depth=QUEUE_DEPTH, history=HistoryPolicy.KEEP_LAST,
@@ -198,7 +203,7 @@ class Probe:
 
     def _on_diagnostics(self, msg) -> None:
         for status in msg.status:
-            if status.name.split(':')[0] in DIAGNOSED_NODES:
+            if status.name.split(':')[0] in self._diagnosed:
                 self.streams.diagnostics[status.name] = {kv.key: kv.value for kv in status.values}
 
     def close(self) -> None:
@@ -222,7 +227,8 @@ def save_streams(streams: Streams, path: str) -> None:
                         frames=np.array(streams.frames, dtype=np.float64).reshape(-1, 4))
 
 
-def run(window: Window, timeout_s: float, gap_factor: float, save: str | None = None) -> dict:
+def run(window: Window, timeout_s: float, gap_factor: float, save: str | None = None,
+        namespace: str = '/') -> dict:
     """Subscribe until the stamps decide the run (or timeout / signal); the result record."""
 
     stop = {'signal': False}
@@ -233,7 +239,7 @@ def run(window: Window, timeout_s: float, gap_factor: float, save: str | None = 
     rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     signal.signal(signal.SIGINT, on_signal)
     signal.signal(signal.SIGTERM, on_signal)
-    probe = Probe()
+    probe = Probe(namespace)
     t0 = time.monotonic()
     next_report = 5.0
     status = None
@@ -276,9 +282,11 @@ def main(argv: list[str] | None = None) -> int:
                     help='a pose gap is more than this many median periods (default 5)')
     ap.add_argument('--save', default=None, metavar='NPZ',
                     help='also save every received pose and frame to this .npz file')
+    ap.add_argument('--namespace', default='/', metavar='NS',
+                    help='namespace of the platform watched (default: the root, /tplatform/...)')
     args = ap.parse_args(argv)
     window = Window(args.settle, args.duration, args.pose_lag, args.no_pose_grace)
-    result = run(window, args.timeout, args.gap_factor, args.save)
+    result = run(window, args.timeout, args.gap_factor, args.save, args.namespace)
     print(json.dumps(result), flush=True)
     return 0
 

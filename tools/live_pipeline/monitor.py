@@ -13,9 +13,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from tplatform_interfaces.msg import (ActuatorState, CameraMeasurement, ElectricalSamples,
                                       PlatformState, VoltageCommand)
 
-from tplatform_core.topics import (ACTUATOR_STATE_TOPIC, APPLIED_VOLTAGE_TOPIC, ELECTRICAL_TOPIC,
-                                   GROUND_TRUTH_TOPIC, POSE_TOPIC, STATE_TOPIC,
-                                   VOLTAGE_COMMAND_TOPIC)
+from tplatform_core import topics as names
 
 NS = 1_000_000_000
 
@@ -30,19 +28,23 @@ class Received:
     pose: list = field(default_factory=list)             # (recv_ns, stamp_ns)
     ground_truth: list = field(default_factory=list)     # (stamp_ns, q_x, q_y, alpha)
     applied: list = field(default_factory=list)          # (recv_ns, stamp_ns, v1, v2)
-    diagnostics: list = field(default_factory=list)      # (recv_ns, name, level, message, values, sent_ns)
+    diagnostics: list = field(default_factory=list)      # (recv_ns, name, level, message, values, sent_ns, hardware_id)
 
 
 class Monitor:
-    """Subscribes to every system topic in this process (executor in a thread)."""
+    """Subscribes to every system topic in this process (executor in a thread).
+
+    The monitor node runs in ``namespace`` ('' or '/': the root), so it watches the platform
+    of that namespace (relative topic names, as the nodes use them); /diagnostics is shared
+    by every namespace."""
 
     #: Topics a monitor can watch (electrical and applied voltage are 1 kHz each: subscribe
     #: to them only when needed, every subscription here costs CPU that the nodes lack).
     TOPICS = ('electrical', 'actuator', 'state', 'pose', 'ground_truth', 'applied', 'diagnostics')
 
     def __init__(self, node_name: str = 'reliability_monitor', *, keep_all: bool = True,
-                 topics: tuple[str, ...] = TOPICS) -> None:
-        self.node = rclpy.create_node(node_name)
+                 topics: tuple[str, ...] = TOPICS, namespace: str = '') -> None:
+        self.node = rclpy.create_node(node_name, namespace=names.normalise_namespace(namespace))
         self._lock = threading.Lock()
         self._rx = Received()
         self.keep_all = keep_all
@@ -50,18 +52,18 @@ class Monitor:
         best = QoSProfile(depth=200, reliability=ReliabilityPolicy.BEST_EFFORT)
         rel = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
         table = {
-            'electrical': (ElectricalSamples, ELECTRICAL_TOPIC, self._on_electrical, best),
-            'actuator': (ActuatorState, ACTUATOR_STATE_TOPIC, self._on_actuator, best),
-            'state': (PlatformState, STATE_TOPIC, self._on_state, rel),
-            'pose': (PoseWithCovarianceStamped, POSE_TOPIC, self._on_pose, rel),
-            'ground_truth': (CameraMeasurement, GROUND_TRUTH_TOPIC, self._on_truth, best),
-            'applied': (VoltageCommand, APPLIED_VOLTAGE_TOPIC, self._on_applied, best),
-            'diagnostics': (DiagnosticArray, '/diagnostics', self._on_diag, rel),
+            'electrical': (ElectricalSamples, names.ELECTRICAL, self._on_electrical, best),
+            'actuator': (ActuatorState, names.ACTUATOR_STATE, self._on_actuator, best),
+            'state': (PlatformState, names.STATE, self._on_state, rel),
+            'pose': (PoseWithCovarianceStamped, names.POSE, self._on_pose, rel),
+            'ground_truth': (CameraMeasurement, names.GROUND_TRUTH, self._on_truth, best),
+            'applied': (VoltageCommand, names.APPLIED_VOLTAGE, self._on_applied, best),
+            'diagnostics': (DiagnosticArray, names.DIAGNOSTICS, self._on_diag, rel),
         }
         for name in topics:
             self.node.create_subscription(*table[name])
         self.command_pub = self.node.create_publisher(
-            VoltageCommand, VOLTAGE_COMMAND_TOPIC,
+            VoltageCommand, names.VOLTAGE_COMMAND,
             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._executor = SingleThreadedExecutor()
         self._executor.add_node(self.node)
@@ -122,7 +124,8 @@ class Monitor:
         for st in msg.status:
             self._add('diagnostics', (now, st.name, int.from_bytes(st.level, 'little')
                                       if isinstance(st.level, bytes) else int(st.level),
-                                      st.message, {kv.key: kv.value for kv in st.values}, sent))
+                                      st.message, {kv.key: kv.value for kv in st.values}, sent,
+                                      st.hardware_id))
 
     def take(self) -> Received:
         """Everything received since the last call (and forget it here)."""

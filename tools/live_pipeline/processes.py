@@ -7,6 +7,8 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from tplatform_core import topics
+
 ROOT = Path(__file__).resolve().parents[2]
 CONFIG = ROOT / 'config'
 
@@ -76,15 +78,19 @@ class NodeRun:
 
 
 class LiveSystem:
-    """The live system as separate processes: driver, RLS, EKF (if installed), recorder."""
+    """The live system as separate processes: driver, RLS, EKF (if installed), recorder.
+
+    ``namespace`` (e.g. '/robot_a'): every node started with ``-r __ns:=`` it, as two
+    platforms run side by side; '' or '/': the root namespace."""
 
     def __init__(self, workdir: Path, length_map: Path, *, scenario: str = 'sine', seed: int = 1,
                  ekf: bool | None = None, recorder: bool = True,
                  params: dict[str, dict[str, str]] | None = None,
-                 env: dict[str, str] | None = None) -> None:
+                 env: dict[str, str] | None = None, namespace: str = '') -> None:
         self.workdir = Path(workdir)
         self.bag = self.workdir / 'bag'
         self.env = workspace_env(env)
+        self.namespace = topics.normalise_namespace(namespace)
         params = params or {}
         if ekf is None:
             ekf = installed_executable('tplatform_estimation', 'pose_estimator').exists()
@@ -92,6 +98,8 @@ class LiveSystem:
 
         def node(name: str, pkg: str, params_file: Path | None, **values: str) -> NodeRun:
             argv = [str(installed_executable(pkg, name)), '--ros-args']
+            if self.namespace != '/':
+                argv += ['-r', f'__ns:={self.namespace}']
             if params_file is not None:
                 argv += ['--params-file', str(params_file)]
             for key, value in {**values, **params.get(name, {})}.items():
@@ -129,22 +137,35 @@ class LiveSystem:
         return [n for n, r in self.nodes.items() if r.proc is not None and not r.alive()]
 
 
-#: Parameters that make the streams into the estimators reliable with deep queues end to end
-#: (driver -> RLS, RLS -> EKF; driver -> recorder follows the publisher): with them, a
-#: CPU-starved machine makes the pipeline lag instead of dropping messages, so sequence gaps
-#: measure the pipeline's own losses. 5000 messages = 5 s of stream at 1 kHz.
-RELIABLE_STREAM_PARAMS: dict[str, dict[str, str]] = {
-    'amplifier_sim': {'qos_overrides./tplatform/electrical.publisher.reliability': 'reliable',
-                      'qos_overrides./tplatform/electrical.publisher.depth': '5000'},
-    'capacitance_estimator': {
-        'qos_overrides./tplatform/electrical.subscription.reliability': 'reliable',
-        'qos_overrides./tplatform/electrical.subscription.depth': '5000',
-        'qos_overrides./tplatform/actuator_state.publisher.reliability': 'reliable',
-        'qos_overrides./tplatform/actuator_state.publisher.depth': '5000'},
-    'pose_estimator': {
-        'qos_overrides./tplatform/actuator_state.subscription.reliability': 'reliable',
-        'qos_overrides./tplatform/actuator_state.subscription.depth': '5000'},
-}
+#: Messages of the reliable stream queues: 5 s of stream at 1 kHz.
+RELIABLE_DEPTH = 5000
+
+
+def qos_override(topic: str, entity: str, policy: str, namespace: str = '/') -> str:
+    """The name of a QoS override parameter: rclpy declares it with the *resolved* topic name
+    (qos_overrides./robot_a/tplatform/electrical.publisher.depth in /robot_a), so it depends
+    on the namespace the node runs in. ``entity``: 'publisher' or 'subscription'."""
+    return f'qos_overrides.{topics.qualified(topic, namespace)}.{entity}.{policy}'
+
+
+def reliable_stream_params(namespace: str = '/') -> dict[str, dict[str, str]]:
+    """Parameters that make the streams into the estimators reliable with deep queues end to
+    end (driver -> RLS, RLS -> EKF; driver -> recorder follows the publisher), for nodes in
+    ``namespace``: with them, a CPU-starved machine makes the pipeline lag instead of
+    dropping messages, so sequence gaps measure the pipeline's own losses."""
+    def reliable(topic: str, entity: str) -> dict[str, str]:
+        return {qos_override(topic, entity, 'reliability', namespace): 'reliable',
+                qos_override(topic, entity, 'depth', namespace): str(RELIABLE_DEPTH)}
+    return {
+        'amplifier_sim': reliable(topics.ELECTRICAL, 'publisher'),
+        'capacitance_estimator': {**reliable(topics.ELECTRICAL, 'subscription'),
+                                  **reliable(topics.ACTUATOR_STATE, 'publisher')},
+        'pose_estimator': reliable(topics.ACTUATOR_STATE, 'subscription'),
+    }
+
+
+#: reliable_stream_params of the root namespace.
+RELIABLE_STREAM_PARAMS: dict[str, dict[str, str]] = reliable_stream_params()
 
 
 def merge_params(*tables: dict[str, dict[str, str]] | None) -> dict[str, dict[str, str]]:
