@@ -107,7 +107,8 @@ def test_demo_help_is_the_demos_own():
         res = subprocess.run([TPLATFORM, 'demo', flag], capture_output=True, text=True, timeout=600)
         assert res.returncode == 0, res.stderr
         assert res.stdout.startswith('usage: tplatform demo'), res.stdout
-        for option in ('--scenario', '--model', '--duration', '--out', '--launch', 'example:'):
+        for option in ('--scenario', '--model', '--duration', '--out', '--launch', '--namespace',
+                       '--no-sim', '--use-sim-time', '--integrator', 'examples:'):
             assert option in res.stdout, res.stdout
     res = subprocess.run([TPLATFORM, 'test', '--help'], capture_output=True, text=True)
     assert res.returncode == 0 and 'pytest_args' in res.stdout, res.stdout   # tplatform's own
