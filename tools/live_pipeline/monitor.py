@@ -28,7 +28,8 @@ class Received:
     pose: list = field(default_factory=list)             # (recv_ns, stamp_ns)
     ground_truth: list = field(default_factory=list)     # (stamp_ns, q_x, q_y, alpha)
     applied: list = field(default_factory=list)          # (recv_ns, stamp_ns, v1, v2)
-    diagnostics: list = field(default_factory=list)      # (recv_ns, name, level, message, values, sent_ns, hardware_id)
+    # (recv_ns, name, level, message, values, sent_ns, hardware_id)
+    diagnostics: list = field(default_factory=list)
 
 
 class Monitor:

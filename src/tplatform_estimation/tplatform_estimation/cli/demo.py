@@ -39,7 +39,6 @@ LAUNCH_FILE = 'self_sensing.launch.yaml'
 POSE_NODE = 'pose_estimator'
 RLS_NODE = 'capacitance_estimator'
 FILTER_TASK = 'filter'
-FILTER_STATUS = status_name('/', POSE_NODE, FILTER_TASK)      # in the root namespace
 STARTUP_LINE = 'estimating [q; q_dot] with'
 STARTED_MARK = '[INFO]'
 NOT_REPORTED = 'not reported'

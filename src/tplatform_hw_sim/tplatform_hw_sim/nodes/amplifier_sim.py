@@ -6,8 +6,9 @@ actually applied on tplatform/applied_voltage, and the camera's ground truth on
 tplatform/ground_truth; follows tplatform/voltage_command when
 scenario:=external. The names are relative to the node's namespace (/tplatform/... in the
 root namespace, /robot_a/tplatform/... with ``-r __ns:=/robot_a``), as a real driver's are,
-so that each platform's driver publishes into its own namespace. The simulation itself is tplatform_hw_sim.simulator (no
-rclpy); this node only paces it on the node clock and translates.
+so that each platform's driver publishes into its own namespace. The simulation itself is
+tplatform_hw_sim.simulator (no rclpy); this node only paces it on the node clock and
+translates.
 
 Pacing: a thread produces block k when the node clock passes the time its last
 sample is complete (start + (k + 1) N T_s) and publishes it at once; it never
