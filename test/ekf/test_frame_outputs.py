@@ -68,7 +68,7 @@ def test_transform_and_odometry_are_filled_from_the_estimate():
     node = StandInNode()
     out = FrameOutputs(node, tf_message_type=FakeTFMessage)
     out.configure(config(publish_odom=True, child_frame_id='plate'))
-    assert set(node.publishers) == {'/tf', '/tplatform/odom'} and out.active
+    assert set(node.publishers) == {'/tf', 'tplatform/odom'} and out.active
     q, q_dot, cov, pose_cov = estimate()
     out.publish(12, 345, q, q_dot, cov, pose_cov)
     tf = node.publishers['/tf'].messages[-1].transforms[0]
@@ -78,7 +78,7 @@ def test_transform_and_odometry_are_filled_from_the_estimate():
             tf.transform.translation.z) == (q[0], q[1], 0.0)
     assert 2 * math.atan2(tf.transform.rotation.z, tf.transform.rotation.w) == \
         pytest.approx(q[2], abs=1e-15)
-    od = node.publishers['/tplatform/odom'].messages[-1]
+    od = node.publishers['tplatform/odom'].messages[-1]
     assert (od.header.frame_id, od.child_frame_id) == ('tplatform_base', 'plate')
     assert od.pose.pose.position.x == q[0] and od.pose.pose.orientation.z == \
         tf.transform.rotation.z
@@ -91,7 +91,7 @@ def test_transform_and_odometry_are_filled_from_the_estimate():
     want = np.empty(36)
     ros_body_twist_covariance(q, q_dot, cov, want)
     np.testing.assert_array_equal(od.twist.covariance, want)
-    assert out.values() == {'tf': 'on /tf', 'odometry': 'on /tplatform/odom'}
+    assert out.values() == {'tf': 'on /tf', 'odometry': 'on tplatform/odom'}
 
 
 def test_publishers_follow_the_parameters():
@@ -109,7 +109,7 @@ def test_without_tf2_msgs_tf_is_off_and_said_once():
     out = FrameOutputs(node, tf_message_type=None)
     out.configure(config())
     out.configure(config(publish_odom=True))                 # a later change: not said again
-    assert node.infos == [TF2_MISSING] and set(node.publishers) == {'/tplatform/odom'}
+    assert node.infos == [TF2_MISSING] and set(node.publishers) == {'tplatform/odom'}
     assert out.values()['tf'] == 'off: tf2_msgs missing'
     assert 'tf2_msgs' in TF2_MISSING and '/tf is off' in TF2_MISSING
 

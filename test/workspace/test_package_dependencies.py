@@ -51,10 +51,10 @@ ROSDEP_KEYS: dict[str, str] = {
     'filterpy': 'python3-filterpy-pip',
     'rosbags': 'python3-rosbags-pip',
     'mcap': 'mcap-ros2-support',
-    # ROS packages that are optional here (no PyPI wheel; apt Jazzy has them), so not in
-    # this machine's ament index: their rosdep key is their package name
-    'tf2_msgs': 'tf2_msgs',
 }
+# ROS packages imported where they are installed (apt Jazzy) but with no PyPI wheel, so not in
+# this machine's ament index: their rosdep key is their package name.
+OPTIONAL_ROS_PACKAGES = {'tf2_msgs': 'tf2_msgs'}
 
 # setup.py runs at build time; setuptools comes with ament_python's build.
 BUILD_ONLY_FILES = ('setup.py',)
@@ -102,6 +102,8 @@ def required_key(module: str) -> str | None:
         return ROSDEP_KEYS[module]
     if module in ALL_PACKAGES or is_ros_package(module):
         return module
+    if module in OPTIONAL_ROS_PACKAGES:
+        return OPTIONAL_ROS_PACKAGES[module]
     raise KeyError(module)
 
 

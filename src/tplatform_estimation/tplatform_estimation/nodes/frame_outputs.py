@@ -23,7 +23,7 @@ import numpy as np
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 
-from tplatform_core.topics import ODOMETRY_TOPIC, TF_TOPIC
+from tplatform_core.topics import ODOMETRY, TF
 from tplatform_estimation.ekf.odometry import body_twist, ros_body_twist_covariance
 
 try:    # not a wheel on PyPI; an apt ROS 2 install has it
@@ -78,11 +78,11 @@ class FrameOutputs:
         elif not want_tf:
             self.tf_state = 'off (publish_tf false)'
         else:
-            self.tf_state = f'on {TF_TOPIC}'
-        self._tf_pub = self._match(self._tf_pub, want_tf, self._tf_type, TF_TOPIC,
+            self.tf_state = f'on {TF}'
+        self._tf_pub = self._match(self._tf_pub, want_tf, self._tf_type, TF,
                                    TF_QUEUE_DEPTH)
         self._odom_pub = self._match(self._odom_pub, bool(config.publish_odom), Odometry,
-                                     ODOMETRY_TOPIC, ODOM_QUEUE_DEPTH)
+                                     ODOMETRY, ODOM_QUEUE_DEPTH)
 
     def _match(self, pub: Any, wanted: bool, msg_type: type | None, topic: str,
                depth: int) -> Any:
@@ -131,4 +131,4 @@ class FrameOutputs:
     def values(self) -> dict[str, str]:
         """Key values for /diagnostics."""
         return {'tf': self.tf_state,
-                'odometry': f'on {ODOMETRY_TOPIC}' if self._odom_pub is not None else 'off'}
+                'odometry': f'on {ODOMETRY}' if self._odom_pub is not None else 'off'}
