@@ -30,7 +30,7 @@ class FakeTFMessage:
 
 
 class StandInNode:
-    """create_publisher / destroy_publisher / get_logger of a node, recorded."""
+    """create_publisher / destroy_publisher / get_logger of a node (root namespace), recorded."""
 
     def __init__(self) -> None:
         self.publishers: dict[str, Capture] = {}
@@ -39,6 +39,9 @@ class StandInNode:
     def create_publisher(self, msg_type, topic, depth):
         self.publishers[topic] = Capture()
         return self.publishers[topic]
+
+    def resolve_topic_name(self, topic: str) -> str:
+        return topic if topic.startswith('/') else '/' + topic
 
     def destroy_publisher(self, pub) -> None:
         self.publishers = {t: p for t, p in self.publishers.items() if p is not pub}
@@ -91,7 +94,7 @@ def test_transform_and_odometry_are_filled_from_the_estimate():
     want = np.empty(36)
     ros_body_twist_covariance(q, q_dot, cov, want)
     np.testing.assert_array_equal(od.twist.covariance, want)
-    assert out.values() == {'tf': 'on /tf', 'odometry': 'on tplatform/odom'}
+    assert out.values() == {'tf': 'on /tf', 'odometry': 'on /tplatform/odom'}
 
 
 def test_publishers_follow_the_parameters():

@@ -131,4 +131,4 @@ class FrameOutputs:
     def values(self) -> dict[str, str]:
         """Key values for /diagnostics."""
         return {'tf': self.tf_state,
-                'odometry': f'on {ODOMETRY}' if self._odom_pub is not None else 'off'}
+                'odometry': f'on {self._node.resolve_topic_name(ODOMETRY)}' if self._odom_pub is not None else 'off'}
