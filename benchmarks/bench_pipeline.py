@@ -149,8 +149,8 @@ def main(argv: list[str] | None = None) -> int:
         if status:
             three += share
             d_cpu = value(end_d, status, 'cpu_time_total [s]') - value(start_d, status, 'cpu_time_total [s]')
-            d_num = (value(end_d, status, 'numerics_cpu_time_total [s]')
-                     - value(start_d, status, 'numerics_cpu_time_total [s]'))
+            d_num = (value(end_d, status, 'numerics_time_total [s]')
+                     - value(start_d, status, 'numerics_time_total [s]'))
             numerics = d_num / d_cpu if d_cpu > 0 else float('nan')
         num_text = 'n/a' if np.isnan(numerics) else f'{100 * numerics:7.1f} %'
         print(f'  {r.node:24s} {share:7.3f} {num_text:>9s}')

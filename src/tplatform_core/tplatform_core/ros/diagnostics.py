@@ -301,10 +301,16 @@ class StaleWatch:
 StatusBuilder = Callable[[PeriodSummary], Sequence[DiagnosticStatus]]
 
 
-class CpuMeter:
-    """CPU time [s] of the calling thread inside measured sections (a node's numerics: the
-    core calls), since the meter was made; reported beside the process's CPU time, their
-    ratio is the numerics' share of the node's cost."""
+class NumericsTimer:
+    """Time [s] the calling thread spent inside measured sections (a node's numerics: the
+    core calls), since the timer was made; reported beside the process's CPU time, their
+    ratio is the numerics' share of the node's cost.
+
+    Wall time (perf_counter), not thread CPU time: the CPU clocks are system calls, on this
+    kind of virtual machine tens of microseconds each, which at four calls a message would
+    cost more than the numerics they measure. A section is short (microseconds), so its wall
+    time is its CPU time unless the thread is preempted inside it.
+    """
 
     __slots__ = ('total', '_start')
 
@@ -313,15 +319,15 @@ class CpuMeter:
         self._start = 0.0
 
     def start(self) -> None:
-        self._start = time.thread_time()
+        self._start = time.perf_counter()
 
     def stop(self) -> None:
-        self.total += time.thread_time() - self._start
+        self.total += time.perf_counter() - self._start
 
     def values(self) -> dict[str, float]:
         """The /diagnostics keys: process CPU time and the measured part [s], since start."""
         return {'cpu_time_total [s]': time.process_time(),
-                'numerics_cpu_time_total [s]': self.total}
+                'numerics_time_total [s]': self.total}
 
 
 class DiagnosticsReporter:

@@ -57,7 +57,7 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import (CpuMeter, DiagnosticsReporter, NodeDiagnostics,
+from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NodeDiagnostics, NumericsTimer,
                                             OneShotTimer, PeriodSummary, StaleWatch, key_values)
 from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.parameters import DeclaredParameters
@@ -131,7 +131,7 @@ class CapacitanceEstimatorNode(Node):
         self._samples = np.zeros((4, 0))          # v1, i1, v2, i2 of the block [V, A]
         self._last: BlockResult | None = None
         self._state_out = MessageTemplate(ActuatorState)
-        self._numerics = CpuMeter()
+        self._numerics = NumericsTimer()
         self._diagnostics = DiagnosticsReporter(
             self, self._statuses, float(self._params['diagnostics_period']),
             NodeDiagnostics(COUNTERS))

@@ -82,7 +82,7 @@ from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEs
 from tplatform_estimation.nodes.frame_outputs import FrameOutputs
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import (CpuMeter, DiagnosticsReporter, InputPeriod,
+from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NumericsTimer,
                                             NodeDiagnostics, OneShotTimer, PeriodSummary,
                                             StaleWatch, key_values)
 from tplatform_core.ros.node_time import NodeTime
@@ -149,7 +149,7 @@ class PoseEstimatorNode(Node):
         self._reader = MessageReader(ActuatorState)
         self._z = np.zeros(2)            # l_DE [m]
         self._u = np.zeros(2)            # u = v_DE^2 [V^2]
-        self._numerics = CpuMeter()
+        self._numerics = NumericsTimer()
         self._validity_logged = {True: -math.inf, False: -math.inf}
         self._state_pub = self.create_publisher(
             PlatformState, topics.STATE, 10,

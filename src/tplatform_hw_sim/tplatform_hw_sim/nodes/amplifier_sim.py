@@ -41,7 +41,8 @@ from tplatform_core import topics
 from tplatform_core.cdr import MessageTemplate
 from tplatform_core.params import ParameterError
 from tplatform_core.ros.cli import run_node
-from tplatform_core.ros.diagnostics import CpuMeter, DiagnosticsReporter, PeriodSummary, key_values
+from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NumericsTimer, PeriodSummary,
+                                            key_values)
 from tplatform_core.ros.parameters import DeclaredParameters
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
@@ -97,7 +98,7 @@ class AmplifierSim(Node):
         self._out_electrical: MessageTemplate | None = None
         self._out_applied = MessageTemplate(VoltageCommand)
         self._out_camera = MessageTemplate(CameraMeasurement, {'header.frame_id': BASE_FRAME})
-        self._numerics = CpuMeter()        # measured in the pacing thread
+        self._numerics = NumericsTimer()        # measured in the pacing thread
         self._blocks = 0
         self._frames = 0
         self._max_lag = 0.0
