@@ -1,0 +1,81 @@
+"""Shutdown as ``ros2 launch`` does it: a signal to every process of the launch file at once,
+while the 1 kHz streams run (so some processes are inside a callback, a take or a publish).
+Every node must exit with code 0 and print no traceback, every time.
+
+The processes are the installed launch file's (simulator, RLS, EKF and, with record:=true, the
+recorder), started as ``./tplatform demo`` starts them. Each round waits until the EKF has
+published a valid estimate (its own log says so), then signals all of them at a moment drawn
+at random within the next 0.2 s."""
+from __future__ import annotations
+
+import random
+import signal
+import subprocess
+import time
+
+import pytest
+
+ROUNDS = 20
+START_DEADLINE = 120.0      # [s] all four up and the estimate valid (loaded machine, cold start)
+EXIT_DEADLINE = 30.0        # [s] for every process to exit after the signal
+
+
+def _wait_valid(runs, deadline: float) -> None:
+    ekf = next(r for r in runs if r.action.executable == 'pose_estimator')
+    end = time.monotonic() + deadline
+    while time.monotonic() < end:
+        dead = [r.node for r in runs if r.proc.poll() is not None]
+        assert not dead, f'died before the signal: {dead}: ' + ' | '.join(
+            r.log.read_text(errors='replace')[-2000:] for r in runs if r.node in dead)
+        if 'estimate valid' in ekf.log.read_text(errors='replace'):
+            return
+        time.sleep(0.1)
+    raise AssertionError('pose_estimator reported no valid estimate before the deadline: '
+                         + ekf.log.read_text(errors='replace')[-2000:])
+
+
+def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
+    for run in runs:                      # at once: no waiting between the processes
+        run.proc.send_signal(sig)
+    codes = {}
+    end = time.monotonic() + EXIT_DEADLINE
+    for run in runs:
+        try:
+            codes[run.node] = run.proc.wait(max(0.1, end - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            run.proc.kill()
+            run.proc.wait()
+            codes[run.node] = 'hung'
+    return codes
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_every_node_exits_cleanly_on_a_signal_to_all_at_once(sig, tmp_path):
+    from tplatform_estimation.cli.demo import LAUNCH_FILE, start
+    from tplatform_estimation.launch_yaml import find_package_share, load_launch
+
+    rng = random.Random(sig)
+    rounds = ROUNDS if sig == signal.SIGINT else 3
+    failures = []
+    for k in range(rounds):
+        work = tmp_path / f'round_{k}'
+        work.mkdir()
+        launch = load_launch(find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE,
+                             {'scenario': 'steps', 'record': 'true', 'bag': str(work / 'bag')})
+        runs = [start(action, work) for action in launch.nodes]
+        try:
+            _wait_valid(runs, START_DEADLINE)
+            time.sleep(rng.uniform(0.0, 0.2))     # a random moment of the stream
+            codes = _signal_all_and_wait(runs, sig)
+        finally:
+            for run in runs:
+                if run.proc.poll() is None:
+                    run.proc.kill()
+                    run.proc.wait()
+        tracebacks = [r.node for r in runs if 'Traceback' in r.log.read_text(errors='replace')]
+        if any(c != 0 for c in codes.values()) or tracebacks:
+            failures.append((k, codes, tracebacks,
+                             {r.node: r.log.read_text(errors='replace')[-1500:] for r in runs
+                              if codes[r.node] != 0 or r.node in tracebacks}))
+    assert not failures, f'{len(failures)} of {rounds} rounds not clean: {failures}'
+    assert len(launch.nodes) == 4                 # the recorder was among them
