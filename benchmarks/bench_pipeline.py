@@ -37,7 +37,7 @@ import numpy as np
 import psutil
 
 from tplatform_estimation.cli.demo import LAUNCH_FILE, node_environment, start, stop
-from tplatform_estimation.launch_yaml import find_package_share, load_launch
+from tplatform_estimation.launch_yaml import LaunchError, find_package_share, load_launch
 
 HERE = Path(__file__).resolve().parent
 NODES = ('amplifier_sim', 'capacitance_estimator', 'pose_estimator')
@@ -100,8 +100,12 @@ def main(argv: list[str] | None = None) -> int:
     work = args.keep or Path(tempfile.mkdtemp(prefix='bench_pipeline_'))
     work.mkdir(parents=True, exist_ok=True)
     bag = work / 'bag'
-    launch = load_launch(find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE,
-                         {'scenario': args.scenario, 'model': args.model, 'bag': str(bag)})
+    path = find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE
+    values = {'scenario': args.scenario, 'model': args.model, 'bag': str(bag)}
+    try:        # a launch file with a record argument: say it; one without always records
+        launch = load_launch(path, {**values, 'record': 'false' if args.no_record else 'true'})
+    except LaunchError:
+        launch = load_launch(path, values)
     actions = [a for a in launch.nodes if not (args.no_record and a.executable == 'recorder')]
     probe_out = work / 'probe.json'
     started = work / 'probe.started'

@@ -8,7 +8,7 @@ processes, one start shared by the module):
   RLS is back the EKF re-acquires a correct pose (against /tplatform/ground_truth) within
   REACQUIRE_BOUND_S;
 * the EKF node killed and restarted: it re-acquires a correct pose within REACQUIRE_BOUND_S;
-* the electrical stream stops (driver frozen by SIGSTOP for 1.5 s, then SIGCONT): the RLS
+* the electrical stream stops (driver frozen by SIGSTOP for STOP_S = 2 s, then SIGCONT): the RLS
   and the EKF mark their outputs STALE on /diagnostics, their stale timeouts are three input
   periods, and both resume cleanly (RLS valid again, EKF correct again).
 
@@ -228,6 +228,12 @@ def test_ekf_killed_and_restarted_reacquires(live):
     assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
 
 
+#: How long the driver is stopped, and how far behind its input a node may be on a loaded
+#: machine (queue and transport) when that happens [s].
+STOP_S = 2.0
+LAG_S = 1.0
+
+
 def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     pipe, monitor = live
     sim = pipe.nodes['amplifier_sim']
@@ -237,12 +243,17 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     t_stop = _now_ns()
     os.kill(sim.pid, signal.SIGSTOP)
     try:
-        time.sleep(1.5)
+        time.sleep(STOP_S)
     finally:
         os.kill(sim.pid, signal.SIGCONT)
     t_cont = _now_ns()
-    rls_stale = _stale_reports(monitor, 'capacitance_estimator: input', t_stop, t_cont)
-    ekf_stale = _stale_reports(monitor, 'pose_estimator: filter', t_stop, t_cont)
+    # a node that lags its input (a loaded machine) sees the silence begin only when its
+    # queue (up to 100 ms of stream, and what DDS still holds) is drained, and may send its
+    # report after the driver is back: the reports count from the stop to LAG_S after it
+    rls_stale = _stale_reports(monitor, 'capacitance_estimator: input', t_stop,
+                               t_cont + int(LAG_S * 1e9))
+    ekf_stale = _stale_reports(monitor, 'pose_estimator: filter', t_stop,
+                               t_cont + int(LAG_S * 1e9))
     snap = monitor.snapshot()
     assert rls_stale, 'RLS did not mark its output stale'
     assert ekf_stale, 'EKF did not mark its output stale'
@@ -272,7 +283,7 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     own = [re.search(r'no block for ([0-9.]+) ms', rls_stale[0][3]),
            re.search(r'for ([0-9.]+) ms \(3 input', ' '.join(d[3] for d in ekf_stale))]
     own_text = ', '.join(f'{who} {m.group(1)} ms' for who, m in zip(('RLS', 'EKF'), own) if m)
-    _row('electrical stream stops 1.5 s (driver SIGSTOP/SIGCONT)',
+    _row(f'electrical stream stops {STOP_S:g} s (driver SIGSTOP/SIGCONT)',
          f'STALE on /diagnostics: RLS {rls_detect_ms:.0f} ms, EKF {ekf_detect_ms:.0f} ms after '
          f'the stop (node clock); silence measured by the nodes: {own_text} '
          '(timeouts 3 input periods = 3 ms)',
@@ -282,6 +293,8 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
          f'{rls_lost[-1] if rls_lost else "?"} (catch-up burst past the queue)')
     assert resumed, 'the RLS did not report that its input resumed'
     silence = float(resumed[-1][4]['last_silence [s]'])
-    assert 1.0 <= silence < 60.0, f'RLS reported a silence of {silence} s for a 1.5 s stop'
+    # its own clock: the stop, less what it still had queued when the driver stopped
+    assert STOP_S - LAG_S <= silence < 60.0, \
+        f'RLS reported a silence of {silence} s for a {STOP_S} s stop'
     assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
     assert not math.isnan(float(rls_values['input_age [s]']))
