@@ -80,6 +80,52 @@ def test_stale_command_ramps_to_zero_after_the_timeout():
     assert _run(sim, 0.1)[-1, 0] == pytest.approx(500.0)
 
 
+def test_ramp_down_falls_at_the_timeout_rate_to_the_floor_whatever_the_command():
+    sim = _sim()
+    sim.command([2000.0, 1000.0], sim.time_ns)
+    assert _run(sim, 0.05)[-1] == pytest.approx([2000.0, 1000.0])
+    sim.ramp_down()
+    sim.command([2900.0, 2900.0], sim.time_ns)         # a fresh command does not stop it
+    applied = _run(sim, 0.5)
+    falling = applied[:, 0] > 130.0
+    both = falling[:-1] & falling[1:]
+    assert both.sum() > 300                             # 2 kV at 5 kV/s: 0.38 s to the bias
+    assert np.allclose(np.diff(applied[:, 0])[both], -5.0, rtol=1e-9)
+    assert np.all(np.diff(applied, axis=0) <= 1e-9)     # never rises on the way down
+    assert sim.at_floor and sim.floor_voltage == 120.0
+    assert applied[-1] == pytest.approx([120.0, 120.0])
+
+
+def test_ramp_down_of_a_builtin_scenario_and_floor_without_excitation():
+    sim = HardwareSimulator(load_values(None, {'scenario': 'steps', 'excitation_enabled': False}),
+                            PLANT)
+    _run(sim, 1.0)
+    sim.ramp_down()
+    applied = _run(sim, 0.7)                            # 2.9 kV at most: 0.58 s
+    assert sim.at_floor and sim.floor_voltage == 0.0
+    assert applied[-1] == pytest.approx([0.0, 0.0])
+
+
+def test_resume_forgets_the_old_command_and_restarts_the_clock_at_now():
+    sim = _sim()
+    sim.command([1500.0, 1500.0], sim.time_ns)
+    _run(sim, 0.05)
+    sim.ramp_down()
+    _run(sim, 0.4)
+    assert sim.at_floor
+    # paused for 10 s, then resumed: the first sample is at the resume time and the drive
+    # stays at 0 V (a 1500 V command from before the pause does not come back)
+    now = sim.time_ns + 10 * 10**9
+    sim.resume(now)
+    out = sim.next_block()
+    assert out.electrical.stamp_ns == now
+    assert not sim.ramping_down and not sim.timed_out
+    assert out.applied.voltage == pytest.approx([120.0, 120.0])
+    assert _run(sim, 0.1)[-1] == pytest.approx([120.0, 120.0])
+    sim.command([500.0, 500.0], sim.time_ns)            # a new command is followed again
+    assert _run(sim, 0.05)[-1] == pytest.approx([500.0, 500.0])
+
+
 def test_non_finite_command_is_rejected_and_previous_kept():
     sim = _sim()
     sim.command([800.0, 800.0], sim.time_ns)

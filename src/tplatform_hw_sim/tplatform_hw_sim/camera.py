@@ -51,6 +51,10 @@ class Camera:
                                   values['camera_angle_noise']], dtype=np.float64)
         self._sigma_l = float(values['camera_length_noise'])
 
+    def shift(self, delta_ns: int) -> None:
+        """Move the frame clock ``delta_ns`` later (the simulation paused that long)."""
+        self._start_ns += int(delta_ns)
+
     def exposure_ns(self, n: int) -> int:
         """Exposure time of frame ``n`` [ns]."""
         return self._start_ns + int(round(n * NS_PER_S / self._rate))

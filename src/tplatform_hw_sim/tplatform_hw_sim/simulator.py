@@ -18,7 +18,10 @@ Driver safety (the ``external`` scenario follows voltage commands):
 * the drive set-point moves at most ``drive_slew_limit``; a command that needs
   more than one block at that rate is flagged ``rate_limited``;
 * when the last command is older than ``command_timeout`` the set-point ramps to
-  0 V at ``timeout_ramp_rate`` (counted once per timeout) until a new command.
+  0 V at ``timeout_ramp_rate`` (counted once per timeout) until a new command;
+* :meth:`~HardwareSimulator.ramp_down` (the driver leaving its active state) ramps the
+  set-point to 0 V at the same rate whatever the scenario or command, until
+  :meth:`~HardwareSimulator.resume`; the output then sits at :attr:`~HardwareSimulator.floor_voltage`.
 """
 from __future__ import annotations
 
@@ -182,6 +185,7 @@ class HardwareSimulator:
         self._command = np.zeros(2)
         self._command_ns: int | None = None
         self._timed_out = False
+        self._ramping_down = False
         # preallocated per-block buffers
         n = self.n
         self._target = np.zeros((n, 2))
@@ -268,6 +272,44 @@ class HardwareSimulator:
         return CommandReport(True, (float(clipped[0]), float(clipped[1])), clamped,
                              rate_limited, reason)
 
+    def forget_command(self) -> None:
+        """Drop the last command: the drive holds 0 V until a new one (external scenario)."""
+        self._command = np.zeros(2)
+        self._command_ns = None
+        self._timed_out = False
+
+    def ramp_down(self) -> None:
+        """Ramp the drive set-point to 0 V at ``timeout_ramp_rate`` from the next block on,
+        ignoring the scenario and commands, until :meth:`resume`."""
+        self._ramping_down = True
+
+    @property
+    def ramping_down(self) -> bool:
+        return self._ramping_down
+
+    @property
+    def at_floor(self) -> bool:
+        """True when both drive set-points are at 0 V (the output at :attr:`floor_voltage`)."""
+        return bool(np.all(self.state[:, S_DRIVE] <= 0.0))
+
+    @property
+    def floor_voltage(self) -> float:
+        """Lowest low-frequency output [V]: the excitation bias (0 V without the excitation)."""
+        return self._bias
+
+    def resume(self, now_ns: int) -> None:
+        """Continue after a pause (the driver reactivated): the next sample is at ``now_ns``,
+        the ramp-down ends and the last command is forgotten, so that a command older than the
+        pause cannot jump the drive; a built-in scenario restarts from its beginning."""
+        shift = int(now_ns) - self.time_ns
+        if shift > 0:          # never back in time: stamps stay increasing
+            self.start_ns += shift
+            self.camera.shift(shift)
+        self._ramping_down = False
+        self.forget_command()
+        self._scenario_seq0 = self.sequence
+        self._chunk_seq0 = -1
+
     @property
     def timed_out(self) -> bool:
         """True while the drive ramps (or sits) at 0 V because the last command is too old."""
@@ -291,6 +333,10 @@ class HardwareSimulator:
 
     def _fill_targets(self, drive: np.ndarray) -> None:
         v = self.values
+        if self._ramping_down:
+            self._target.fill(0.0)
+            self._rate.fill(float(v['timeout_ramp_rate']))
+            return
         if v['scenario'] != 'external':
             self._target[:] = drive              # already clamped to [0, limit]
             self._rate.fill(float(v['drive_slew_limit']))
