@@ -5,6 +5,9 @@
 # "assumed" marks values typical of the instrument class, not from a datasheet.
 /**/amplifier_sim:
   ros__parameters:
+    # Configure and activate the lifecycle node at start-up (the launch file and the demo set it); false: it waits unconfigured, without high voltage, for `ros2 lifecycle set /amplifier_sim configure` then `activate` from the operator
+    # default: false; allowed: any bool
+    autostart: false
     # Built-in drive/push profile (paper Figs. 5 and 7); external follows tplatform/voltage_command (in the node's namespace)
     # default: sine; allowed: one of 'sine', 'modulated_sine', 'steps', 'stairs', 'manual_pushing', 'external'
     scenario: sine

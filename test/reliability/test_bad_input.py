@@ -284,7 +284,10 @@ def driver_node(rclpy_context):
     from rclpy.parameter import Parameter
 
     from tplatform_hw_sim.nodes.amplifier_sim import AmplifierSim
-    node = AmplifierSim()
+    from rclpy.lifecycle import TransitionCallbackReturn
+    node = AmplifierSim()                         # unconfigured: brought up by hand
+    assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
+    assert node.trigger_activate() == TransitionCallbackReturn.SUCCESS
     node.stop()                                   # no pacing thread: blocks are stepped here
     from tplatform_interfaces.msg import CameraMeasurement, ElectricalSamples, VoltageCommand
     for name, msg_type in (('pub_electrical', ElectricalSamples), ('pub_applied', VoltageCommand),

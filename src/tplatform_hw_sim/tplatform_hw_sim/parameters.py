@@ -31,6 +31,11 @@ SCENARIOS = ('sine', 'modulated_sine', 'steps', 'stairs', 'manual_pushing', 'ext
 
 AMPLIFIER_SIM_PARAMS = ParamTable(NODE_NAME, (
     # -- scenario and run ------------------------------------------------------------------
+    ParamSpec('autostart', False, '-',
+              'Configure and activate the lifecycle node at start-up (the launch file and the '
+              'demo set it); false: it waits unconfigured, without high voltage, for '
+              '`ros2 lifecycle set /amplifier_sim configure` then `activate` from the operator',
+              read_only=True),
     ParamSpec('scenario', 'sine', '-',
               'Built-in drive/push profile (paper Figs. 5 and 7); external follows '
               'tplatform/voltage_command (in the node\'s namespace)', choices=SCENARIOS),

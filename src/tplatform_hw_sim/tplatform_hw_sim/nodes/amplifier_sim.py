@@ -16,26 +16,41 @@ skips a block (a late block is published late, the lag is measured and reported
 on /diagnostics with p50/p99/max every diagnostics_period, and on events:
 command clamped, rejected or timed out).
 
+Lifecycle (a managed node, as a real HV driver should be): high voltage only while active.
+Unconfigured and inactive it publishes nothing on the electrical, applied-voltage and camera
+topics and drives nothing; configure builds the simulator and publishers, activate starts
+the pacing (the sample clock starts then; an old voltage command is forgotten), deactivate
+ramps the drive to its floor at timeout_ramp_rate, publishing, and then stops; cleanup
+releases the simulator; shutdown, from any state, ramps down first. /diagnostics reports
+the state in every state. autostart:=true (the launch file, the demo) configures and
+activates at start-up; without it an operator brings the driver up by hand:
+    ros2 lifecycle set /amplifier_sim configure
+    ros2 lifecycle set /amplifier_sim activate
+
 Example:
     ros2 run tplatform_hw_sim amplifier_sim --ros-args \\
-        --params-file config/hw_sim/amplifier_sim.yaml -p scenario:=steps
+        --params-file config/hw_sim/amplifier_sim.yaml -p scenario:=steps -p autostart:=true
 """
 from __future__ import annotations
 
 import collections
+import functools
 import sys
 import threading
 import time
+import traceback
+from collections.abc import Callable
 
 import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from rcl_interfaces.msg import SetParametersResult
 from rclpy._rclpy_pybind11 import RCLError
-from rclpy.node import Node
+from rclpy.lifecycle import LifecycleNode, LifecyclePublisher, LifecycleState, TransitionCallbackReturn
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.qos_overriding_options import QoSOverridingOptions
+from rclpy.subscription import Subscription
 
 from tplatform_core import topics
 from tplatform_core.cdr import MessageTemplate
@@ -63,35 +78,35 @@ def _plain(value):
     return value.tolist() if hasattr(value, 'tolist') else value
 
 
-class AmplifierSim(Node):
+def _logged(callback: Callable[[AmplifierSim, LifecycleState], TransitionCallbackReturn]
+            ) -> Callable[[AmplifierSim, LifecycleState], TransitionCallbackReturn]:
+    """A transition callback whose exception is logged and kept: rclpy turns it into ERROR
+    silently, which would leave an operator with 'transition failed' and no reason."""
+    @functools.wraps(callback)
+    def wrapper(self: AmplifierSim, state: LifecycleState) -> TransitionCallbackReturn:
+        try:
+            return callback(self, state)
+        except Exception as exc:
+            self._transition_error = exc
+            self.get_logger().error(f'{callback.__name__} failed:\n{traceback.format_exc()}')
+            raise
+    return wrapper
+
+
+class AmplifierSim(LifecycleNode):
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
         self._lock = threading.Lock()
         self.params = DeclaredParameters(self, AMPLIFIER_SIM_PARAMS, on_change=self._on_change)
         values = dict(self.params.values)
         check_rating(values)          # a bad start-up file is a configuration error
-        # warm up the compiled kernels on a throw-away copy, so that the first real block,
-        # due one block after start, is not late by the numba cache load
-        HardwareSimulator(values).next_block()
-        start_ns = self.get_clock().now().nanoseconds
-        self.sim = HardwareSimulator(values, start_ns=start_ns)
         self.add_on_set_parameters_callback(self._check_rating)
-        # Sensor-data QoS by default, as a DAQ driver; overridable by parameters
-        # (qos_overrides.<resolved name>.publisher.reliability etc., e.g.
-        # qos_overrides./tplatform/electrical.publisher.depth in the root namespace) for
-        # lossless runs.
-        overridable = QoSOverridingOptions.with_default_policies()
-        self.pub_electrical = self.create_publisher(ElectricalSamples, topics.ELECTRICAL,
-                                                    qos_profile_sensor_data,
-                                                    qos_overriding_options=overridable)
-        self.pub_applied = self.create_publisher(VoltageCommand, topics.APPLIED_VOLTAGE,
-                                                 qos_profile_sensor_data,
-                                                 qos_overriding_options=overridable)
-        self.pub_camera = self.create_publisher(CameraMeasurement, topics.GROUND_TRUTH,
-                                                qos_profile_sensor_data,
-                                                qos_overriding_options=overridable)
-        self.create_subscription(VoltageCommand, topics.VOLTAGE_COMMAND, self._on_command,
-                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        # built by configure, released by cleanup
+        self.sim: HardwareSimulator | None = None
+        self.pub_electrical: LifecyclePublisher | None = None
+        self.pub_applied: LifecyclePublisher | None = None
+        self.pub_camera: LifecyclePublisher | None = None
+        self._command_sub: Subscription | None = None
         self._pending: collections.deque[CameraFrame] = collections.deque()
         # the outputs are CDR templates (tplatform_core.cdr) filled in place and published
         # raw: no message objects per block (the electrical one is rebuilt if n changes)
@@ -104,31 +119,183 @@ class AmplifierSim(Node):
         self._max_lag = 0.0
         self._was_timed_out = False
         self._failure = ''
-        # counted and sampled from the pacing thread, reported from the executor's
+        self._active = False                    # commands are taken only while active
+        #: the lifecycle state /diagnostics reports: the goal of a transition once its callback
+        #: succeeded (rclpy's state machine still says 'configuring' etc. inside the callback)
+        self._lifecycle = 'unconfigured'
+        self._transition_error: BaseException | None = None
+        # counted and sampled from the pacing thread, reported from the executor's; in every
+        # state, so that an operator sees the driver waiting
         self._diagnostics = DiagnosticsReporter(self, self._statuses,
                                                 float(values['diagnostics_period']))
+        self._running = False
+        self._thread: threading.Thread | None = None
+        if values['autostart']:
+            # a start-up that cannot come up is a configuration error: the reason (plant
+            # file, value) ends the process, as a node without a lifecycle would
+            for trigger in (self.trigger_configure, self.trigger_activate):
+                if trigger() != TransitionCallbackReturn.SUCCESS:
+                    raise self._transition_error or ValueError(f'{trigger.__name__} failed')
+        else:
+            self.get_logger().info('unconfigured, no high voltage: waiting for '
+                                   f'`ros2 lifecycle set {self.get_fully_qualified_name()} '
+                                   'configure` and `activate`')
+
+    # -- lifecycle -----------------------------------------------------------------------------
+    def _entered(self, label: str) -> TransitionCallbackReturn:
+        """Record the state a transition reaches and report it at once on /diagnostics."""
+        self._lifecycle = label
+        self._diagnostics.publish(event=True)
+        return TransitionCallbackReturn.SUCCESS
+
+    @_logged
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
+        values = dict(self.params.values)
+        try:
+            check_rating(values)
+            # warm up the compiled kernels on a throw-away copy, so that the first real block,
+            # due one block after activation, is not late by the numba cache load
+            HardwareSimulator(values).next_block()
+            # the clock is set again at activation (resume): the sample clock starts there
+            sim = HardwareSimulator(values, start_ns=self.get_clock().now().nanoseconds)
+        except (ParameterError, FileNotFoundError, ValueError) as exc:
+            # FAILURE keeps the node unconfigured, ready for another configure
+            self._transition_error = exc
+            self.get_logger().error(f'configure failed: {exc}')
+            return TransitionCallbackReturn.FAILURE
+        with self._lock:
+            self.sim = sim
+        # Sensor-data QoS by default, as a DAQ driver; overridable by parameters
+        # (qos_overrides.<resolved name>.publisher.reliability etc., e.g.
+        # qos_overrides./tplatform/electrical.publisher.depth in the root namespace) for
+        # lossless runs. Lifecycle publishers: they drop what is published while not active.
+        overridable = QoSOverridingOptions.with_default_policies()
+        self.pub_electrical = self.create_lifecycle_publisher(
+            ElectricalSamples, topics.ELECTRICAL, qos_profile_sensor_data,
+            qos_overriding_options=overridable)
+        self.pub_applied = self.create_lifecycle_publisher(
+            VoltageCommand, topics.APPLIED_VOLTAGE, qos_profile_sensor_data,
+            qos_overriding_options=overridable)
+        self.pub_camera = self.create_lifecycle_publisher(
+            CameraMeasurement, topics.GROUND_TRUTH, qos_profile_sensor_data,
+            qos_overriding_options=overridable)
+        self._command_sub = self.create_subscription(
+            VoltageCommand, topics.VOLTAGE_COMMAND, self._on_command,
+            QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        plant = values['plant_file'] or 'config/platform/plant_default.yaml'
+        self.get_logger().info(
+            f"configured: scenario {values['scenario']!r}, {1 / sim.ts:.0f} Hz in blocks of "
+            f'{sim.n}, plant {plant}; rest state q = {np.round(sim.x0[:3], 5).tolist()}')
+        return self._entered('inactive')
+
+    @_logged
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        assert self.sim is not None
+        with self._lock:
+            # the sample clock starts now; the ramp-down ends, and a command from before
+            # cannot jump the drive (the external scenario holds 0 V until a new one)
+            self.sim.resume(self.get_clock().now().nanoseconds)
+            self._was_timed_out = False
+            self._active = True
+        self._pending.clear()
+        self._failure = ''
+        result = super().on_activate(state)       # enables the lifecycle publishers
+        if result != TransitionCallbackReturn.SUCCESS:
+            return result
+        self._start_pacing()
+        self.get_logger().info('active: high voltage on')
+        return self._entered('active')
+
+    @_logged
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._ramp_down_and_stop()
+        result = super().on_deactivate(state)     # disables the lifecycle publishers
+        self.get_logger().info('inactive: drive at its floor, high voltage off')
+        return self._entered('inactive') if result == TransitionCallbackReturn.SUCCESS else result
+
+    @_logged
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self._release()
+        result = super().on_cleanup(state)
+        self.get_logger().info('unconfigured: simulator released')
+        return self._entered('unconfigured') if result == TransitionCallbackReturn.SUCCESS else result
+
+    @_logged
+    def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        # ``state`` is the state shut down from: an active driver ramps down first
+        if state.label == 'active':
+            self._ramp_down_and_stop()
+            super().on_deactivate(state)
+        self._release()
+        super().on_shutdown(state)
+        self.get_logger().info('finalized: high voltage off')
+        return self._entered('finalized')
+
+    def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
+        # a transition callback raised (rclpy swallows the exception: log it here), so leave
+        # nothing driving and go back to unconfigured
+        self.get_logger().error(f'transition from {state.label} failed; back to unconfigured')
+        if self._running:
+            self._ramp_down_and_stop()
+        self._active = False
+        for pub in (self.pub_electrical, self.pub_applied, self.pub_camera):
+            if pub is not None:
+                pub.on_deactivate(state)
+        self._release()
+        return self._entered('unconfigured')
+
+    def _start_pacing(self) -> None:
         self._running = True
         self._thread = threading.Thread(target=self._pace, name='amplifier_sim_pacing',
                                         daemon=True)
         self._thread.start()
-        plant = values['plant_file'] or 'config/platform/plant_default.yaml'
-        self.get_logger().info(
-            f"simulating scenario {values['scenario']!r}, {1 / self.sim.ts:.0f} Hz in blocks of "
-            f'{self.sim.n}, plant {plant}; rest state q = {np.round(self.sim.x0[:3], 5).tolist()}')
+
+    def _ramp_down_and_stop(self) -> None:
+        """Ramp the drive to the floor on the sample clock, publishing, and stop the pacing
+        once a block at the floor is out. Blocks the executor for the ramp (0.6 s from 2.9 kV
+        at the default rate): a transition completes only with the drive at its floor."""
+        self._lifecycle = 'deactivating'
+        with self._lock:
+            self._active = False              # commands are ignored from now on
+            if self.sim is not None:
+                self.sim.ramp_down()
+        thread = self._thread
+        while thread is not None and thread.is_alive() and rclpy.ok():
+            thread.join(timeout=0.1)
+        self.stop()
+
+    def _release(self) -> None:
+        self.stop()
+        for pub in (self.pub_electrical, self.pub_applied, self.pub_camera):
+            if pub is not None:
+                self.destroy_lifecycle_publisher(pub)
+        self.pub_electrical = self.pub_applied = self.pub_camera = None
+        if self._command_sub is not None:
+            self.destroy_subscription(self._command_sub)
+            self._command_sub = None
+        with self._lock:
+            self.sim = None
+        self._pending.clear()
 
     # -- parameters ----------------------------------------------------------------------------
     def _check_rating(self, params: list[Parameter]) -> SetParametersResult:
         changes = {p.name: _plain(p.value) for p in params if p.name in AMPLIFIER_SIM_PARAMS}
         try:
             with self._lock:
-                self.sim.check_update(changes)
+                if self.sim is not None:
+                    self.sim.check_update(changes)
+                else:                 # unconfigured: the values configure will build from
+                    merged = dict(self.params.values)
+                    merged.update(AMPLIFIER_SIM_PARAMS.validate(changes, partial=True))
+                    check_rating(merged)
         except ParameterError as exc:
             return SetParametersResult(successful=False, reason=str(exc))
         return SetParametersResult(successful=True)
 
     def _on_change(self, changed: dict) -> None:
         with self._lock:
-            self.sim.reconfigure(changed)
+            if self.sim is not None:
+                self.sim.reconfigure(changed)
         if 'diagnostics_period' in changed:
             self._diagnostics.set_period(float(changed['diagnostics_period']))
         self.get_logger().info(f'parameters changed: {changed}')
@@ -136,6 +303,8 @@ class AmplifierSim(Node):
     # -- commands ----------------------------------------------------------------------------
     def _on_command(self, msg: VoltageCommand) -> None:
         with self._lock:
+            if not self._active or self.sim is None:
+                return        # not driving: a command now must not act on reactivation
             # received at the amplifier's own time (its next sample), not the wall clock: the
             # command timeout then counts the amplifier's time even while the simulation lags
             # the wall clock on a starved machine (by the wall clock it would fire late by the lag)
@@ -155,6 +324,7 @@ class AmplifierSim(Node):
         clock = self.get_clock()
         while self._running and rclpy.ok():
             with self._lock:
+                assert self.sim is not None       # released only after this thread stopped
                 ready = self.sim.time_ns + self.sim.n * self.sim.ts_ns
             wait = (ready - clock.now().nanoseconds) / NS
             if wait > 0.0:
@@ -166,6 +336,7 @@ class AmplifierSim(Node):
                     out = self.sim.next_block()
                     self._numerics.stop()
                     timed_out = self.sim.timed_out
+                    done = self.sim.ramping_down and self.sim.at_floor
             except FloatingPointError as exc:
                 # no more data: say so on /diagnostics (ERROR) rather than go quiet
                 self.get_logger().fatal(f'simulation failed, publishing stopped: {exc}')
@@ -187,6 +358,8 @@ class AmplifierSim(Node):
                 self._was_timed_out = timed_out
                 self._diagnostics.event('command timeout: drive ramping to 0 V' if timed_out
                                         else 'command timeout cleared')
+            if done:              # deactivating: the block at the floor is out, stop here
+                self._running = False
 
     def _publish_block(self, out: BlockOutput) -> None:
         b = out.electrical
@@ -221,11 +394,13 @@ class AmplifierSim(Node):
 
     # -- diagnostics -------------------------------------------------------------------------
     def _statuses(self, period: PeriodSummary) -> list[DiagnosticStatus]:
+        lifecycle = self._lifecycle
         with self._lock:
-            counters = self.sim.counters.as_dict()
-            timed_out = self.sim.timed_out
-            scenario = self.sim.values['scenario']
-            sequence = self.sim.sequence
+            sim = self.sim
+            counters = sim.counters.as_dict() if sim is not None else {}
+            timed_out = sim.timed_out if sim is not None else False
+            scenario = (sim.values if sim is not None else self.params.values)['scenario']
+            sequence = sim.sequence if sim is not None else 0
         # hardware: this platform's (simulated) amplifier, under the node's namespace
         status = DiagnosticStatus(name=self._diagnostics.status_name('driver'),
                                   hardware_id=self._diagnostics.hardware_id('tplatform/amplifier'))
@@ -241,12 +416,16 @@ class AmplifierSim(Node):
         if period.events:
             level = max(level, DiagnosticStatus.WARN)
             message = period.events[-1] + '; ' + message
+        if lifecycle != 'active':
+            # not driving: lag and timeout do not apply; a WARN tells an operator why the
+            # driver is quiet (the estimators downstream see no data)
+            level, message = DiagnosticStatus.WARN, f'{lifecycle}: no high voltage'
         if self._failure:
             level = DiagnosticStatus.ERROR
             message = f'simulation failed, not publishing: {self._failure}'
         status.level = level
         status.message = message
-        values = {'scenario': scenario, 'blocks_published': self._blocks,
+        values = {'lifecycle_state': lifecycle, 'scenario': scenario, 'blocks_published': self._blocks,
                   'frames_published': self._frames, 'next_sequence': sequence,
                   'lag_p50_ms': lag.p50 * 1e3, 'lag_p99_ms': lag.p99 * 1e3,
                   'lag_max_ms_since_start': self._max_lag * 1e3, 'timed_out': timed_out,
@@ -256,15 +435,35 @@ class AmplifierSim(Node):
         return [status]
 
     def stop(self) -> None:
+        """Stop the pacing thread (no ramp: see :meth:`exit`)."""
         self._running = False
-        if self._thread.is_alive():
-            self._thread.join(timeout=2.0)
+        thread = self._thread
+        if thread is not None and thread.is_alive() and thread is not threading.current_thread():
+            thread.join(timeout=2.0)
+        self._thread = None
+
+    def exit(self) -> None:
+        """Process exit (Ctrl-C, SIGTERM): the context is gone, so nothing can be published;
+        an active driver still ramps its drive to the floor before it stops (here the
+        simulated amplifier, at the simulated rate, as fast as it computes)."""
+        self.stop()
+        self._active = False
+        with self._lock:
+            sim = self.sim
+            if sim is None or sim.at_floor:      # unconfigured, inactive, or ramped already
+                return
+            sim.ramp_down()
+            try:
+                while not sim.at_floor:
+                    sim.next_block()
+            except FloatingPointError:
+                pass                              # diverged: nothing left to drive
 
 
 def main(argv: list[str] | None = None) -> int:
     return run_node(AmplifierSim, __doc__, argv, name='amplifier_sim',
                     startup_errors=(ParameterError, FileNotFoundError, ValueError),
-                    on_stop=AmplifierSim.stop)
+                    on_stop=AmplifierSim.exit)
 
 
 if __name__ == '__main__':
