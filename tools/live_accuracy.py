@@ -10,7 +10,8 @@ process (tools/live_accuracy_probe.py) that knows only /tplatform/pose
   with the command lines of cli/demo.py (amplifier_sim, capacitance_estimator,
   pose_estimator; the recorder only with --recorder, it costs CPU);
 * ``nodes``: node by node as README's robot-PC section says, each with its parameter file
-  of config/ and nothing else but ``-p scenario:=S`` (amplifier_sim) and ``-p model:=M``
+  of config/ and nothing else but ``-p scenario:=S -p autostart:=true`` (amplifier_sim, a
+  lifecycle node that otherwise waits for configure/activate) and ``-p model:=M``
   (pose_estimator).
 
 The probe ends by the header stamps (the simulation's time, slower than the wall clock on
@@ -276,7 +277,8 @@ def launch_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun
 
 def readme_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun]:
     """The README's robot-PC commands, node by node: each node's parameter file of config/,
-    plus scenario:=S for amplifier_sim and model:=M for pose_estimator, nothing else."""
+    plus scenario:=S and autostart:=true for amplifier_sim and model:=M for pose_estimator,
+    nothing else."""
     def node(pkg: str, exe: str, params_file: Path, *values: str) -> NodeRun:
         argv = [str(installed_executable(pkg, exe)), '--ros-args', '--params-file', str(params_file)]
         for v in values:
@@ -284,7 +286,7 @@ def readme_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun
         return NodeRun(exe, argv + stream_args(case, exe), workdir / 'logs' / f'{exe}.log', env)
 
     runs = [node('tplatform_hw_sim', 'amplifier_sim', CONFIG / 'hw_sim' / 'amplifier_sim.yaml',
-                 f'scenario:={case.scenario}'),
+                 f'scenario:={case.scenario}', 'autostart:=true'),
             node('tplatform_estimation', 'capacitance_estimator',
                  CONFIG / 'estimation' / 'capacitance_estimator.yaml'),
             node('tplatform_estimation', 'pose_estimator',

@@ -29,7 +29,7 @@ def test_live_recording_equals_offline_bag(rclpy_context, start_node, tmp_path):
 
     # default parameters and plant (plant_default.yaml), as `ros2 run` starts it
     proc = start_node('tplatform_hw_sim', 'amplifier_sim', '--ros-args', '-p',
-                      f'scenario:={SCENARIO}', '-p', f'seed:={SEED}')
+                      f'scenario:={SCENARIO}', '-p', f'seed:={SEED}', '-p', 'autostart:=true')
     node = rclpy.create_node('test_hw_sim_listener')
     got: dict[str, list] = {t: [] for t in TOPICS}
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.BEST_EFFORT)

@@ -21,7 +21,8 @@ def test_node_clamps_times_out_and_rejects_parameters(rclpy_context, start_node)
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from tplatform_interfaces.msg import VoltageCommand
 
-    proc = start_node('tplatform_hw_sim', 'amplifier_sim', '--ros-args', '-p', 'scenario:=external',
+    proc = start_node('tplatform_hw_sim', 'amplifier_sim', '--ros-args', '-p', 'autostart:=true',
+                      '-p', 'scenario:=external',
                       '-p', f'plant_file:={PLANT}', '-p', 'command_timeout:=0.3',
                       '-p', 'diagnostics_period:=0.5')
     node = rclpy.create_node('test_hw_sim_safety')

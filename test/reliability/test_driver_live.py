@@ -53,7 +53,7 @@ def driver(rclpy_context, tmp_path_factory):
     work = tmp_path_factory.mktemp('driver')
     argv = [str(installed_executable('tplatform_hw_sim', 'amplifier_sim')), '--ros-args',
             '--params-file', str(CONFIG / 'hw_sim' / 'amplifier_sim.yaml'), '-p', 'scenario:=external',
-            '-p', 'diagnostics_period:=0.2']
+            '-p', 'diagnostics_period:=0.2', '-p', 'autostart:=true']
     node = NodeRun('amplifier_sim', argv, work / 'amplifier_sim.log', workspace_env()).start()
     monitor = Monitor('driver_monitor', topics=('applied', 'diagnostics'))
     try:

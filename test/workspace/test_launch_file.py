@@ -44,6 +44,8 @@ def test_arguments_and_substitutions_resolve():
     args = sim.ros_arguments()
     assert args[:3] == ['--ros-args', '-r', '__node:=amplifier_sim']
     assert '-p' in args and 'scenario:=steps' in args and 'seed:=4' in args
+    # a lifecycle node: the launch file configures and activates it at start-up
+    assert sim.param('autostart') == 'true' and 'autostart:=true' in args
     assert desc.node('pose_estimator').param('model') == 'EKF3'
     assert desc.node('recorder').param('output') == '/tmp/x'
 

@@ -109,7 +109,8 @@ class LiveSystem:
         self.nodes: dict[str, NodeRun] = {}
         self.nodes['amplifier_sim'] = node('amplifier_sim', 'tplatform_hw_sim',
                                            CONFIG / 'hw_sim' / 'amplifier_sim.yaml',
-                                           scenario=scenario, seed=str(seed))
+                                           scenario=scenario, seed=str(seed),
+                                           autostart='true')    # lifecycle: up at once
         self.nodes['capacitance_estimator'] = node(
             'capacitance_estimator', 'tplatform_estimation',
             CONFIG / 'estimation' / 'capacitance_estimator.yaml', length_map_file=str(length_map))

@@ -64,6 +64,11 @@ launch:
         output: screen
         param:
         - from: $(find-pkg-share tplatform_hw_sim)/config/hw_sim/amplifier_sim.yaml
+        # a lifecycle node: configured and activated at once here, the simulator having no
+        # operator to wait for (a real driver started by hand: autostart false, then
+        # `ros2 lifecycle set <namespace>/amplifier_sim configure` and `activate`)
+        - name: autostart
+          value: "true"
         - name: scenario
           value: $(var scenario)
         - name: seed
