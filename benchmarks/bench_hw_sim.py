@@ -76,7 +76,7 @@ def bench_live(args: argparse.Namespace) -> None:
     exe = ROOT / 'install' / 'tplatform_hw_sim' / 'lib' / 'tplatform_hw_sim' / 'amplifier_sim'
     argv = [str(exe), '--ros-args', '--params-file',
             str(ROOT / 'config' / 'hw_sim' / 'amplifier_sim.yaml'), '-p',
-            f'scenario:={args.scenario}']
+            f'scenario:={args.scenario}', '-p', 'autostart:=true']
     if args.plant:
         argv += ['-p', f'plant_file:={Path(args.plant).resolve()}']
     env = dict(os.environ)
