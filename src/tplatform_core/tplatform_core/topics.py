@@ -116,6 +116,14 @@ def bag_namespace(topic_names: Iterable[str], namespace: str | None = None,
     return found[0] if found else '/'
 
 
+
+def bag_platform_topics(topic_names: Iterable[str], names: Iterable[str],
+                        namespace: str | None = None) -> tuple[str, ...]:
+    """The fully qualified names of the relative platform topics ``names`` in the namespace
+    a bag is read from (:func:`bag_namespace`: NamespaceError for a bag of several)."""
+    ns = bag_namespace(topic_names, namespace)
+    return tuple(qualified(name, ns) for name in names)
+
 # --------------------------------------------------------------------------- root namespace
 
 ELECTRICAL_TOPIC = qualified(ELECTRICAL)

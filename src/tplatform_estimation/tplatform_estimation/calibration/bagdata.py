@@ -121,11 +121,10 @@ def load_calibration_bag(path: str | Path, checks: dict | None = None, *,
     except BagError as exc:
         raise BadBagError(f'calibration bag {path}: {exc}') from None
     try:
-        ns = topics.bag_namespace(present, namespace)
+        electrical, truth, applied = topics.bag_platform_topics(
+            present, (topics.ELECTRICAL, topics.GROUND_TRUTH, topics.APPLIED_VOLTAGE), namespace)
     except topics.NamespaceError as exc:
         raise BadBagError(f'calibration bag {path}: {exc}') from None
-    electrical, truth, applied = (topics.qualified(t, ns) for t in
-                                  (topics.ELECTRICAL, topics.GROUND_TRUTH, topics.APPLIED_VOLTAGE))
     need = {truth: 'the camera\'s q and lengths (kinematic, dynamic and noise fits)',
             electrical: 'voltage/current samples (RLS capacitance, length map, model input)'}
     for topic, why in need.items():

@@ -107,11 +107,10 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
     path = Path(path)
     present = _topics_of(path)
     try:
-        ns = topics.bag_namespace(present, namespace)
+        electrical, applied, truth = topics.bag_platform_topics(
+            present, (topics.ELECTRICAL, topics.APPLIED_VOLTAGE, topics.GROUND_TRUTH), namespace)
     except topics.NamespaceError as exc:
         raise RecordingError(f'bag {path}: {exc}') from None
-    electrical, applied, truth = (topics.qualified(t, ns) for t in
-                                  (topics.ELECTRICAL, topics.APPLIED_VOLTAGE, topics.GROUND_TRUTH))
     names = [electrical, applied, truth]
     first_seq: list[int] = []
     stamps: list[int] = []

@@ -36,6 +36,7 @@ from tplatform_core import bagio
 from tplatform_core import topics
 from tplatform_core.params import ParameterError, ParamSpec, ParamTable
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.parameters import DeclaredParameters
 
 # Relative: the platform of the recorder's own namespace.
@@ -95,7 +96,7 @@ class Recorder(Node):
         self.bag.__enter__()
         self.counts: dict[str, int] = {}
         self._subs = {}
-        self._sim_time = bool(self.get_parameter('use_sim_time').value)
+        self._time = NodeTime.of(self)       # follows a use_sim_time change at run time
         self._discover()
         self.create_timer(self.params['discovery_period'], self._discover)
         self.get_logger().info(f'recording {len(self.topics)} topics to {self.path}: '
@@ -128,7 +129,7 @@ class Recorder(Node):
                 lambda data, info, t=topic: self._store(t, data, info), qos, raw=True)
 
     def _store(self, topic: str, data: bytes, info: dict) -> None:
-        stamp = (self.get_clock().now().nanoseconds if self._sim_time
+        stamp = (self.get_clock().now().nanoseconds if self._time.sim
                  else info['received_timestamp'])
         self.bag.write_raw(topic, data, stamp)
         self.counts[topic] += 1
