@@ -277,6 +277,38 @@ def test_ekf_counts_missing_actuator_states_from_last_sequence(ekf_node):
     assert {'latency_p50 [s]', 'latency_p99 [s]', 'latency_max [s]'} <= set(values)
 
 
+def test_undecodable_messages_are_counted_reported_and_the_stream_goes_on(
+        rls_node, rc_recording, ekf_node):
+    """Bytes that are not a whole message (truncated, a length beyond the data) are dropped
+    with a count and an event on /diagnostics; the next good message is handled as usual."""
+    node, rec = rls_node, rc_recording
+    node._estimator.reset()
+    for block in range(10):
+        node._on_samples(serialize_message(electrical(rec, block)))
+    good = serialize_message(electrical(rec, 10))
+    before = node._diagnostics.counters['undecodable_blocks']
+    bad_length = bytearray(good)
+    bad_length[36:40] = (10**6).to_bytes(4, 'little')    # voltage_1's sample count
+    for data in (good[:30], bytes(bad_length)):
+        node._on_samples(data)                            # must not raise
+    assert node._diagnostics.counters['undecodable_blocks'] - before == 2
+    node._pub.messages.clear()
+    node._on_samples(good)
+    assert node._last.accepted and node._pub.messages[-1].last_sequence == 10 * N + N - 1
+    node._diagnostics.publish()
+    status = {s.name: s for s in node._diagnostics.publisher.messages[-1].status}
+    text = ' '.join(st.message for st in status.values())
+    assert 'not decodable' in text
+
+    ekf, z = ekf_node
+    before = ekf._diagnostics.counters['undecodable_inputs']
+    published = len(ekf._state_pub.messages)
+    state = serialize_message(actuator_state(STAMP0, z, np.array([500.0, 400.0])))
+    ekf._on_actuator_state(state[:20])
+    assert ekf._diagnostics.counters['undecodable_inputs'] - before == 1
+    assert len(ekf._state_pub.messages) == published     # nothing published for it
+
+
 # --------------------------------------------------------------------------- driver
 
 @pytest.fixture(scope='module')
