@@ -69,9 +69,7 @@ class _Plan:
         self.timers = {t.handle.pointer: t for t in timers if _is_plain(t.callback)}
         # anything else ready means rclpy's machinery has work
         self.standard_subscriptions = {s.handle.pointer for s in subs} - set(self.subscriptions)
-        self.standard_timers = {t.handle.pointer for t in timers} - set(self.timers)
         self.node_guards = {g.handle.pointer: g for g in guards}
-        self.has_waitables = any(True for node in nodes for _ in node.waitables)
 
 
 class LeanExecutor(SingleThreadedExecutor):
@@ -129,7 +127,9 @@ class LeanExecutor(SingleThreadedExecutor):
                 now = time.monotonic()
         if now >= self._next_poll:
             self._next_poll = now + self.waitable_poll_period
-            if plan.has_waitables or plan.standard_subscriptions:
+            # waitables are not in the signature (a publisher made later adds its QoS event
+            # handlers without changing it): looked for at each poll
+            if plan.standard_subscriptions or any(True for n in nodes for _ in n.waitables):
                 self._standard_dispatch()
         if self._is_shutdown:
             raise ShutdownException()
