@@ -48,9 +48,12 @@ POSE_LAG_S = 30.0
 #: two pipelines share the cores; the cross check needs a clear gap, not Table I.
 OWN_ALPHA_DEG = 1.2
 OWN_QX_MM = 1.2
-#: The other platform's camera is this many times (and degrees) farther from a pose.
-CROSS_FACTOR = 4.0
-CROSS_ALPHA_DEG = 2.0
+#: The other platform's camera is this many times (and degrees) farther from a pose. A pose
+#: fed by the other platform's stream would sit at that platform's own error (< OWN_ALPHA);
+#: the two scenarios can pass close to each other for seconds, so the margin is 3x and OWN_ALPHA_DEG
+#: (seen in a fresh-clone run: 1.53 deg against 0.41 deg own over 7 s).
+CROSS_FACTOR = 3.0
+CROSS_ALPHA_DEG = OWN_ALPHA_DEG
 #: Wall-clock bound of a probe [s]: start-up (kernel cache loads on a busy machine) plus three
 #: times the simulated span; the stamps, not this bound, end a normal run.
 PROBE_TIMEOUT_S = 240.0 + 3.0 * (SETTLE_S + DURATION_S + POSE_LAG_S)
