@@ -20,6 +20,9 @@ calibrate:
     # seed of the quasi-random screen
     # default: 0; allowed: [0, 2.14748e+09]
     seed: 0
+    # step 4: what tau_y is fitted to: "full_model", the paper's (17) matching the response of (12); or "camera", the constraint (14) through the camera's poses (least squares in q_y), for a platform whose beam (12) does not follow in q_y. The record gives the constraint's q_y residual to the camera in both cases
+    # default: full_model; allowed: one of 'full_model', 'camera'
+    tau_y_target: full_model
     # step 4: half width of the tau_y interval around the static beam force [N]
     # default: 15.0; allowed: [0.1, 1000]
     tau_y_half_width: 15.0

@@ -2,7 +2,7 @@ notes: |
   Identified by the calibrate pipeline (paper Section V-B) from bag sine.
   d_y is the full model's (EKF3); EKF2 uses ekf2_d_y = 0.0 N s/m (step4_reduced.yaml, pose_estimator_EKF2_*.yaml).
 provenance: |
-  calibrate 2026-12-15T16:49:08+00:00: start paper_appendix.yaml; bag sine sha256 5f7b9e8e2bbde3c9583669de3e4ee4d5049102b1d25ab295402b600cf89b2622; steps 2-4 (step2_kinematics.yaml, step3_dynamics.yaml, step4_reduced.yaml); fixed as in the start: l_b, E, I, A, m_H, J_H, g, epsilon_0, epsilon_r, R_i, R_o, alpha_e, L_1, L_3.
+  calibrate 2026-12-23T21:58:37+00:00: start paper_appendix.yaml; bag sine sha256 5f7b9e8e2bbde3c9583669de3e4ee4d5049102b1d25ab295402b600cf89b2622; steps 2-4 (step2_kinematics.yaml, step3_dynamics.yaml, step4_reduced.yaml); fixed as in the start: l_b, E, I, A, m_H, J_H, g, epsilon_0, epsilon_r, R_i, R_o, alpha_e, L_1, L_3.
 a: [0.005476588881921905, 0.005440988949021214]
 b: [0.00612051487199161, 0.008167180388424119]
 v: [0.010367217242743618, 0.009735940792677965]

@@ -23,7 +23,7 @@ calibration_step:
       EKF3_fwe_3200Hz, EKF3_fwe_25600Hz, EKF3_rk4_400Hz, EKF3_rk4_1000Hz, EKF3_rk4_3200Hz,
       EKF3_rk4_25600Hz, EKF3_rk45_400Hz, EKF3_rk45_1000Hz, EKF3_rk45_3200Hz, EKF3_rk45_25600Hz]
   upstream: {length_map: 3de2ba9bcb619625e58b89d3e91ef18c94b0d2e67c01cfeaf042d6d95627a9e4,
-    reduced: da2d4b2eac9798cd2a062ddef52e49e4278ff258ee12a5623e4d841cb122b70c}
+    reduced: 89c752347767999e4c455b41e3627383f9afd3f6d0c14286d07c04240a5a1be6}
   seconds: 265.86
   result:
     noise_file: noise_tuning.yaml

@@ -12,7 +12,7 @@ calibration_step:
   bag_duration_s: 39.9999
   start_file: paper_appendix.yaml
   settings: {rk45_max_substeps: 512, tuning_max_steps: 80000, widening_tolerance: 0.05}
-  upstream: {noise: 9708227b4eab620c2d5955fcb38b91c8229a2a00233dba17db9326b998dda49e}
+  upstream: {noise: 09cbebaf6e9c7e495c2a090efd31a3e66e57c67986188d7fc3249f5a72f00f74}
   seconds: 152.58
   result:
     estimator_noise_file: estimator_noise.yaml

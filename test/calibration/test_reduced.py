@@ -1,9 +1,11 @@
-"""Step 4: tau_y (and the reduced model's d_y) so that (17) matches a target response."""
+"""Step 4: tau_y (and the reduced model's d_y) so that (17) matches a target response, or
+so that the constraint (14) passes through the camera's poses."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from tplatform_estimation.calibration.reduced import fit_tau_y
+from tplatform_estimation.calibration.reduced import constraint_q_y, constraint_tau_y, fit_tau_y
 from tplatform_estimation.calibration.simulate import Sampler, input_grid, simulate_reduced
 from tplatform_core.model.platform_params import P_INDEX
 from tplatform_core.model.statics import minimum_from
@@ -51,3 +53,52 @@ def test_held_d_y_is_kept(truth, experiment):
                     grid_points=5, fit_d_y=False, reduced_d_y=0.0)
     assert fit.reduced_d_y == 0.0
     assert fit.report()['reduced_model_d_y'] == 0.0
+
+
+def _poses_on_the_constraint(params, tau_y: float, noise: float, seed: int) -> np.ndarray:
+    """Poses whose q_y is (14) with ``tau_y`` at (q_x, alpha) spread over the workspace,
+    plus white noise of ``noise`` [m] on q_y (a camera)."""
+    rng = np.random.default_rng(seed)
+    q = np.column_stack([rng.uniform(-10e-3, 8e-3, 400), np.zeros(400),
+                         np.radians(rng.uniform(-15.0, 20.0, 400))])
+    q[:, 1] = constraint_q_y(params, q, tau_y) + rng.normal(0.0, noise, 400)
+    return q
+
+
+def test_constraint_fit_recovers_tau_y_from_the_camera_poses(truth):
+    """(14) is affine in tau_y: from exact poses the fit is exact, from a camera with 20 um
+    of noise on q_y it is within 0.3 N and its residual is that noise."""
+    exact = constraint_tau_y(truth, _poses_on_the_constraint(truth, -23.0, 0.0, 1))
+    assert abs(exact[0] + 23.0) < 1e-9 and exact[1] < 1e-12, exact
+    q = _poses_on_the_constraint(truth, -23.0, 20e-6, 2)
+    q[5] = np.nan                                   # a lost frame is left out
+    tau, rms = constraint_tau_y(truth, q)
+    assert abs(tau + 23.0) < 0.3, tau
+    assert 15e-6 < rms < 25e-6, rms
+
+
+def test_camera_target_fits_the_constraint_and_reports_its_residual(truth, experiment):
+    """target='camera': the tau_y of constraint_tau_y on the experiment's camera (the frames
+    within the input, so to 0.01 N) and its q_y residual; the paper's target reports the same
+    residual measure for its own tau_y, and it is not smaller."""
+    u = experiment.block_u()
+    cam = fit_tau_y(truth, *u, experiment.t_camera, experiment.q_camera, fit_d_y=False,
+                    target='camera')
+    tau, rms = constraint_tau_y(truth, experiment.q_camera)
+    assert cam.target == 'camera' and cam.tau_y == pytest.approx(tau, abs=0.01)
+    assert cam.constraint_rms == pytest.approx(rms, rel=0.01)
+    paper = fit_tau_y(truth, *u, experiment.t_camera, experiment.q_camera, grid_points=5,
+                      fit_d_y=False)
+    assert paper.target == 'full_model'
+    assert paper.constraint_rms >= cam.constraint_rms
+    assert paper.report()['constraint_q_y_rms_to_camera_mm'] == pytest.approx(
+        paper.constraint_rms * 1e3)
+
+
+def test_unknown_target_and_camera_with_fitted_d_y_are_refused(truth, experiment):
+    u = experiment.block_u()
+    with pytest.raises(ValueError, match='target'):
+        fit_tau_y(truth, *u, experiment.t_camera, experiment.q_camera, target='elastica')
+    with pytest.raises(ValueError, match='d_y'):
+        fit_tau_y(truth, *u, experiment.t_camera, experiment.q_camera, target='camera',
+                  fit_d_y=True)

@@ -98,6 +98,12 @@ CALIBRATE_PARAMS = ParamTable('calibrate', (
     ParamSpec('max_nfev', 20, '-', 'step 3: residual evaluations per local fit (each also '
               'costs one finite-difference Jacobian)', low=1, high=100000),
     ParamSpec('seed', 0, '-', 'seed of the quasi-random screen', low=0, high=2**31 - 1),
+    ParamSpec('tau_y_target', 'full_model', '-', 'step 4: what tau_y is fitted to: '
+              '"full_model", the paper\'s (17) matching the response of (12); or "camera", the '
+              'constraint (14) through the camera\'s poses (least squares in q_y), for a '
+              'platform whose beam (12) does not follow in q_y. The record gives the '
+              'constraint\'s q_y residual to the camera in both cases',
+              choices=('full_model', 'camera')),
     ParamSpec('tau_y_half_width', 15.0, 'N', 'step 4: half width of the tau_y interval '
               'around the static beam force', low=0.1, high=1000.0),
     ParamSpec('fit_reduced_d_y', False, '-', 'step 4: also fit the reduced model\'s d_y '
@@ -136,7 +142,8 @@ _SETTINGS_OF = {
     'length_map': (),
     'kinematics': ('start_file',),
     'dynamics': ('start_file', 'simulation_step', 'screen_points', 'starts', 'max_nfev', 'seed'),
-    'reduced': ('simulation_step', 'tau_y_half_width', 'fit_reduced_d_y', 'reduced_d_y'),
+    'reduced': ('simulation_step', 'tau_y_target', 'tau_y_half_width', 'fit_reduced_d_y',
+                'reduced_d_y'),
     'noise': ('rk45_max_substeps', 'tuning_window', 'tuning_max_steps', 'tuning_max_evals',
               'tuning_min_evals', 'tuning_time_budget'),
     'estimator_noise': ('rk45_max_substeps', 'tuning_max_steps', 'widening_tolerance'),
@@ -356,15 +363,24 @@ class CalibrationRun:
                         h=float(self.values['simulation_step']),
                         reduced_d_y=float(self.values['reduced_d_y']),
                         half_width=float(self.values['tau_y_half_width']),
-                        fit_d_y=bool(self.values['fit_reduced_d_y']))
+                        fit_d_y=bool(self.values['fit_reduced_d_y']),
+                        target=str(self.values['tau_y_target']))
         self.reduced_d_y = fit.reduced_d_y
         self._assemble(fit.tau_y, _now())
-        self.log(f'step 4: tau_y = {fit.tau_y:.4f} N, reduced d_y = {fit.reduced_d_y:.4g} N s/m; '
-                 'reduced - full RMS {:.3f} mm, {:.3f} mm, {:.3f} deg'.format(*fit.rms_to_full))
+        self.log(f'step 4: tau_y = {fit.tau_y:.4f} N ({fit.target}), reduced d_y = '
+                 f'{fit.reduced_d_y:.4g} N s/m; constraint (14) q_y to camera RMS '
+                 f'{fit.constraint_rms * 1e3:.3f} mm; reduced - full RMS '
+                 '{:.3f} mm, {:.3f} mm, {:.3f} deg'.format(*fit.rms_to_full))
+        if fit.target == 'camera':
+            header = ('Step 4: tau_y [N] of the reduced model (17): the constraint (14) fitted '
+                      'to the camera\'s poses\n(least squares in q_y), the reduced model\'s '
+                      'd_y (ekf2_d_y) as set.')
+        else:
+            header = ('Step 4: tau_y [N] of the reduced model (17) so that it matches '
+                      'the identified full model (12)\n(mean squared q difference in mm, mm, '
+                      'deg), with the reduced model\'s own d_y (ekf2_d_y).')
         return ({'tau_y': fit.tau_y, 'ekf2_d_y': fit.reduced_d_y, 'platform_file': PLATFORM_FILE},
-                fit.report(), 'Step 4: tau_y [N] of the reduced model (17) so that it matches '
-                'the identified full model (12)\n(mean squared q difference in mm, mm, deg), '
-                'with the reduced model\'s own d_y (ekf2_d_y).')
+                fit.report(), header)
 
     def load_reduced(self, rec: dict) -> None:
         self.reduced_d_y = float(rec['result']['ekf2_d_y'])

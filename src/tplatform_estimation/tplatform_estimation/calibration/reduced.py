@@ -1,4 +1,4 @@
-"""Step 4: tau_y so that the reduced model (17) matches the full model (12).
+"""Step 4: tau_y of the reduced model (17): matching the full model (12), or the camera.
 
 The identified full model is simulated with the bag's input (as in step 3); the reduced
 model (17), which replaces the vertical beam dynamics by the constraint (14) with constant
@@ -15,6 +15,14 @@ tau_y alone is first located by a grid scan of the bounded interval around the s
 force dV_b/dq_y (13) at the rest state (the cost may be multimodal: a wrong tau_y moves the
 snap-through), then refined.
 
+That is the paper's target (``target='full_model'``). It inherits the full model's error
+in q_y: when the beam is not (6), the identified (12) can be right in q_x and alpha and
+still off in q_y, and EKF2, which takes q_y from (14), then trades alpha for the lengths.
+``target='camera'`` fits (14) itself to the camera instead: q_y(q_x, alpha; tau_y) of (14)
+is affine in tau_y, so the tau_y whose constraint passes closest (least squares in q_y) to
+the camera's poses is closed-form (:func:`constraint_tau_y`). Either way the record gives
+that constraint residual, the measure of how well EKF2's q_y can follow the platform.
+
 No rclpy.
 """
 from __future__ import annotations
@@ -30,7 +38,7 @@ from scipy.optimize import least_squares, minimize_scalar
 from tplatform_estimation.calibration.dynamics import FAIL_RESIDUAL, RESIDUAL_SCALE
 from tplatform_estimation.calibration.simulate import (Sampler, input_grid, simulate_full,
                                                        simulate_reduced)
-from tplatform_core.model import beam_vertical_force
+from tplatform_core.model import beam_vertical_force, q_of_r
 from tplatform_core.model.platform_params import P_INDEX, PlatformParams
 from tplatform_core.model.statics import minimum_from
 
@@ -49,11 +57,16 @@ class ReducedFit:
     reduced_d_y: float
     simulations: int
     seconds: float
+    target: str = 'full_model'
+    #: RMS of q_y of (14) at the camera's (q_x, alpha) minus the camera's q_y [m]
+    constraint_rms: float = float('nan')
 
     def report(self) -> dict[str, Any]:
         def d(r):
             return {'q_x_mm': float(r[0]), 'q_y_mm': float(r[1]), 'alpha_deg': float(r[2])}
-        return {'tau_y': float(self.tau_y), 'tau_y_static_at_rest': float(self.tau_y_static),
+        return {'tau_y': float(self.tau_y), 'target': self.target,
+                'constraint_q_y_rms_to_camera_mm': float(self.constraint_rms * 1e3),
+                'tau_y_static_at_rest': float(self.tau_y_static),
                 'reduced_model_d_y': float(self.reduced_d_y),
                 'rms_reduced_minus_full': d(self.rms_to_full),
                 'rms_reduced_minus_full_at_static_tau_y_and_start_d_y': d(self.rms_to_full_start),
@@ -62,16 +75,55 @@ class ReducedFit:
                 'simulations': self.simulations, 'seconds': round(self.seconds, 1)}
 
 
+#: fit_tau_y targets: the paper's (17) to (12), or (14) to the camera's poses.
+TAU_Y_TARGETS = ('full_model', 'camera')
+
+
+def constraint_q_y(params: PlatformParams, q: np.ndarray, tau_y: float) -> np.ndarray:
+    """q_y [m] of the constraint (14) with vertical force ``tau_y`` [N] at the (q_x, alpha)
+    of each row of ``q`` (F, 3) [m, m, rad]."""
+    p = params.to_array()
+    p[P_INDEX['tau_y']] = tau_y
+    out = np.empty(3)
+    q_y = np.empty(q.shape[0])
+    for k in range(q.shape[0]):
+        q_of_r(np.array([q[k, 0], q[k, 2]]), p, out)
+        q_y[k] = out[1]
+    return q_y
+
+
+def constraint_tau_y(params: PlatformParams, q_camera: np.ndarray) -> tuple[float, float]:
+    """(tau_y [N], RMS q_y residual [m]): the least-squares fit of (14) to the camera's poses
+    ``q_camera`` (F, 3) [m, m, rad] (rows with a NaN are left out). (14) is affine in tau_y,
+    so two evaluations give its slope and the fit is exact."""
+    q = np.asarray(q_camera, dtype=np.float64)
+    q = q[np.all(np.isfinite(q), axis=1)]
+    if q.shape[0] < 2:
+        raise ValueError('step 4: fewer than 2 camera poses to fit the constraint (14) to')
+    base = constraint_q_y(params, q, 0.0)
+    slope = constraint_q_y(params, q, 1.0) - base
+    tau = float(np.dot(slope, q[:, 1] - base) / np.dot(slope, slope))
+    residual = base + tau * slope - q[:, 1]
+    return tau, float(np.sqrt(np.mean(residual * residual)))
+
+
 def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_camera: np.ndarray,
               q_camera: np.ndarray, *, h: float = 1e-3, reduced_d_y: float = 0.0,
               half_width: float = 15.0, grid_points: int = 61, fit_d_y: bool = True,
-              max_nfev: int = 20, q_target: np.ndarray | None = None) -> ReducedFit:
+              max_nfev: int = 20, q_target: np.ndarray | None = None,
+              target: str = 'full_model') -> ReducedFit:
     """Fit tau_y [N] (see the module docstring). ``params``: identified full model;
     ``t_u``, ``u``: input [s], [V^2]; ``t_camera``, ``q_camera``: camera times and q (the full
     model is compared at these times; the camera q only gives the starting rest state and
     the reported model-to-camera errors); ``half_width`` [N] around the static force.
     ``q_target`` (F, 3) at ``t_camera``: fit the reduced model to this trajectory instead of the
-    full model's simulation (for tests with a known answer)."""
+    full model's simulation (for tests with a known answer). ``target``: 'full_model' (the
+    paper) or 'camera' (:func:`constraint_tau_y`; d_y is then not fitted)."""
+    if target not in TAU_Y_TARGETS:
+        raise ValueError(f'step 4: tau_y target {target!r} is not one of {TAU_Y_TARGETS}')
+    if target == 'camera' and fit_d_y:
+        raise ValueError("step 4: the reduced model's d_y is fitted against the full model; "
+                         "with the camera target keep it fixed (fit_reduced_d_y: false)")
     t0 = time.perf_counter()
     keep = np.all(np.isfinite(q_camera), axis=1)
     t_camera, q_camera = np.asarray(t_camera)[keep], np.asarray(q_camera)[keep]
@@ -125,14 +177,17 @@ def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_camera: 
 
     d_y_start = params.d_y if fit_d_y and params.d_y > 0 else reduced_d_y
     p_red[P_INDEX['d_y']] = d_y_start
-    taus = np.linspace(tau_static - half_width, tau_static + half_width, grid_points)
-    costs = np.array([cost(t) for t in taus])
-    k = int(np.argmin(costs))
-    lo = taus[max(k - 1, 0)]
-    hi = taus[min(k + 1, taus.size - 1)]
-    sol = minimize_scalar(cost, bounds=(lo, hi), method='bounded',
-                          options={'xatol': 1e-4, 'maxiter': 40})
-    tau = float(sol.x) if sol.fun <= costs[k] else float(taus[k])
+    if target == 'camera':
+        tau = constraint_tau_y(params, q_camera)[0]
+    else:
+        taus = np.linspace(tau_static - half_width, tau_static + half_width, grid_points)
+        costs = np.array([cost(t) for t in taus])
+        k = int(np.argmin(costs))
+        lo = taus[max(k - 1, 0)]
+        hi = taus[min(k + 1, taus.size - 1)]
+        sol = minimize_scalar(cost, bounds=(lo, hi), method='bounded',
+                              options={'xatol': 1e-4, 'maxiter': 40})
+        tau = float(sol.x) if sol.fun <= costs[k] else float(taus[k])
     d_y = d_y_start
     if fit_d_y and d_y_start > 0:
         def res(z):
@@ -156,6 +211,8 @@ def fit_tau_y(params: PlatformParams, t_u: np.ndarray, u: np.ndarray, t_camera: 
     q_red = diff(tau)
     p_red[P_INDEX['d_y']] = reduced_d_y
     q_red_static = diff(tau_static)
+    constraint = constraint_q_y(params, q_camera, tau) - q_camera[:, 1]
     return ReducedFit(tau, tau_static, rms(q_red, q_full), rms(q_red_static, q_full),
                       rms(q_red, q_camera), rms(q_full, q_camera), d_y, count[0],
-                      time.perf_counter() - t0)
+                      time.perf_counter() - t0, target,
+                      float(np.sqrt(np.mean(constraint * constraint))))
