@@ -248,6 +248,11 @@ def test_kinematic_initial_state(pend_model):
     assert est.x[0] == pytest.approx(math.atan2(z[0, 0], -z[0, 1]))
 
 
+def test_rest_state_is_none_for_a_model_that_is_not_the_platform(pend_model):
+    from tplatform_estimation.ekf.recovery import rest_state
+    assert rest_state(pend_model, np.array([0.1, -0.2]), np.zeros(2)) is None
+
+
 def test_reconfigure_integrator_and_rate_keeps_the_state(pend_model):
     est = PoseEstimator(make_config(), pend_model)
     t, theta, _, z = measurements()

@@ -214,3 +214,92 @@ def test_switching_the_model_at_run_time_carries_the_state(run, models):
         rep = est.step(float(run.t[k]), run.z[k], run.u[k])
         assert rep.status is EstimatorStatus.OK
     assert abs(est.x[2] - run.x[1199, 2]) < 0.1 * DEG
+
+
+@pytest.fixture(scope='module')
+def bistable_models():
+    """EKF2 / EKF3 on the realistic plant's parameters, bistable at zero input (the
+    appendix's are not: one stable state at 0 V)."""
+    return {name: build_model(name, 'plant_default.yaml') for name in ('EKF2', 'EKF3')}
+
+
+def stable_rest_states(model):
+    """The stable equilibria of the model's statics at zero input: one on each branch."""
+    from tplatform_core.model.statics import find_equilibria
+    stable = [e.q for e in find_equilibria(np.zeros(2), model.p) if e.stable]
+    assert len(stable) == 2 and stable[0][2] < 0.0 < stable[1][2]
+    return stable
+
+
+def represented(model, q):
+    """The pose q [m, m, rad] at rest as the model's state holds it (EKF2: q_y from (14))."""
+    at_rest = np.zeros(6)
+    at_rest[:3] = q
+    return model.to_full(model.state_from_full(at_rest), np.eye(model.n))[0][:3]
+
+
+def lengths_at(model, q):
+    from tplatform_core.model import l_DE
+    out = np.empty(2)
+    l_DE(np.asarray(q, dtype=float), model.p, out)
+    return out
+
+
+@pytest.mark.parametrize('name', ['EKF2', 'EKF3'])
+def test_rest_state_is_the_stable_equilibrium_the_lengths_pick(bistable_models, name):
+    from tplatform_estimation.ekf.recovery import rest_state
+    model = bistable_models[name]
+    for q in stable_rest_states(model):
+        z = lengths_at(model, q) + 5e-5        # 50 um off: still nearest this branch
+        x6, _ = model.to_full(rest_state(model, z, np.zeros(2)), np.eye(model.n))
+        np.testing.assert_allclose(x6[:3], represented(model, q), atol=1e-9)
+        np.testing.assert_array_equal(x6[3:], 0.0)
+
+
+@pytest.mark.parametrize('name', ['EKF2', 'EKF3'])
+def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(bistable_models,
+                                                                             name):
+    """At rest on the negative branch (x0 is on the positive one) with the first
+    measurements valid in one row only: the filter runs from x0 and starts on the
+    negative branch at the first measurement valid in both rows, online and offline alike."""
+    model = bistable_models[name]
+    # lengths the inversion (3) with (14) can match: the rest state as the model holds it
+    q_neg = represented(model, stable_rest_states(model)[0])
+    z = lengths_at(model, q_neg)
+    cfg = PoseEstimatorConfig.from_values(dict(model=name, initial_state='kinematic'))
+    est = PoseEstimator(cfg, model)
+    assert model.to_full(est.x0, est.P0)[0][2] > 0.0
+    K, k_complete = 60, 20
+    t = 1e-3 * np.arange(K)
+    valid = np.ones((K, 2), dtype=bool)
+    valid[:k_complete, 1] = False
+    Z = np.tile(z, (K, 1))
+    U = np.zeros((K, 2))
+    online = np.empty((K, 3))
+    first = est.step(float(t[0]), Z[0], U[0], valid[0])
+    assert first.status is EstimatorStatus.INITIALISED and 'x0' in first.text
+    online[0] = est.estimate().q
+    np.testing.assert_allclose(online[0], model.to_full(est.x0, est.P0)[0][:3])
+    for k in range(1, k_complete):
+        assert est.kinematic_start_pending
+        rep = est.step(float(t[k]), Z[k], U[k], valid[k])
+        assert rep.status is EstimatorStatus.PARTIAL_INPUT and rep.steps == 1
+        online[k] = est.estimate().q
+    rep = est.step(float(t[k_complete]), Z[k_complete], U[k_complete], valid[k_complete])
+    # EKF2 inverts (3) with (14); EKF3, whose q_y (14) does not fix, takes the rest state
+    source = 'kinematic' if name == 'EKF2' else 'rest state'
+    assert rep.status is EstimatorStatus.INITIALISED and f'from {source}' in rep.text
+    assert 'every row' in rep.text and not est.kinematic_start_pending
+    online[k_complete] = q_start = est.estimate().q
+    # on the branch the lengths pick, its lengths the measured ones
+    np.testing.assert_allclose(lengths_at(model, q_start), z, atol=1e-9)
+    np.testing.assert_allclose(q_start, q_neg, atol=1e-7)
+    for k in range(k_complete + 1, K):
+        assert est.step(float(t[k]), Z[k], U[k], valid[k]).status is EstimatorStatus.OK
+        online[k] = est.estimate().q
+    assert not est.recoveries and abs(online[-1, 2] - q_neg[2]) < 0.5 * DEG
+
+    res = PoseEstimator(cfg, model).run_offline(t, Z, U, valid)
+    assert not res.events
+    np.testing.assert_array_equal(res.t, t)
+    np.testing.assert_allclose(res.full[:, :3], online, rtol=0.0, atol=1e-12)

@@ -219,14 +219,19 @@ def test_fit_makes_the_calibration_run_consistent(simulated, model, integrator):
     c = pose_consistency(t_camera, q_camera, res.t, res.q, C[:, :3, :3], camera_noise=cam,
                          skip_s=0.5)
     # unit normalised variance, except where the camera noise and (EKF2, q_y) the constraint
-    # variance alone are larger than the errors: on the appendix platform tau_y does not fit
-    # its full model and the constraint error (14) is ~0.1 mm, which the filter partly
-    # compensates through the lengths; then the scale is at its lower bound and said so
+    # variance alone are larger than the errors; then the scale is at its lower bound and
+    # said so. On the appendix platform tau_y does not fit its full model and the constraint
+    # error (14) is ~0.1 mm, which EKF2 partly compensates through the lengths (q_y). EKF3
+    # runs the plant's own model from the plant's rest state: its q_x, q_y errors (~0.5 um)
+    # are far below the camera's 20 um
+    floor_limited = {'EKF2': {'q_y'}, 'EKF3': {'q_x', 'q_y'}}[model]
     for i, dof in enumerate(('q_x', 'q_y', 'alpha')):
-        if fit.report['scale_notes'][dof] == 'ok':
-            assert c.normalised_variance[i] == pytest.approx(1.0, rel=1e-6)
+        if dof in floor_limited:
+            assert 'lower bound' in fit.report['scale_notes'][dof]
+            assert c.normalised_variance[i] < 1.0
         else:
-            assert model == 'EKF2' and dof == 'q_y' and c.normalised_variance[i] < 1.0
+            assert fit.report['scale_notes'][dof] == 'ok'
+            assert c.normalised_variance[i] == pytest.approx(1.0, rel=1e-6)
     assert c.not_positive_definite == 0
     assert fit.report['calibration_run_fitted']['normalised_variance'] == \
         pytest.approx(list(c.normalised_variance), rel=1e-9)

@@ -31,8 +31,8 @@ from tplatform_estimation.ekf.covariance import (CovarianceSettings, ros_pose_co
 from tplatform_estimation.ekf.kernel_args import AdvanceCall, FilterSettings, OnlineMeasurements
 from tplatform_estimation.ekf.models import EstimatorModel, build_model
 from tplatform_estimation.ekf.odometry import body_twist, ros_body_twist_covariance
-from tplatform_estimation.ekf.recovery import (LastGoodTracker, RecoveryEvent, no_last_good,
-                                               reinitialise)
+from tplatform_estimation.ekf.recovery import (FallbackState, LastGoodTracker, RecoveryEvent,
+                                               kinematic_start, reinitialise, rest_state)
 from tplatform_estimation.ekf.reports import (Estimate, EstimatorStatus, OfflineResult,
                                               StepReport, chi2_band, describe_flags)
 
@@ -181,6 +181,7 @@ class PoseEstimator:
             q, q_dot = est.estimate().q, est.estimate().q_dot     # the odometry (node)
             body_twist(q, q_dot, np.empty(3))
             ros_body_twist_covariance(q, q_dot, cov, np.empty(36))
+        rest_state(est.model, z, np.zeros(2))       # the kinematic start's statics
         t = h * np.arange(3)
         est.run_offline(t, np.tile(z, (3, 1)), np.zeros((3, 2)), x_init=est.x0)
 
@@ -194,6 +195,9 @@ class PoseEstimator:
         self.ws.info[kn.INFO_NIS] = np.nan
         self.ws.innov[:] = np.nan
         self.initialised = False
+        #: started from x0 only because the first measurement was not valid in every row:
+        #: the first one that is re-initialises by the kinematic inversion
+        self.kinematic_start_pending = False
         self.t = math.nan
         self._t_prev = math.nan
         self.last_good.clear()
@@ -318,24 +322,28 @@ class PoseEstimator:
             return self._report(EstimatorStatus.BAD_TIMESTAMP, f'measurement time {t!r} '
                                 'not finite: dropped')
         bad_u, note = self._clean_input(z, u, valid)
+        kinematic = self.config.initial_state == 'kinematic'
+        complete = bool(np.all(self.meas.m_new > 0.5))
         if not self.initialised:
-            source = reinitialise(self.x, self.P, model=self.model,
-                                  kinematic=self.config.initial_state == 'kinematic',
-                                  z=self.meas.z_new, mask=self.meas.m_new, guess=self.x0,
-                                  last_good=no_last_good, x0=self.x0, P0=self.P0)
-            self.ws.reset_monitor()
-            self._anchor_grid(t)
-            self.meas.u_last[:] = self.meas.u_new
-            self._commit_measurement(t)
-            self.initialised = True
-            self.t = t
-            return self._report(EstimatorStatus.INITIALISED, f'initialised from {source}'
-                                + (f'; {note}' if note else ''), stamp=t)
+            if kinematic and complete:
+                source = self._kinematic_start(None)
+            else:
+                self.x[:] = self.x0
+                self.P[:, :] = self.P0
+                source = 'x0'
+            self.kinematic_start_pending = kinematic and not complete
+            return self._start(t, source, note)
         dt = t - self._t_prev
         if not dt > 0.0:
             return self._report(EstimatorStatus.BAD_TIMESTAMP,
                                 f'measurement time {t:.6f} s not after the previous '
                                 f'{self._t_prev:.6f} s: dropped')
+        if self.kinematic_start_pending and complete:
+            # the first measurement valid in every row: start there, as initial_state says
+            self.kinematic_start_pending = False
+            return self._start(t, self._kinematic_start(FallbackState(self.x.copy(),
+                                                                      self.P.copy())),
+                               note or 'first measurement valid in every row')
         if dt > self.config.staleness_timeout:
             reason = (f'input gap of {dt:.3f} s > staleness_timeout '
                       f'{self.config.staleness_timeout:g} s')
@@ -382,6 +390,24 @@ class PoseEstimator:
         text = note or describe_flags(flags) or 'ok'
         return self._report(status, text, steps=steps, flags=flags, stamp=t_last)
 
+    def _kinematic_start(self, otherwise: FallbackState | None) -> str:
+        """(x, P) from the current measurement by :func:`ekf.recovery.kinematic_start`."""
+        return kinematic_start(self.x, self.P, model=self.model, z=self.meas.z_new,
+                               mask=self.meas.m_new, u=self.meas.u_new, x0=self.x0,
+                               P0=self.P0, otherwise=otherwise)
+
+    def _start(self, t: float, source: str, note: str) -> StepReport:
+        """The state was just set at measurement time t [s] from ``source``: restart the NIS
+        monitor and the update grid there."""
+        self.ws.reset_monitor()
+        self._anchor_grid(t)
+        self.meas.u_last[:] = self.meas.u_new
+        self._commit_measurement(t)
+        self.initialised = True
+        self.t = t
+        return self._report(EstimatorStatus.INITIALISED, f'initialised from {source}'
+                            + (f'; {note}' if note else ''), stamp=t)
+
     def _report(self, status: EstimatorStatus, text: str, steps: int = 0, flags: int = 0,
                 stamp: float = math.nan) -> StepReport:
         if status is not EstimatorStatus.BAD_TIMESTAMP:
@@ -400,6 +426,7 @@ class PoseEstimator:
         self._anchor_grid(t)
         self.meas.u_last[:] = self.meas.u_new
         self.last_good.restart()
+        self.kinematic_start_pending = False
         self.t = t
         self.recoveries.append(RecoveryEvent(t=t, reason=reason, source=source))
 

@@ -102,9 +102,9 @@ class OfflineGrid:
     Z: np.ndarray   # l_DE [m] (K, m)
     M: np.ndarray   # 1 valid / 0 invalid (K, m)
 
-    def inputs(self) -> tuple:
-        """(U, Z, M): the order of ``run``."""
-        return (self.U, self.Z, self.M)
+    def inputs(self, end: int | None = None) -> tuple:
+        """(U, Z, M), the rows before ``end`` (None: all): the order of ``run``."""
+        return (self.U[:end], self.Z[:end], self.M[:end])
 
 
 @dataclass(frozen=True)
@@ -121,6 +121,8 @@ class OfflineOutputs:
         return cls(X=np.empty((K, n)), P=np.empty((K if keep_covariance else 0, n, n)),
                    info=np.zeros((K, INFO_SIZE)), innov=np.full((K, m), np.nan))
 
-    def arrays(self) -> tuple:
-        """(X, P, info, innov): the order of ``run``."""
-        return (self.X, self.P, self.info, self.innov)
+    def arrays(self, end: int | None = None) -> tuple:
+        """(X, P, info, innov), the rows before ``end`` (None: all): the order of ``run``
+        (P stays empty when not kept)."""
+        return (self.X[:end], self.P[:end] if self.P.shape[0] else self.P,
+                self.info[:end], self.innov[:end])

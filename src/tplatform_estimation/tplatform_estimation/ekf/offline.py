@@ -20,7 +20,8 @@ from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.kernel_args import FilterSettings, OfflineGrid, OfflineOutputs
 from tplatform_estimation.ekf.kernels import FilterWorkspace
 from tplatform_estimation.ekf.models import EstimatorModel, full_trajectory
-from tplatform_estimation.ekf.recovery import (RecoveryEvent, last_good_on_grid, no_last_good,
+from tplatform_estimation.ekf.recovery import (FallbackState, RecoveryEvent, first_complete,
+                                               kinematic_start, last_good_on_grid,
                                                reinitialise)
 from tplatform_estimation.ekf.reports import OfflineResult, describe_flags
 
@@ -77,13 +78,20 @@ def run_trajectory(model: EstimatorModel, config: PoseEstimatorConfig,
     x = np.empty(n)
     P = np.empty((n, n))
     events: list[RecoveryEvent] = []
+    # as online: the kinematic start waits for the first row valid in every column, the
+    # rows before it run from x0 (-1: no start pending)
+    k_start = -1
     if x_init is not None:
         x[:] = np.asarray(x_init, dtype=np.float64).reshape(n)
         P[:, :] = P0
+    elif config.initial_state == 'kinematic' and first_complete(grid.M) == 0:
+        kinematic_start(x, P, model=model, z=grid.Z[0], mask=grid.M[0], u=grid.U[0], x0=x0,
+                        P0=P0, otherwise=None)
     else:
-        reinitialise(x, P, model=model, kinematic=config.initial_state == 'kinematic',
-                     z=grid.Z[0], mask=grid.M[0], guess=x0, last_good=no_last_good, x0=x0,
-                     P0=P0)
+        x[:] = x0
+        P[:, :] = P0
+        if config.initial_state == 'kinematic':
+            k_start = first_complete(grid.M)
     if P_init is not None:
         P[:, :] = np.asarray(P_init, dtype=np.float64)
     out = OfflineOutputs.allocate(K, n, m, keep_covariance)
@@ -103,16 +111,30 @@ def run_trajectory(model: EstimatorModel, config: PoseEstimatorConfig,
     k = 1
     while k < K:
         ws.aux[kc.AUX_PROGRESS] = k - 1
+        # a pending start ends the kernel's run at its row
+        end = k_start + 1 if k_start > 0 else K
         try:
-            k_stop = model.kernels.run(x, P, h, *grid.inputs(), *run_settings.args(), k,
-                                       stop_mask, *ws_args, *out.arrays())
+            k_stop = model.kernels.run(x, P, h, *grid.inputs(end), *run_settings.args(), k,
+                                       stop_mask, *ws_args, *out.arrays(end))
         except ArithmeticError:
             # a model kernel raised (1/0 at a diverged state): that step is non-finite
             k_stop = int(ws.aux[kc.AUX_PROGRESS]) + 1
             out.info[k_stop, kc.INFO_FLAGS] = kc.FLAG_NONFINITE
             out.info[k_stop, kc.INFO_NIS] = np.nan
+        if k_stop >= end and end < K:
+            kinematic_start(x, P, model=model, z=grid.Z[k_start], mask=grid.M[k_start],
+                            u=grid.U[k_start], x0=x0, P0=P0,
+                            otherwise=FallbackState(out.X[k_start - 1].copy(), P.copy()))
+            ws.reset_monitor()
+            out.X[k_start] = x
+            if keep_covariance:
+                out.P[k_start] = P
+            out.info[k_start, kc.INFO_NIS] = np.nan
+            k, k_start = k_start + 1, -1
+            continue
         if k_stop >= K:
             break
+        k_start = -1
         reason = describe_flags(int(out.info[k_stop, kc.INFO_FLAGS]) & stop_mask)
         source = reinitialise(
             x, P, model=model, kinematic=use_kinematic, z=grid.Z[k_stop], mask=grid.M[k_stop],

@@ -10,6 +10,12 @@ One rule for the online and the offline path (:func:`reinitialise`), tried in or
 The paths differ only in where the last good state comes from, which the caller passes:
 online :meth:`LastGoodTracker.state`, the tracker fed after every healthy step; offline
 :func:`last_good_on_grid`, a search back through the filtered trajectory.
+
+The start (:func:`kinematic_start`, at the first measurement valid in every row, online
+and offline alike) takes the guess of the inversion and its fallback from
+:func:`rest_state`: the platform is at rest at a stable equilibrium of the model's statics
+for the input it has, and of the branches the lengths pick one. The inversion (3) with
+(14) has other roots, and from a guess on the other branch (x0) it fails or lands on one.
 """
 from __future__ import annotations
 
@@ -19,6 +25,8 @@ from typing import Callable
 
 import numpy as np
 
+from tplatform_core.model import l_DE
+from tplatform_core.model.statics import find_equilibria
 from tplatform_estimation.ekf import constants as kc
 from tplatform_estimation.ekf.models import EstimatorModel
 
@@ -45,9 +53,28 @@ class FallbackState:
 LastGood = Callable[[], 'FallbackState | None']
 
 
-def no_last_good() -> FallbackState | None:
-    """No last good state (the initial state)."""
-    return None
+def rest_state(model: EstimatorModel, z: np.ndarray, u: np.ndarray) -> np.ndarray | None:
+    """The model state [SI] at rest at the stable equilibrium of the statics for input u
+    [V^2] (2,) whose lengths l_DE are nearest z [m] (m,) (squared distance); None if the
+    statics find no stable equilibrium (or fail) at u, and for a model that is not the
+    platform's (EKF2, EKF3), whose p-vector the statics cannot read."""
+    if model.name not in ('EKF2', 'EKF3'):
+        return None
+    try:
+        stable = [e.q for e in find_equilibria(u, model.p) if e.stable]
+    except (RuntimeError, ValueError, ArithmeticError):
+        return None
+    if not stable:
+        return None
+    out = np.empty(2)
+
+    def distance(q: np.ndarray) -> float:
+        l_DE(q, model.p, out)
+        return float(np.sum((out - z) ** 2))
+
+    x6 = np.zeros(6)
+    x6[:3] = min(stable, key=distance)
+    return model.state_from_full(x6)
 
 
 def reinitialise(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, kinematic: bool,
@@ -58,8 +85,7 @@ def reinitialise(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, kinemat
     ``kinematic``: try the inversion of z [m] (m,) first; it needs every row of
     ``mask`` (1 valid / 0 invalid) and starts from ``guess`` (model state; x0 when
     not finite). ``last_good``: asked for the fallback before x0 only when the
-    inversion is not used. The initial state is the same rule with guess x0 and
-    :func:`no_last_good`.
+    inversion is not used. The start is :func:`kinematic_start`.
     """
     if kinematic and model.kinematic is not None and np.all(mask > 0.5):
         start = guess if np.all(np.isfinite(guess)) else x0
@@ -76,6 +102,40 @@ def reinitialise(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, kinemat
     x[:] = x0
     P[:, :] = P0
     return 'x0'
+
+
+def kinematic_start(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, z: np.ndarray,
+                    mask: np.ndarray, u: np.ndarray, x0: np.ndarray, P0: np.ndarray,
+                    otherwise: FallbackState | None) -> str:
+    """Overwrite (x, P) in place with the start from the measurement z [m] (m,), ``mask``
+    and input u [V^2] (2,): the inversion guessed at :func:`rest_state`, else that rest
+    state with P0, else ``otherwise`` (None: x0 with P0); returns the source's name
+    ('kinematic', 'rest state', 'the state so far' or 'x0').
+
+    A model whose state holds q_y (EKF3) starts at the rest state itself: two lengths do
+    not fix three coordinates, and the inversion's third equation, (14), is EKF2's
+    constraint, not EKF3's statics; where the two differ in q_y, the lengths, which barely
+    see alpha, put the inverted alpha far off (14 deg on plant_default.yaml at 0 V).
+    Its first updates move the rest state to the lengths, weighed by P0 and R."""
+    rest = rest_state(model, z, u)
+    if rest is not None and (model.full_index is None or 1 in model.full_index):
+        x[:] = rest
+        P[:, :] = P0
+        return 'rest state'
+    fallback = otherwise if rest is None else FallbackState(rest, P0)
+    source = reinitialise(x, P, model=model, kinematic=True, z=z, mask=mask,
+                          guess=x0 if rest is None else rest,
+                          last_good=lambda: fallback, x0=x0, P0=P0)
+    if source == 'last_good':
+        return 'rest state' if rest is not None else 'the state so far'
+    return source
+
+
+def first_complete(mask: np.ndarray) -> int:
+    """Index of the first row of ``mask`` (K, m) valid in every column (1 valid / 0
+    invalid); -1 if none is."""
+    rows = np.flatnonzero(np.all(np.asarray(mask) > 0.5, axis=1))
+    return int(rows[0]) if rows.size else -1
 
 
 class LastGoodTracker:
