@@ -286,9 +286,7 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
         assert rep.status is EstimatorStatus.PARTIAL_INPUT and rep.steps == 1
         online[k] = est.estimate().q
     rep = est.step(float(t[k_complete]), Z[k_complete], U[k_complete], valid[k_complete])
-    # EKF2 inverts (3) with (14); EKF3, whose q_y (14) does not fix, takes the rest state
-    source = 'kinematic' if name == 'EKF2' else 'rest state'
-    assert rep.status is EstimatorStatus.INITIALISED and f'from {source}' in rep.text
+    assert rep.status is EstimatorStatus.INITIALISED and 'from kinematic' in rep.text
     assert 'every row' in rep.text and not est.kinematic_start_pending
     online[k_complete] = q_start = est.estimate().q
     # on the branch the lengths pick, its lengths the measured ones
@@ -303,3 +301,46 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
     assert not res.events
     np.testing.assert_array_equal(res.t, t)
     np.testing.assert_allclose(res.full[:, :3], online, rtol=0.0, atol=1e-12)
+
+
+@pytest.mark.parametrize('platform_file', ['plant_default.yaml', 'paper_appendix.yaml'])
+def test_ekf3_inversion_returns_the_equilibrium_where_14_does_not(platform_file):
+    """At rest at a stable equilibrium of (12), EKF3's inversion (q_y in balance) returns that
+    equilibrium from a guess 1 mm and 3 deg off; (3) with (14) does not (degrees off in
+    alpha on plant_default, or no solution)."""
+    from tplatform_core.model.statics import find_equilibria
+    model = build_model('EKF3', platform_file)
+    inverter14 = KinematicInverter(model.p)
+    checked, worse = 0, 0
+    for u in ((0.0, 0.0), (2000.0 ** 2, 0.0), (0.0, 2000.0 ** 2), (2500.0 ** 2, 0.0)):
+        u = np.array(u)
+        for e in find_equilibria(u, model.p):
+            if not e.stable:
+                continue
+            z = lengths_at(model, e.q)
+            guess = np.zeros(6)
+            guess[:3] = e.q + np.array([1e-3, 0.0, 3.0 * DEG])
+            x = model.kinematic(z, guess, u)
+            np.testing.assert_allclose(x[:3], e.q, atol=1e-9)
+            np.testing.assert_array_equal(x[3:], 0.0)
+            x14 = inverter14.full_state(z, guess)
+            worse += x14 is None or abs(x14[2] - e.q[2]) > 1.0 * DEG
+            checked += 1
+    assert checked >= 4
+    if platform_file == 'plant_default.yaml':
+        assert worse == checked
+
+
+def test_ekf3_inversion_jacobian_matches_finite_differences():
+    from tplatform_estimation.ekf.kinematic import QuasiStaticInverter
+    model = build_model('EKF3', 'plant_default.yaml')
+    inv = QuasiStaticInverter(model.p)
+    q = np.array([0.004, -0.0012, -0.2])
+    inv.solve(lengths_at(model, q) + 1e-4, np.array([1.5e6, 3e6]), q)  # sets z, u, scale
+    J = inv._jacobian(q)
+    fd = np.empty((3, 3))
+    for j, step in enumerate((1e-7, 1e-8, 1e-6)):
+        e = np.zeros(3)
+        e[j] = step
+        fd[:, j] = (inv._residual(q + e) - inv._residual(q - e)) / (2 * step)
+    np.testing.assert_allclose(J, fd, rtol=1e-5, atol=1e-9)

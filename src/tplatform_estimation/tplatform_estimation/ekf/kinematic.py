@@ -5,6 +5,13 @@ alpha], i.e. the kinematic model (3) with q_y eliminated by the constraint (14),
 nonlinear solver (``scipy.optimize.fsolve`` as in the paper, or ``least_squares``), started
 from the previous estimate or from the truth (Fig. 6 (b) and (a)). Its Jacobian is the
 exact reduced output Jacobian (the model's ``reduced_C``).
+
+:class:`QuasiStaticInverter`: EKF3's (re)initialisation. Two lengths do not fix EKF3's three
+coordinates, and (14) is EKF2's constraint: where it is off the full model's statics in q_y,
+the lengths, which barely see alpha, move the solution's alpha by degrees. EKF3 solves (3)
+with the q_y row of (12)'s statics instead, dV/dq_y - (J^T Gamma_e u)_y = 0: q_y, the beam's
+stiff direction, in balance for the input u, with exact Jacobians (the statics' Hessian
+row and the output Jacobian). At rest at an equilibrium of (12) it returns that equilibrium.
 """
 from __future__ import annotations
 
@@ -123,3 +130,70 @@ class KinematicInverter:
                 q[k] = self.q_of_r(r)
                 r_prev = r
         return KinematicResult(q=q, success=success, residual=residual)
+
+
+class QuasiStaticInverter:
+    """Solve l_DE(q) = z (3) with q_y in balance, static_grad(q, u)_y = 0 (12), for q
+    (p: platform p-vector of the full model)."""
+
+    def __init__(self, p: np.ndarray) -> None:
+        self.p = np.ascontiguousarray(p, dtype=np.float64)
+        self._x = np.zeros(6)
+        self._u = np.zeros(2)
+        self._h = np.zeros(2)
+        self._C = np.zeros((2, 6))
+        self._g = np.zeros(3)
+        self._H = np.zeros((3, 3))
+        self._z = np.zeros(2)
+        self._k_y = 1.0
+
+    def _residual(self, q: np.ndarray) -> np.ndarray:
+        """[l_DE(q) - z [m], balance in q_y / k_y [m]] (3,)."""
+        self._x[:3] = q
+        platform.full_h(self._x, self.p, self._h)
+        platform.static_grad(self._x[:3], self._u, self.p, self._g)
+        return np.array([self._h[0] - self._z[0], self._h[1] - self._z[1],
+                         self._g[1] / self._k_y])
+
+    def _jacobian(self, q: np.ndarray) -> np.ndarray:
+        self._x[:3] = q
+        platform.full_C(self._x, self.p, self._C)
+        platform.static_hess(self._x[:3], self._u, self.p, self._H)
+        return np.vstack([self._C[:, :3], self._H[1:2, :] / self._k_y])
+
+    def solve(self, z: np.ndarray, u: np.ndarray, q_guess: np.ndarray
+              ) -> tuple[np.ndarray, bool, float]:
+        """q [m, m, rad] for lengths z [m] (2,) and input u [V^2] (2,) from q_guess; returns
+        (q, success, residual [m]: the norm of the length and scaled balance residuals)."""
+        q0 = np.asarray(q_guess, dtype=np.float64)
+        if not (np.all(np.isfinite(z)) and np.all(np.isfinite(u)) and np.all(np.isfinite(q0))):
+            return np.full(3, np.nan), False, np.inf
+        self._z[:] = z
+        self._u[:] = u
+        platform.static_hess(q0, self._u, self.p, self._H)
+        # the balance row in metres: a force over the q_y stiffness at the guess
+        self._k_y = abs(self._H[1, 1]) if self._H[1, 1] != 0.0 else 1.0
+        try:
+            q, _, ier, _ = fsolve(self._residual, q0, fprime=self._jacobian, full_output=True,
+                                  xtol=1e-12)
+        except (ValueError, FloatingPointError, np.linalg.LinAlgError):
+            return np.full(3, np.nan), False, np.inf
+        res = float(np.linalg.norm(self._residual(q))) if np.all(np.isfinite(q)) else np.inf
+        ok = bool(ier == 1 and np.isfinite(res) and res < KINEMATIC_RESIDUAL_TOL)
+        return np.asarray(q, dtype=np.float64), ok, res
+
+    def full_state(self, z: np.ndarray, guess6: np.ndarray | None, u: np.ndarray
+                   ) -> np.ndarray | None:
+        """[q; 0] for z [m] at input u [V^2], started from guess6[:3] (None: the inversion
+        (3) with (14) from zero); None if it fails."""
+        if guess6 is None:
+            guess6 = KinematicInverter(self.p).full_state(z, None)
+            if guess6 is None:
+                return None
+        q, ok, _ = self.solve(np.asarray(z, dtype=np.float64),
+                              np.asarray(u, dtype=np.float64), np.asarray(guess6)[:3])
+        if not ok:
+            return None
+        x6 = np.zeros(6)
+        x6[:3] = q
+        return x6
