@@ -43,7 +43,7 @@
     # default: [1.0e-08, 1.0e-08]; allowed: 2 numbers, each in [1e-20, 1]
     # normally from the calibration; uncomment to override it
     # S_h: [1.0e-08, 1.0e-08]
-    # Start (and reset) state: 'x0' = the x0 parameter; 'kinematic' = at the first measurement valid in both lengths, its inversion (EKF2: (3) with (14); EKF3: (3) with q_y in static balance), velocity zero, started from the stable rest state of the statics for its input whose lengths are nearest (falls back to that rest state, then x0); until that measurement the filter runs from x0
+    # Start (and reset) state: 'x0' = the x0 parameter; 'kinematic' = at the first measurement valid in both lengths, the stable rest state of the statics for its input whose lengths are nearest (EKF3), or the kinematic inversion (3) with (14) started there (EKF2; falls back to that rest state, then x0), velocity zero; until that measurement the filter runs from x0
     # default: kinematic; allowed: one of 'x0', 'kinematic'
     initial_state: kinematic
     # Initial state [q_x, q_y, alpha, q_x_dot, q_y_dot, alpha_dot], also the first guess of the kinematic inversion; EKF2 uses q_x, alpha and their rates (default: zero-voltage equilibrium of paper_appendix.yaml) [m, m, rad, m/s, m/s, rad/s]

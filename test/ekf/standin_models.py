@@ -108,7 +108,7 @@ def pend_f_fragile(x, u, w, p, out):
     pend_f(x, u, w, p, out)
 
 
-def pend_kinematic(z, guess=None, u=None):
+def pend_kinematic(z, guess=None):
     """Purely kinematic inversion of the pendulum output: theta = atan2(z0, -z1), rate 0."""
     if not np.all(np.isfinite(z)):
         return None

@@ -286,7 +286,9 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
         assert rep.status is EstimatorStatus.PARTIAL_INPUT and rep.steps == 1
         online[k] = est.estimate().q
     rep = est.step(float(t[k_complete]), Z[k_complete], U[k_complete], valid[k_complete])
-    assert rep.status is EstimatorStatus.INITIALISED and 'from kinematic' in rep.text
+    # EKF2 inverts (3) with (14); EKF3, whose q_y (14) does not fix, takes the rest state
+    source = 'kinematic' if name == 'EKF2' else 'rest state'
+    assert rep.status is EstimatorStatus.INITIALISED and f'from {source}' in rep.text
     assert 'every row' in rep.text and not est.kinematic_start_pending
     online[k_complete] = q_start = est.estimate().q
     # on the branch the lengths pick, its lengths the measured ones
@@ -304,12 +306,14 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
 
 
 @pytest.mark.parametrize('platform_file', ['plant_default.yaml', 'paper_appendix.yaml'])
-def test_ekf3_inversion_returns_the_equilibrium_where_14_does_not(platform_file):
-    """At rest at a stable equilibrium of (12), EKF3's inversion (q_y in balance) returns that
+def test_quasi_static_inversion_returns_the_equilibrium_where_14_does_not(platform_file):
+    """At rest at a stable equilibrium of (12), the inversion with q_y in balance returns that
     equilibrium from a guess 1 mm and 3 deg off; (3) with (14) does not (degrees off in
     alpha on plant_default, or no solution)."""
     from tplatform_core.model.statics import find_equilibria
+    from tplatform_estimation.ekf.kinematic import QuasiStaticInverter
     model = build_model('EKF3', platform_file)
+    inverter = QuasiStaticInverter(model.p)
     inverter14 = KinematicInverter(model.p)
     checked, worse = 0, 0
     for u in ((0.0, 0.0), (2000.0 ** 2, 0.0), (0.0, 2000.0 ** 2), (2500.0 ** 2, 0.0)):
@@ -320,7 +324,7 @@ def test_ekf3_inversion_returns_the_equilibrium_where_14_does_not(platform_file)
             z = lengths_at(model, e.q)
             guess = np.zeros(6)
             guess[:3] = e.q + np.array([1e-3, 0.0, 3.0 * DEG])
-            x = model.kinematic(z, guess, u)
+            x = inverter.full_state(z, guess, u)
             np.testing.assert_allclose(x[:3], e.q, atol=1e-9)
             np.testing.assert_array_equal(x[3:], 0.0)
             x14 = inverter14.full_state(z, guess)
@@ -331,7 +335,7 @@ def test_ekf3_inversion_returns_the_equilibrium_where_14_does_not(platform_file)
         assert worse == checked
 
 
-def test_ekf3_inversion_jacobian_matches_finite_differences():
+def test_quasi_static_inversion_jacobian_matches_finite_differences():
     from tplatform_estimation.ekf.kinematic import QuasiStaticInverter
     model = build_model('EKF3', 'plant_default.yaml')
     inv = QuasiStaticInverter(model.p)
@@ -344,3 +348,14 @@ def test_ekf3_inversion_jacobian_matches_finite_differences():
         e[j] = step
         fd[:, j] = (inv._residual(q + e) - inv._residual(q - e)) / (2 * step)
     np.testing.assert_allclose(J, fd, rtol=1e-5, atol=1e-9)
+
+
+def test_quasi_static_inversion_refuses_bad_input():
+    from tplatform_estimation.ekf.kinematic import QuasiStaticInverter
+    model = build_model('EKF3', 'plant_default.yaml')
+    inv = QuasiStaticInverter(model.p)
+    q = np.array([0.0, 0.0, 0.0])
+    for z, u in (((np.nan, 0.04), (0.0, 0.0)), ((0.04, 0.04), (np.inf, 0.0))):
+        q_out, ok, res = inv.solve(np.array(z), np.array(u), q)
+        assert not ok and not np.isfinite(res) and np.all(np.isnan(q_out))
+    assert inv.full_state(np.array([np.nan, 0.04]), None, np.zeros(2)) is None

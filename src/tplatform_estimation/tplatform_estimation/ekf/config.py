@@ -63,11 +63,11 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
               '(23) of [l_DE1, l_DE2]', low=1e-20, high=1.0, length=2,
               calibrated=True),
     ParamSpec('initial_state', 'kinematic', '-', "Start (and reset) state: 'x0' = the x0 "
-              "parameter; 'kinematic' = at the first measurement valid in both lengths, its "
-              'inversion (EKF2: (3) with (14); EKF3: (3) with q_y in static balance), velocity '
-              'zero, started from the stable rest state of the statics for its input whose '
-              'lengths are nearest (falls back to that rest state, then x0); until that '
-              'measurement the filter runs from x0',
+              "parameter; 'kinematic' = at the first measurement valid in both lengths, the "
+              'stable rest state of the statics for its input whose lengths are nearest (EKF3), '
+              'or the kinematic inversion (3) with (14) started there (EKF2; falls back to that '
+              'rest state, then x0), velocity zero; until that measurement the filter runs '
+              'from x0',
               choices=('x0', 'kinematic')),
     ParamSpec('x0', (-0.01196, -0.002953, 0.5205, 0.0, 0.0, 0.0), 'm, m, rad, m/s, m/s, rad/s',
               'Initial state [q_x, q_y, alpha, q_x_dot, q_y_dot, alpha_dot], also the first '

@@ -420,8 +420,7 @@ class PoseEstimator:
         tracked last good state) and restart the grid, the NIS monitor and the tracker."""
         source = reinitialise(self.x, self.P, model=self.model,
                               kinematic=self.config.recovery == 'kinematic',
-                              z=self.meas.z_new, mask=self.meas.m_new, u=self.meas.u_new,
-                              guess=self.x,
+                              z=self.meas.z_new, mask=self.meas.m_new, guess=self.x,
                               last_good=self.last_good.state, x0=self.x0, P0=self.P0)
         self.ws.reset_monitor()
         self._anchor_grid(t)

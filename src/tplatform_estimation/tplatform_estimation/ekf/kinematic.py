@@ -6,12 +6,16 @@ nonlinear solver (``scipy.optimize.fsolve`` as in the paper, or ``least_squares`
 from the previous estimate or from the truth (Fig. 6 (b) and (a)). Its Jacobian is the
 exact reduced output Jacobian (the model's ``reduced_C``).
 
-:class:`QuasiStaticInverter`: EKF3's (re)initialisation. Two lengths do not fix EKF3's three
-coordinates, and (14) is EKF2's constraint: where it is off the full model's statics in q_y,
-the lengths, which barely see alpha, move the solution's alpha by degrees. EKF3 solves (3)
-with the q_y row of (12)'s statics instead, dV/dq_y - (J^T Gamma_e u)_y = 0: q_y, the beam's
-stiff direction, in balance for the input u, with exact Jacobians (the statics' Hessian
-row and the output Jacobian). At rest at an equilibrium of (12) it returns that equilibrium.
+:class:`QuasiStaticInverter`: the inversion with the full model's own third equation, for
+analysis (``benchmarks/offset_sources.py``): (3) with the q_y row of (12)'s statics,
+dV/dq_y - (J^T Gamma_e u)_y = 0 (q_y, the beam's stiff direction, in balance for the input
+u), exact Jacobians (the statics' Hessian row and the output Jacobian). At rest at an
+equilibrium of (12) it returns that equilibrium, where (3) with (14) does not. The filters
+do not start from it: with a model that is not the plant the problem is ill-conditioned.
+Along the curve of poses with the measured lengths q_y changes by less than 0.1 mm per mm
+of q_x, so the tenths of a millimetre by which the identified model's balance q_y is off
+the plant's move the solution by millimetres in q_x and degrees in alpha (0.5-3.9 deg off
+the camera at the committed bags' first measurement, the rest state 0.9-1.1 deg).
 """
 from __future__ import annotations
 

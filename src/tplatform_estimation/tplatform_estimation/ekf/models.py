@@ -30,7 +30,7 @@ from tplatform_core.paths import resolve_platform_file
 from tplatform_estimation.ekf.ekf2_map import ekf2_to_full, ekf2_to_full_many
 from tplatform_estimation.ekf.kernels import (PLATFORM_KERNEL_MODULES, FilterKernels,
                                               build_filter_kernels, platform_kernels)
-from tplatform_estimation.ekf.kinematic import KinematicInverter, QuasiStaticInverter
+from tplatform_estimation.ekf.kinematic import KinematicInverter
 
 #: Plausible upper bound of an actuator length l_DE [m] (the platform's are ~40 mm).
 L_DE_MAX = 0.5
@@ -61,10 +61,8 @@ class EstimatorModel:
     to_full_kernel: Callable | None = None
     #: Indices of [q; q_dot] held by the state (for x0 / P0 / set_state), or None = all.
     full_index: tuple[int, ...] | None = None
-    #: Inversion kinematic(z [m], guess (model state or None), u [V^2]) -> state (velocity
-    #: zero) or None when it fails; None when not available.
-    kinematic: Callable[[np.ndarray, np.ndarray | None, np.ndarray], np.ndarray | None] | None \
-        = None
+    #: Kinematic inversion z [m] -> state (velocity zero), None when not available.
+    kinematic: Callable[[np.ndarray, np.ndarray | None], np.ndarray | None] | None = None
     #: Plausible range of a measurement entry (outside: the row is invalid) [m].
     z_low: float = -np.inf
     z_high: float = np.inf
@@ -149,13 +147,12 @@ def platform_p(platform_file: str, model: str, ekf2_d_y: float = 0.0) -> np.ndar
 
 
 def ekf3_model(p: np.ndarray) -> EstimatorModel:
-    """EKF3: full model (12), x = [q; q_dot], 6 states, outputs l_DE (3); inverted with q_y in
-    balance (:class:`QuasiStaticInverter`)."""
+    """EKF3: full model (12), x = [q; q_dot], 6 states, outputs l_DE (3)."""
     p = np.ascontiguousarray(p, dtype=np.float64)
-    inverter = QuasiStaticInverter(p)
+    inverter = KinematicInverter(p)
     _platform_module()
     return EstimatorModel(name='EKF3', kernels=platform_kernels('EKF3'), p=p,
-                          kinematic=inverter.full_state,
+                          kinematic=lambda z, guess=None: inverter.full_state(z, guess),
                           functions=_platform_functions('EKF3'), z_low=0.0,
                           z_high=L_DE_MAX, workspace=WORKSPACE_BOUNDS,
                           extra={'inverter': inverter})
@@ -168,8 +165,7 @@ def ekf2_model(p: np.ndarray) -> EstimatorModel:
     kernels = platform_kernels('EKF2')
     inverter = KinematicInverter(p)
 
-    def kinematic(z: np.ndarray, guess: np.ndarray | None, u: np.ndarray) -> np.ndarray | None:
-        # (3) with (14), EKF2's own constraint: the input does not enter
+    def kinematic(z: np.ndarray, guess: np.ndarray | None = None) -> np.ndarray | None:
         g6 = None
         if guess is not None:
             g6 = np.zeros(6)

@@ -138,7 +138,7 @@ def run_trajectory(model: EstimatorModel, config: PoseEstimatorConfig,
         reason = describe_flags(int(out.info[k_stop, kc.INFO_FLAGS]) & stop_mask)
         source = reinitialise(
             x, P, model=model, kinematic=use_kinematic, z=grid.Z[k_stop], mask=grid.M[k_stop],
-            u=grid.U[k_stop], guess=out.X[k_stop - 1],
+            guess=out.X[k_stop - 1],
             last_good=functools.partial(last_good_on_grid, out.X, out.P, out.info, k_stop, lag,
                                         P0),
             x0=x0, P0=P0)

@@ -2,10 +2,8 @@
 
 One rule for the online and the offline path (:func:`reinitialise`), tried in order:
 
-1. ``kinematic``: the inversion of the current measurement (the model's ``kinematic``:
-   EKF2 (3) with (14); EKF3 (3) with q_y in balance for the current input, see
-   :class:`~tplatform_estimation.ekf.kinematic.QuasiStaticInverter`), velocity zero,
-   covariance P0 (only with both lengths valid);
+1. ``kinematic``: the purely kinematic inversion of the current measurement, (3) with
+   (14), velocity zero, covariance P0 (only with both lengths valid);
 2. ``last_good``: the last state that passed the health checks, with its covariance;
 3. ``x0``: the configured initial state with P0.
 
@@ -16,8 +14,8 @@ online :meth:`LastGoodTracker.state`, the tracker fed after every healthy step; 
 The start (:func:`kinematic_start`, at the first measurement valid in every row, online
 and offline alike) takes the guess of the inversion and its fallback from
 :func:`rest_state`: the platform is at rest at a stable equilibrium of the model's statics
-for the input it has, and of the branches the lengths pick one. The inversion has other
-roots, and from a guess on the other branch (x0) it fails or lands on one.
+for the input it has, and of the branches the lengths pick one. The inversion (3) with
+(14) has other roots, and from a guess on the other branch (x0) it fails or lands on one.
 """
 from __future__ import annotations
 
@@ -80,18 +78,18 @@ def rest_state(model: EstimatorModel, z: np.ndarray, u: np.ndarray) -> np.ndarra
 
 
 def reinitialise(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, kinematic: bool,
-                 z: np.ndarray, mask: np.ndarray, u: np.ndarray, guess: np.ndarray,
-                 last_good: LastGood, x0: np.ndarray, P0: np.ndarray) -> str:
+                 z: np.ndarray, mask: np.ndarray, guess: np.ndarray, last_good: LastGood,
+                 x0: np.ndarray, P0: np.ndarray) -> str:
     """Overwrite (x, P) in place with the first usable source; returns its name.
 
-    ``kinematic``: try the inversion of z [m] (m,) at input u [V^2] first; it needs every
-    row of ``mask`` (1 valid / 0 invalid) and starts from ``guess`` (model state; x0 when
+    ``kinematic``: try the inversion of z [m] (m,) first; it needs every row of
+    ``mask`` (1 valid / 0 invalid) and starts from ``guess`` (model state; x0 when
     not finite). ``last_good``: asked for the fallback before x0 only when the
     inversion is not used. The start is :func:`kinematic_start`.
     """
     if kinematic and model.kinematic is not None and np.all(mask > 0.5):
         start = guess if np.all(np.isfinite(guess)) else x0
-        xk = model.kinematic(z.copy(), start.copy(), np.asarray(u, dtype=np.float64).copy())
+        xk = model.kinematic(z.copy(), start.copy())
         if xk is not None and np.all(np.isfinite(xk)):
             x[:] = xk
             P[:, :] = P0
@@ -112,10 +110,20 @@ def kinematic_start(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, z: n
     """Overwrite (x, P) in place with the start from the measurement z [m] (m,), ``mask``
     and input u [V^2] (2,): the inversion guessed at :func:`rest_state`, else that rest
     state with P0, else ``otherwise`` (None: x0 with P0); returns the source's name
-    ('kinematic', 'rest state', 'the state so far' or 'x0')."""
+    ('kinematic', 'rest state', 'the state so far' or 'x0').
+
+    A model whose state holds q_y (EKF3) starts at the rest state itself: two lengths do
+    not fix three coordinates, and the inversion's third equation, (14), is EKF2's
+    constraint, not EKF3's statics; where the two differ in q_y, the lengths, which barely
+    see alpha, put the inverted alpha far off (14 deg on plant_default.yaml at 0 V).
+    Its first updates move the rest state to the lengths, weighed by P0 and R."""
     rest = rest_state(model, z, u)
+    if rest is not None and (model.full_index is None or 1 in model.full_index):
+        x[:] = rest
+        P[:, :] = P0
+        return 'rest state'
     fallback = otherwise if rest is None else FallbackState(rest, P0)
-    source = reinitialise(x, P, model=model, kinematic=True, z=z, mask=mask, u=u,
+    source = reinitialise(x, P, model=model, kinematic=True, z=z, mask=mask,
                           guess=x0 if rest is None else rest,
                           last_good=lambda: fallback, x0=x0, P0=P0)
     if source == 'last_good':

@@ -195,7 +195,7 @@ def time_twin(cfg: PoseEstimatorConfig, b: BagSignals, steps: int) -> TwinTiming
     k0 = int(round((b.t[ok[0]] - b.t[0]) / h)) + 1 if ok.size else 0
     K = min(steps + 1, U.shape[0] - k0)
     U, Z = U[k0:k0 + K], Z[k0:k0 + K]
-    x0 = est.model.kinematic(Z[0].copy(), est.x0.copy(), U[0].copy())
+    x0 = est.model.kinematic(Z[0].copy(), est.x0.copy())
     x0 = est.x0.copy() if x0 is None else np.asarray(x0)
     n = est.model.n
     best = math.inf
