@@ -38,9 +38,10 @@ import numpy as np
 from tplatform_core.model import l_DE
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.kinematic import KinematicInverter, QuasiStaticInverter
+from tplatform_estimation.ekf.models import EstimatorModel
 from tplatform_estimation.ekf.recovery import rest_state
 from tplatform_estimation.evaluation.inputs import load_inputs
-from tplatform_estimation.evaluation.recording import load_recording
+from tplatform_estimation.evaluation.recording import Recording, load_recording
 from tplatform_estimation.evaluation.run import evaluate_recording
 
 SKIP_S = 2.0
@@ -70,7 +71,8 @@ def mean_error(q: np.ndarray, q_cam: np.ndarray) -> tuple[float, float, float, i
             float(np.degrees(d[:, 2].mean())), int(ok.sum()))
 
 
-def print_start(rec, t0: float, z: np.ndarray, u: np.ndarray, model, qs_inv, inv14) -> None:
+def print_start(rec: Recording, t0: float, z: np.ndarray, u: np.ndarray, model: EstimatorModel,
+                qs_inv: QuasiStaticInverter, inv14: KinematicInverter) -> None:
     """Print the start candidates' errors against the camera pose at t0 [s] for the first
     complete lengths z [m] and input u [V^2]."""
     q_cam = np.array([np.interp(t0, rec.t_camera, rec.q_camera[:, i]) for i in range(3)])

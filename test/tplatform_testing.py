@@ -100,8 +100,9 @@ def copy_into_namespaces(source: Path, dest: Path, namespaces: list[str]) -> Pat
 #: the documented bound each result must stay within (measured 23 Dec 2026 + about 10 %):
 #: (scenario, estimator, dof) -> bound [mm or deg]. Why each is missed, and by how much:
 #: docs/EVALUATION.md, "Against the acceptance targets". q_x: a constant offset of about
-#: -0.8 mm along the direction the lengths barely see, placed there by the identified model
-#: (the paper's own q_x is 0.60-0.65 mm on Steps and Stairs); Steps EKF2 alpha 0.633 deg.
+#: -0.8 mm along the direction the lengths barely see, placed there by the identified model,
+#: whose attachment parameters one sine run does not fix (the paper's own q_x is 0.60-0.65 mm
+#: on Steps and Stairs); Steps EKF2 alpha 0.633 deg.
 KNOWN_TABLE_I_MISSES: dict[tuple[str, str, str], float] = {
     ('sine', 'EKF3', 'q_x_mm'): 1.05, ('sine', 'EKF2', 'q_x_mm'): 0.92,
     ('modulated_sine', 'EKF3', 'q_x_mm'): 0.99, ('modulated_sine', 'EKF2', 'q_x_mm'): 1.00,

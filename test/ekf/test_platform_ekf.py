@@ -324,9 +324,9 @@ def test_quasi_static_inversion_returns_the_equilibrium_where_14_does_not(platfo
             z = lengths_at(model, e.q)
             guess = np.zeros(6)
             guess[:3] = e.q + np.array([1e-3, 0.0, 3.0 * DEG])
-            x = inverter.full_state(z, guess, u)
-            np.testing.assert_allclose(x[:3], e.q, atol=1e-9)
-            np.testing.assert_array_equal(x[3:], 0.0)
+            q, ok, _ = inverter.solve(z, u, guess[:3])
+            assert ok
+            np.testing.assert_allclose(q, e.q, atol=1e-9)
             x14 = inverter14.full_state(z, guess)
             worse += x14 is None or abs(x14[2] - e.q[2]) > 1.0 * DEG
             checked += 1
@@ -358,4 +358,3 @@ def test_quasi_static_inversion_refuses_bad_input():
     for z, u in (((np.nan, 0.04), (0.0, 0.0)), ((0.04, 0.04), (np.inf, 0.0))):
         q_out, ok, res = inv.solve(np.array(z), np.array(u), q)
         assert not ok and not np.isfinite(res) and np.all(np.isnan(q_out))
-    assert inv.full_state(np.array([np.nan, 0.04]), None, np.zeros(2)) is None

@@ -185,19 +185,3 @@ class QuasiStaticInverter:
         res = float(np.linalg.norm(self._residual(q))) if np.all(np.isfinite(q)) else np.inf
         ok = bool(ier == 1 and np.isfinite(res) and res < KINEMATIC_RESIDUAL_TOL)
         return np.asarray(q, dtype=np.float64), ok, res
-
-    def full_state(self, z: np.ndarray, guess6: np.ndarray | None, u: np.ndarray
-                   ) -> np.ndarray | None:
-        """[q; 0] for z [m] at input u [V^2], started from guess6[:3] (None: the inversion
-        (3) with (14) from zero); None if it fails."""
-        if guess6 is None:
-            guess6 = KinematicInverter(self.p).full_state(z, None)
-            if guess6 is None:
-                return None
-        q, ok, _ = self.solve(np.asarray(z, dtype=np.float64),
-                              np.asarray(u, dtype=np.float64), np.asarray(guess6)[:3])
-        if not ok:
-            return None
-        x6 = np.zeros(6)
-        x6[:3] = q
-        return x6
