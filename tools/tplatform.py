@@ -19,9 +19,11 @@ caller set it.
 from __future__ import annotations
 
 import argparse
+import ast
 import fcntl
 import hashlib
 import os
+import re
 import shlex
 import shutil
 import subprocess
@@ -229,14 +231,65 @@ def ensure_build(force: bool = False) -> None:
     stamp.write_text(digest + '\n')
 
 
+NUMBA_IMPORT = re.compile(rb'^[ \t]*(import|from)[ \t]+numba\b', re.MULTILINE)
+
+
+def project_modules() -> dict[str, Path]:
+    """Every Python module of the packages in src/, by its dotted name."""
+    out: dict[str, Path] = {}
+    for package_dir in sorted((ROOT / 'src').iterdir()):
+        for path in sorted(package_dir.glob('*/**/*.py')):
+            parts = path.relative_to(package_dir).with_suffix('').parts
+            if parts[-1] == '__init__':
+                parts = parts[:-1]
+            out['.'.join(parts)] = path
+    return out
+
+
+def imported_project_modules(path: Path, name: str, modules: dict[str, Path]) -> set[str]:
+    """The modules of ``modules`` that the source at ``path`` (module ``name``) imports."""
+    package = name if path.name == '__init__.py' else name.rpartition('.')[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_bytes(), str(path))):
+        if isinstance(node, ast.Import):
+            targets = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ''
+            if node.level:
+                anchor = package.split('.')[:len(package.split('.')) - node.level + 1]
+                base = '.'.join([*anchor, base] if base else anchor)
+            targets = [base] + [f'{base}.{alias.name}' for alias in node.names]
+        else:
+            continue
+        for target in targets:
+            # the module itself and the packages it is in (their __init__ runs first)
+            parts = target.split('.')
+            found.update('.'.join(parts[:k]) for k in range(1, len(parts) + 1)
+                         if '.'.join(parts[:k]) in modules)
+    return found
+
+
+def kernel_sources() -> list[Path]:
+    """The source files that define numba kernels and every project module they import,
+    directly or not: a compiled kernel freezes the module globals it reads (constants, other
+    kernels) as they were when it was compiled."""
+    modules = project_modules()
+    todo = [name for name, path in modules.items() if NUMBA_IMPORT.search(path.read_bytes())]
+    sources: set[str] = set()
+    while todo:
+        name = todo.pop()
+        if name not in sources:
+            sources.add(name)
+            todo.extend(imported_project_modules(modules[name], name, modules) - sources)
+    return sorted(modules[name] for name in sources)
+
+
 def kernel_sources_digest() -> str:
-    """Digest of the source files that define numba kernels."""
+    """Digest of :func:`kernel_sources`, their paths and contents."""
     h = hashlib.sha256()
-    for path in sorted((ROOT / 'src').rglob('*.py')):
-        data = path.read_bytes()
-        if b'numba' in data:
-            h.update(str(path.relative_to(ROOT)).encode())
-            h.update(data)
+    for path in kernel_sources():
+        h.update(str(path.relative_to(ROOT)).encode())
+        h.update(path.read_bytes())
     return h.hexdigest()
 
 
