@@ -191,3 +191,34 @@ def test_report_writes_tables_and_figures(serial_study, tmp_path):
         assert (out / png).read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
     rows = (out / 'robustness.csv').read_text().splitlines()
     assert len(rows) == 1 + 2 * 3      # header + (none, dynamic_5%) x 3 estimators
+
+
+def test_a_filter_its_calibration_refuses_is_a_breakdown_and_the_rest_is_evaluated(tmp_path):
+    import shutil
+
+    import yaml
+
+    from tplatform_study.report import markdown, summary_rows
+    cal = tmp_path / 'calibration'
+    shutil.copytree(ROOT / 'config' / 'calibration', cal)
+    noise_file = cal / 'estimator_noise.yaml'
+    doc = yaml.safe_load(noise_file.read_text())
+    entry = next(e for e in doc['configurations'] if (e['model'], e['integrator'],
+                                                      float(e['update_rate'])) ==
+                 ('EKF2', 'rk4', 1000.0))
+    entry.update(diverged=True, message='needed 25 recoveries with the best noise found')
+    noise_file.write_text(yaml.safe_dump(doc, sort_keys=False))
+    values = {**SMALL, 'units': 1, 'drift_kinds': (), 'duration': 1.0,
+              'calibration_dir': str(cal)}
+    out = tmp_path / 'study'
+    status = run_study(study_from_values(values), str(out), workers=1, progress=False,
+                       log=lambda _: None)
+    assert status.ran == 1 and not status.failed
+    result = ResultStore(out, study_from_values(values)).results()[0]
+    assert list(result['refused']) == ['EKF2']
+    assert 'needed 25 recoveries' in result['refused']['EKF2']
+    assert {e['estimator'] for e in result['cases'][0]['errors']} == {'Model', 'EKF3'}
+    rows = {r['estimator']: r for r in summary_rows([result])}
+    assert rows['EKF2']['breakdown_share'] == 1.0 and rows['EKF2']['alpha_median_deg'] == float('inf')
+    assert rows['EKF3']['breakdown_share'] == 0.0
+    assert 'EKF2 on 1 units' in markdown([result], list(rows.values()))

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import csv
 import math
-from collections import defaultdict
+from collections import Counter, defaultdict
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -29,6 +29,7 @@ from tplatform_study.unit_run import ESTIMATORS
 #: An alpha RMS error [deg] above which a run counts as a breakdown of its estimator.
 BREAKDOWN_DEG = 2.0
 PUSHED_SCENARIOS = ('manual_pushing',)
+_INFINITE = 1e300
 
 
 def scenario_class(scenario: str) -> str:
@@ -36,11 +37,18 @@ def scenario_class(scenario: str) -> str:
 
 
 def _collect(results: Sequence[dict[str, Any]]) -> dict[tuple, dict[str, list[float]]]:
-    """{(case, kind, level, estimator, class): {'alpha': [...], 'q_x': [...]}}"""
+    """{(case, kind, level, estimator, class): {'alpha': [...], 'q_x': [...]}}. A filter that
+    the unit's calibration refused (it diverged in the noise tuning) is an infinite error on
+    every scenario of the unit: a breakdown of that filter on that unit."""
     out: dict[tuple, dict[str, list[float]]] = defaultdict(lambda: {'alpha': [], 'q_x': []})
     for result in results:
         for case in result.get('cases', ()):
-            for row in case['errors']:
+            rows = list(case['errors'])
+            scenarios = dict.fromkeys(row['scenario'] for row in rows)
+            rows += [{'scenario': s, 'estimator': label, 'alpha_deg': math.inf,
+                      'q_x_mm': math.inf}
+                     for label in result.get('refused', {}) for s in scenarios]
+            for row in rows:
                 key = (case['case'], case['kind'], float(case['level']), row['estimator'],
                        scenario_class(row['scenario']))
                 out[key]['alpha'].append(float(row['alpha_deg']))
@@ -50,8 +58,12 @@ def _collect(results: Sequence[dict[str, Any]]) -> dict[tuple, dict[str, list[fl
 
 def _stat(values: list[float], q: float) -> float:
     arr = np.asarray(values, float)
-    arr = np.where(np.isfinite(arr), arr, np.inf)   # a diverged run is an infinite error
-    return float(np.quantile(arr, q)) if arr.size else float('nan')
+    if not arr.size:
+        return float('nan')
+    # a diverged run is an infinite error; a stand-in value keeps the interpolation between
+    # two of them from giving inf - inf = nan
+    value = float(np.quantile(np.where(np.isfinite(arr), arr, _INFINITE), q))
+    return math.inf if value >= _INFINITE / 2 else value
 
 
 def summary_rows(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -107,9 +119,14 @@ def write_tables(results: Sequence[dict[str, Any]], out: Path) -> list[Path]:
 def markdown(results: Sequence[dict[str, Any]], rows: Sequence[dict[str, Any]]) -> str:
     ok = [r for r in results if 'error' not in r]
     bistable = sum(1 for r in ok if r.get('stable_equilibria_0V') == 2)
+    refused = Counter(label for r in ok for label in r.get('refused', {}))
     lines = [f'Robustness study: {len(ok)} units evaluated'
              + (f', {len(results) - len(ok)} failed' if len(ok) < len(results) else '')
-             + f'; {bistable} of them bistable at 0 V.', '',
+             + f'; {bistable} of them bistable at 0 V.'
+             + (' Refused by their own calibration (diverged in its noise tuning; counted as '
+                'breakdowns on every scenario): '
+                + ', '.join(f'{e} on {refused[e]} units' for e in ESTIMATORS if refused[e])
+                + '.' if refused else ''), '',
              'alpha RMS error [deg] over units and scenarios: median (90th percentile); '
              f'runs above {BREAKDOWN_DEG:g} deg in brackets when any.', '']
     for cls in ('undisturbed', 'pushed'):

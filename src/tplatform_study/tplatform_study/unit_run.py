@@ -27,8 +27,10 @@ import yaml
 from tplatform_study.spec import STUDY_SCENARIOS, case_name, drift_cases
 from tplatform_study.units import draw_unit, drift_factors, read_plant_mapping, scale_plant
 
+#: Table I's filters, calibrated per unit.
+FILTERS = ('EKF3', 'EKF2')
 #: Estimators whose errors a unit records (the columns of Table I).
-ESTIMATORS = ('Model', 'EKF3', 'EKF2')
+ESTIMATORS = ('Model', *FILTERS)
 
 
 @dataclass(frozen=True)
@@ -118,6 +120,20 @@ def _errors(run) -> list[dict[str, Any]]:
     return rows
 
 
+def refused_estimators(inputs) -> dict[str, str]:
+    """{label: reason} for Table I's estimators that ``inputs`` refuse to run (a configuration
+    its calibration marks as diverging)."""
+    from tplatform_estimation.evaluation.inputs import (TABLE_ESTIMATORS,  # noqa: PLC0415
+                                                        InputsError)
+    refused = {}
+    for label, spec in TABLE_ESTIMATORS.items():
+        try:
+            inputs.resolved(spec['model'], spec['integrator'], spec['update_rate'])
+        except InputsError as exc:
+            refused[label] = str(exc)
+    return refused
+
+
 def run_unit(task: UnitTask) -> dict[str, Any]:
     """Run one unit (see the module docstring); returns its JSON-able result. A failure is
     returned as a result with ``error`` (the traceback), so that a study goes on."""
@@ -149,6 +165,10 @@ def run_unit(task: UnitTask) -> dict[str, Any]:
             cal_dir = Path(study['calibration_dir']) if study['calibration_dir'] else None
         inputs = load_inputs(cal_dir)
         result['calibration'] = str(inputs.calibration_dir)
+        # an estimator that the unit's calibration marks as diverging is refused, as the node
+        # and evaluate refuse it; the others (and the open-loop model) are still evaluated
+        result['refused'] = refused_estimators(inputs)
+        labels = [label for label in FILTERS if label not in result['refused']]
         cases = []
         scenarios = list(study['scenarios'])
         timing['evaluate_s'] = 0.0
@@ -169,7 +189,7 @@ def run_unit(task: UnitTask) -> dict[str, Any]:
                 recs.append(simulate_recording(
                     *_sim_values(case_plant, s, seed, float(study['duration'])), name=s))
             t1 = time.perf_counter()
-            run = evaluate_recordings(recs, inputs, log=log)
+            run = evaluate_recordings(recs, inputs, labels=labels, log=log)
             timing['simulate_s'] += t1 - t0
             timing['evaluate_s'] += time.perf_counter() - t1
             cases.append({'case': name, 'kind': kind, 'level': level, 'factors': factors,

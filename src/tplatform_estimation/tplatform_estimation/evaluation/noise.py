@@ -11,7 +11,7 @@ No rclpy.
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -102,11 +102,14 @@ def retuned(inputs: EvaluationInputs, label: str, calibration: BagSignals, *,
 
 
 def table_noise(inputs: EvaluationInputs, retune_on: BagSignals | None = None, *,
-                budget: int = TUNE_BUDGET,
+                budget: int = TUNE_BUDGET, labels: Sequence[str] | None = None,
                 log: Callable[[str], None] | None = None) -> dict[str, NoiseChoice]:
-    """The configurations of Table I's EKF3 and EKF2 with their noise (module docstring)."""
+    """The configurations of Table I's EKF3 and EKF2 (or those of ``labels``, a subset of
+    TABLE_ESTIMATORS in its order) with their noise (module docstring)."""
     out = {}
     for label, spec in TABLE_ESTIMATORS.items():
+        if labels is not None and label not in labels:
+            continue
         if retune_on is not None:
             out[label] = retuned(inputs, label, retune_on, budget=budget, log=log)
         else:

@@ -245,10 +245,12 @@ class EvaluationRun:
 
 def prepare(inputs: EvaluationInputs, retune_on: str | Path | None = None, *,
             tune_budget: int = 30, progress: bool = False,
+            labels: Sequence[str] | None = None,
             log: Callable[[str], None] = print) -> tuple[LengthMap, str, dict]:
     """(length map, its source, {label: NoiseChoice}): the calibration's, as the nodes run
     them; with ``retune_on`` (a calibration bag) the noise is re-tuned on that bag, and the
-    length map fitted on it if the calibration has none."""
+    length map fitted on it if the calibration has none. ``labels``: Table I's estimators
+    to run (default all)."""
 
     cal = load_recording(retune_on) if retune_on is not None else None
     length_map = inputs.length_map
@@ -265,7 +267,7 @@ def prepare(inputs: EvaluationInputs, retune_on: str | Path | None = None, *,
     if signals is not None:
         log(f're-tuning the Table I noise on {cal.path} (--retune); the nodes run the '
             'calibration\'s noise, not this one')
-    noise = table_noise(inputs, signals, budget=tune_budget, log=log)
+    noise = table_noise(inputs, signals, budget=tune_budget, labels=labels, log=log)
     return length_map, source, noise
 
 
@@ -291,11 +293,12 @@ def evaluate_bags(paths: Sequence[str | Path], inputs: EvaluationInputs, *,
 def evaluate_recordings(recs: Sequence[Recording], inputs: EvaluationInputs, *,
                         progress: bool = False, kinematic_stride: int = 1,
                         retune_on: str | Path | None = None, tune_budget: int = 30,
-                        reference: bool = False,
+                        reference: bool = False, labels: Sequence[str] | None = None,
                         log: Callable[[str], None] = print) -> EvaluationRun:
-    """:func:`evaluate_bags` on recordings already in memory (read from bags or simulated)."""
+    """:func:`evaluate_bags` on recordings already in memory (read from bags or simulated);
+    ``labels``: Table I's estimators to run besides the open-loop model (default all)."""
     length_map, source, noise = prepare(inputs, retune_on, tune_budget=tune_budget,
-                                        progress=progress, log=log)
+                                        progress=progress, labels=labels, log=log)
     estimators = {label: choice.config for label, choice in noise.items()}
     bags = []
     for rec in recs:
