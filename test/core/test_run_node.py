@@ -46,3 +46,37 @@ def test_callback_failures_at_shutdown_and_otherwise(shutdown_first, code, text)
     assert text in proc.stderr
     if code == 0:
         assert 'Traceback' not in proc.stderr, proc.stderr
+
+
+BLOCKED_TEARDOWN = '''
+import sys
+import threading
+import rclpy
+from rclpy.node import Node
+from tplatform_core.ros import cli
+
+cli.TEARDOWN_TIMEOUT = 1.0
+never = threading.Event()
+
+
+def factory():
+    node = Node('run_node_blocked_teardown')
+    node.create_timer(0.01, rclpy.shutdown)      # the node is asked to stop at once
+    return node
+
+
+def stop_that_never_returns(node):
+    never.wait()
+
+
+sys.exit(cli.run_node(factory, 'doc', [], name='run_node_blocked_teardown',
+                      on_stop=stop_that_never_returns))
+'''
+
+
+def test_a_teardown_that_blocks_dumps_the_stacks_and_exits_with_an_error():
+    proc = subprocess.run([sys.executable, '-c', BLOCKED_TEARDOWN], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 1, proc.stderr
+    # faulthandler's dump names the frame where the teardown waits
+    assert 'Timeout' in proc.stderr and 'stop_that_never_returns' in proc.stderr, proc.stderr

@@ -9,6 +9,7 @@ at random within the next 0.2 s."""
 from __future__ import annotations
 
 import random
+import shutil
 import signal
 import subprocess
 import time
@@ -43,10 +44,27 @@ def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
         try:
             codes[run.node] = run.proc.wait(max(0.1, end - time.monotonic()))
         except subprocess.TimeoutExpired:
+            _dump_stacks(run)
             run.proc.kill()
             run.proc.wait()
             codes[run.node] = 'hung'
     return codes
+
+
+def _dump_stacks(run) -> None:
+    """Where a hung node is: its native stacks (gdb, when installed) and its Python stacks
+    (SIGABRT: the nodes' faulthandler prints every thread's), appended to its log."""
+    gdb = shutil.which('gdb')
+    if gdb is not None:
+        out = subprocess.run([gdb, '-p', str(run.proc.pid), '-batch', '-ex', 'thread apply all bt'],
+                             capture_output=True, text=True, timeout=60)
+        with run.log.open('a') as log:
+            log.write('\n--- gdb: thread apply all bt ---\n' + out.stdout[-20000:])
+    run.proc.send_signal(signal.SIGABRT)
+    try:
+        run.proc.wait(10.0)
+    except subprocess.TimeoutExpired:
+        pass
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
@@ -75,7 +93,7 @@ def test_every_node_exits_cleanly_on_a_signal_to_all_at_once(sig, tmp_path):
         tracebacks = [r.node for r in runs if 'Traceback' in r.log.read_text(errors='replace')]
         if any(c != 0 for c in codes.values()) or tracebacks:
             failures.append((k, codes, tracebacks,
-                             {r.node: r.log.read_text(errors='replace')[-1500:] for r in runs
+                             {r.node: r.log.read_text(errors='replace')[-12000:] for r in runs
                               if codes[r.node] != 0 or r.node in tracebacks}))
     assert not failures, f'{len(failures)} of {rounds} rounds not clean: {failures}'
     assert len(launch.nodes) == 4                 # the recorder was among them

@@ -5,6 +5,11 @@ import faulthandler
 import signal
 import sys
 
+#: Seconds the teardown after the spin (stop callbacks, destroying the nodes, the executor
+#: and the context) may take before the process dumps its stacks and exits with code 1.
+#: ros2 launch escalates to SIGTERM after 5 s and SIGKILL after 10 s more: this is within.
+TEARDOWN_TIMEOUT = 10.0
+
 
 def print_help_if_asked(doc: str, argv: list[str] | None = None) -> bool:
     """Nodes take ROS arguments only; ``--help`` before ``--ros-args`` prints the node's doc."""
@@ -85,10 +90,15 @@ def run_nodes(factories, doc: str, argv: list[str] | None = None, *, name: str,
         if rclpy.ok():
             raise
     finally:
+        # a teardown that blocks (in native code: the DDS participant's end, a join) must not
+        # leave a process that never exits: after TEARDOWN_TIMEOUT every thread's Python
+        # stack goes to stderr and the process exits with code 1
+        faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT, exit=True)
         for node in nodes:
             executor.remove_node(node)
         executor.shutdown(timeout_sec=0.0)
         _stop(rclpy, nodes, stops)
+        faulthandler.cancel_dump_traceback_later()
     return 0
 
 
