@@ -146,7 +146,7 @@ def test_stale_watch_marks_once_and_measures_the_silence():
     clock = FakeClock()
     w = StaleWatch(clock)
     assert not w.seen and w.age() == math.inf and math.isnan(w.last_silence)
-    assert w.arrived() is None
+    assert w.arrived() is None and math.isnan(w.resume_age())
     clock.t += 0.25
     assert w.age() == pytest.approx(0.25)
     assert w.mark_stale() and not w.mark_stale()          # one stale event per silence
@@ -154,12 +154,15 @@ def test_stale_watch_marks_once_and_measures_the_silence():
     clock.t += 1.0
     assert w.arrived() == pytest.approx(1.25)
     assert not w.stale and w.last_silence == pytest.approx(1.25)
+    clock.t += 0.5
     assert w.arrived() is None and w.last_silence == pytest.approx(1.25)
+    assert w.resume_age() == pytest.approx(0.5)          # the silence ended 0.5 s ago
     # a shorter silence after it is the last one, and the longest stays
     clock.t += 0.004
     w.mark_stale()
     assert w.arrived() == pytest.approx(0.004)
     assert w.last_silence == pytest.approx(0.004) and w.longest_silence == pytest.approx(1.25)
+    assert w.resume_age() == 0.0
 
 
 # --------------------------------------------------------------------------- rclpy part

@@ -241,8 +241,6 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     rls_reports = statuses(snap.diagnostics, 'capacitance_estimator: input')
     resumes_before = int(rls_reports[-1][4].get('resumes_total', 0)) if rls_reports else 0
     longest_before = float(rls_reports[-1][4]['longest_silence [s]']) if rls_reports else math.nan
-    # the longest silence must be the stop's: none as long before it
-    assert not longest_before >= STOP_S - LAG_S, f'a silence of {longest_before} s before the stop'
     t_stop = _now_ns()
     os.kill(sim.pid, signal.SIGSTOP)
     try:
@@ -295,9 +293,17 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
          f'none while stopped (the driver resumes where it stopped); RLS lost_samples_total '
          f'{rls_lost[-1] if rls_lost else "?"} (catch-up burst past the queue)')
     assert resumed, 'the RLS did not report that its input resumed'
-    # a loaded node may see short silences after the long one (its catch-up): the last
-    # silence is then one of those, and the longest since the stop is the stop's
-    silence = max(float(d[4]['longest_silence [s]']) for d in resumed)
+    # The stop's silence, by the node's reports: a report's last silence ended
+    # last_resume_age before its stamp, so the silences that ended after the stop are the
+    # stop's and those of the catch-up (a loaded node may see short ones after the long one).
+    # The longest silence since the start is the stop's too, if none as long came before it
+    # (on a loaded machine one can: the RLS restart of an earlier test, a stalled process).
+    silences = [float(d[4]['last_silence [s]']) for d in resumed
+                if d[5] - float(d[4]['last_resume_age [s]']) * 1e9 >= t_stop]
+    if not longest_before >= STOP_S - LAG_S:
+        silences += [float(d[4]['longest_silence [s]']) for d in resumed]
+    assert silences, f'no report of a silence that ended after the stop: {resumed}'
+    silence = max(silences)
     # its own clock: the stop, less what it still had queued when the driver stopped
     assert STOP_S - LAG_S <= silence < 60.0, \
         f'RLS reported a longest silence of {silence} s for a {STOP_S} s stop'

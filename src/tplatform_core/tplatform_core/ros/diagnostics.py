@@ -266,6 +266,7 @@ class StaleWatch:
         self.stale = False
         self.last_silence = math.nan        # [s]
         self.longest_silence = math.nan     # [s], over the watch's life
+        self._last_resume = math.nan        # clock [s] of the arrival that ended last_silence
 
     def _since(self, t: float, now: float) -> float:
         age = now - t
@@ -282,6 +283,7 @@ class StaleWatch:
             silence = self.last_silence = self._since(self.last_arrival, now)
             if not silence <= self.longest_silence:     # NaN before the first
                 self.longest_silence = silence
+            self._last_resume = now
         self.last_arrival = now
         self.seen = True
         return silence
@@ -290,6 +292,11 @@ class StaleWatch:
         """Time since the last input [s] (inf before the first, NaN while the clock cannot
         tell)."""
         return self._since(self.last_arrival, self._clock()) if self.seen else math.inf
+
+    def resume_age(self) -> float:
+        """Time since the arrival that ended ``last_silence`` [s] (NaN before one): with the
+        report's stamp it tells which silence ``last_silence`` is."""
+        return self._clock() - self._last_resume
 
     def mark_stale(self) -> bool:
         """Mark the input stale; True if it was not already (a new stale event)."""

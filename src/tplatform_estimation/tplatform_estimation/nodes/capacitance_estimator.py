@@ -19,7 +19,8 @@ event went out less than EVENT_MIN_INTERVAL ago: a flapping stream must not floo
 /diagnostics); the first block after it reports 'resumed' with the length of the silence, in
 every report until a periodic one has carried it (the longest, if several silences end
 before one does), and counts it in resumes_total, last_silence [s] and longest_silence [s]
-(counters survive a lost or rate-limited report). The input queue
+(counters survive a lost or rate-limited report); last_resume_age [s] is the time from the
+end of last_silence to the report's stamp. The input queue
 holds INPUT_QUEUE_DEPTH blocks (best effort), so that a pause of the node of up to
 100 ms loses no samples; depth and reliability can be overridden by parameters
 (qos_overrides.<resolved topic>.subscription.*, e.g.
@@ -360,6 +361,7 @@ class CapacitanceEstimatorNode(Node):
             'stale_events_total': totals['stale_events'],
             'resumes_total': totals['resumes'],
             'last_silence [s]': self._input.last_silence,
+            'last_resume_age [s]': self._input.resume_age(),
             'longest_silence [s]': self._input.longest_silence,
             'length_map': str(self._map_path) if self._map_path else self._map_status,
         }
