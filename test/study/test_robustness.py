@@ -193,7 +193,7 @@ def test_report_writes_tables_and_figures(serial_study, tmp_path):
     assert len(rows) == 1 + 2 * 3      # header + (none, dynamic_5%) x 3 estimators
 
 
-def test_a_filter_its_calibration_refuses_is_a_breakdown_and_the_rest_is_evaluated(tmp_path):
+def test_filters_their_calibration_refuses_are_breakdowns_and_the_model_is_evaluated(tmp_path):
     import shutil
 
     import yaml
@@ -203,10 +203,12 @@ def test_a_filter_its_calibration_refuses_is_a_breakdown_and_the_rest_is_evaluat
     shutil.copytree(ROOT / 'config' / 'calibration', cal)
     noise_file = cal / 'estimator_noise.yaml'
     doc = yaml.safe_load(noise_file.read_text())
-    entry = next(e for e in doc['configurations'] if (e['model'], e['integrator'],
-                                                      float(e['update_rate'])) ==
-                 ('EKF2', 'rk4', 1000.0))
-    entry.update(diverged=True, message='needed 25 recoveries with the best noise found')
+    # EKF3-RK45 at 1 kHz is also the open-loop model's configuration: its noise plays no part
+    # there, so the model is still evaluated
+    for e in doc['configurations']:
+        if (e['model'], e['integrator'], float(e['update_rate'])) in (
+                ('EKF2', 'rk4', 1000.0), ('EKF3', 'rk45', 1000.0)):
+            e.update(diverged=True, message='needed 25 recoveries with the best noise found')
     noise_file.write_text(yaml.safe_dump(doc, sort_keys=False))
     values = {**SMALL, 'units': 1, 'drift_kinds': (), 'duration': 1.0,
               'calibration_dir': str(cal)}
@@ -215,10 +217,12 @@ def test_a_filter_its_calibration_refuses_is_a_breakdown_and_the_rest_is_evaluat
                        log=lambda _: None)
     assert status.ran == 1 and not status.failed
     result = ResultStore(out, study_from_values(values)).results()[0]
-    assert list(result['refused']) == ['EKF2']
+    assert sorted(result['refused']) == ['EKF2', 'EKF3']
     assert 'needed 25 recoveries' in result['refused']['EKF2']
-    assert {e['estimator'] for e in result['cases'][0]['errors']} == {'Model', 'EKF3'}
+    assert {e['estimator'] for e in result['cases'][0]['errors']} == {'Model'}
     rows = {r['estimator']: r for r in summary_rows([result])}
-    assert rows['EKF2']['breakdown_share'] == 1.0 and rows['EKF2']['alpha_median_deg'] == float('inf')
-    assert rows['EKF3']['breakdown_share'] == 0.0
-    assert 'EKF2 on 1 units' in markdown([result], list(rows.values()))
+    for label in ('EKF3', 'EKF2'):
+        assert rows[label]['breakdown_share'] == 1.0
+        assert rows[label]['alpha_median_deg'] == float('inf')
+    assert 0.0 < rows['Model']['alpha_median_deg'] < 90.0
+    assert 'EKF3 on 1 units, EKF2 on 1 units' in markdown([result], list(rows.values()))

@@ -104,7 +104,10 @@ class EvaluationInputs:
         return {label: self._spec(v) for label, v in TABLE_ESTIMATORS.items()}
 
     def open_loop(self) -> PoseEstimatorConfig:
-        return self._spec(OPEN_LOOP)
+        """Table I's open-loop model. It integrates the state alone, so the filter's noise
+        plays no part in it: a calibration that marks the filter's configuration as diverging
+        in its noise tuning does not refuse the open-loop model of that configuration."""
+        return self._spec({**OPEN_LOOP, 'allow_unstable': True})
 
     def _spec(self, spec: Mapping[str, Any]) -> PoseEstimatorConfig:
         extra = {k: v for k, v in spec.items() if k not in ('model', 'integrator', 'update_rate')}
