@@ -226,3 +226,17 @@ def test_filters_their_calibration_refuses_are_breakdowns_and_the_model_is_evalu
         assert rows[label]['alpha_median_deg'] == float('inf')
     assert 0.0 < rows['Model']['alpha_median_deg'] < 90.0
     assert 'EKF3 on 1 units, EKF2 on 1 units' in markdown([result], list(rows.values()))
+
+
+def test_quantiles_of_errors_count_a_diverged_run_as_infinite():
+    import math
+
+    import numpy as np
+
+    from tplatform_study.report import _stat
+    assert _stat([1.0, 2.0, 3.0, 4.0], 0.5) == np.quantile([1.0, 2.0, 3.0, 4.0], 0.5)
+    assert _stat([1.0, 2.0, 3.0, math.nan], 0.5) == 2.5              # between finite runs
+    assert _stat([1.0, 2.0, 3.0, math.inf], 0.9) == math.inf       # towards a diverged one
+    assert _stat([1.0, 2.0, math.inf, math.inf], 0.9) == math.inf
+    assert _stat([1.0, 2.0, 3.0, 4.0, math.inf], 0.75) == 4.0      # exactly on a finite one
+    assert math.isnan(_stat([], 0.5))

@@ -29,7 +29,6 @@ from tplatform_study.unit_run import ESTIMATORS
 #: An alpha RMS error [deg] above which a run counts as a breakdown of its estimator.
 BREAKDOWN_DEG = 2.0
 PUSHED_SCENARIOS = ('manual_pushing',)
-_INFINITE = 1e300
 
 
 def scenario_class(scenario: str) -> str:
@@ -57,13 +56,21 @@ def _collect(results: Sequence[dict[str, Any]]) -> dict[tuple, dict[str, list[fl
 
 
 def _stat(values: list[float], q: float) -> float:
+    """Quantile ``q`` (numpy's linear interpolation) of errors, a diverged run (not finite)
+    being an infinite error: the quantile is infinite when it interpolates towards one."""
     arr = np.asarray(values, float)
     if not arr.size:
         return float('nan')
-    # a diverged run is an infinite error; a stand-in value keeps the interpolation between
-    # two of them from giving inf - inf = nan
-    value = float(np.quantile(np.where(np.isfinite(arr), arr, _INFINITE), q))
-    return math.inf if value >= _INFINITE / 2 else value
+    finite = np.isfinite(arr)
+    if finite.all():
+        return float(np.quantile(arr, q))
+    ordered = np.sort(np.where(finite, arr, np.inf))
+    pos = q * (arr.size - 1)
+    lo = int(math.floor(pos))
+    if not np.isfinite(ordered[lo]) or (pos > lo and not np.isfinite(ordered[lo + 1])):
+        return math.inf
+    # only finite neighbours: the same quantile with the infinite runs at the finite maximum
+    return float(np.quantile(np.where(finite, arr, arr[finite].max()), q))
 
 
 def summary_rows(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
