@@ -48,9 +48,11 @@ def test_callback_failures_at_shutdown_and_otherwise(shutdown_first, code, text)
         assert 'Traceback' not in proc.stderr, proc.stderr
 
 
-BLOCKED_TEARDOWN = '''
+
+TEARDOWN = '''
 import sys
 import threading
+import time
 import rclpy
 from rclpy.node import Node
 from tplatform_core.ros import cli
@@ -60,23 +62,35 @@ never = threading.Event()
 
 
 def factory():
-    node = Node('run_node_blocked_teardown')
+    node = Node('run_node_teardown')
     node.create_timer(0.01, rclpy.shutdown)      # the node is asked to stop at once
+    if {stuck}:
+        node.destroy_node = stuck_in_teardown     # a join in the DDS teardown that never returns
     return node
 
 
-def stop_that_never_returns(node):
+def slow_stop(node):
+    time.sleep(2.0)           # a stop callback (a bag closing) may take longer than the timeout
+
+
+def stuck_in_teardown():
     never.wait()
 
 
-sys.exit(cli.run_node(factory, 'doc', [], name='run_node_blocked_teardown',
-                      on_stop=stop_that_never_returns))
+sys.exit(cli.run_node(factory, 'doc', [], name='run_node_teardown', on_stop=slow_stop))
 '''
 
 
 def test_a_teardown_that_blocks_dumps_the_stacks_and_exits_with_an_error():
-    proc = subprocess.run([sys.executable, '-c', BLOCKED_TEARDOWN], capture_output=True,
-                          text=True, timeout=120)
+    proc = subprocess.run([sys.executable, '-c', TEARDOWN.format(stuck=True)],
+                          capture_output=True, text=True, timeout=120)
     assert proc.returncode == 1, proc.stderr
     # faulthandler's dump names the frame where the teardown waits
-    assert 'Timeout' in proc.stderr and 'stop_that_never_returns' in proc.stderr, proc.stderr
+    assert 'Timeout' in proc.stderr and 'stuck_in_teardown' in proc.stderr, proc.stderr
+
+
+def test_the_nodes_stop_callbacks_are_not_cut_short_by_the_teardown_timeout():
+    proc = subprocess.run([sys.executable, '-c', TEARDOWN.format(stuck=False)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert 'Timeout' not in proc.stderr, proc.stderr

@@ -5,8 +5,9 @@ import faulthandler
 import signal
 import sys
 
-#: Seconds the teardown after the spin (stop callbacks, destroying the nodes, the executor
-#: and the context) may take before the process dumps its stacks and exits with code 1.
+#: Seconds the teardown after the spin (the executor, then, after the nodes' stop callbacks,
+#: destroying the nodes and the context) may take before the process dumps its stacks and
+#: exits with code 1.
 #: ros2 launch escalates to SIGTERM after 5 s and SIGKILL after 10 s more: this is within.
 TEARDOWN_TIMEOUT = 10.0
 
@@ -90,16 +91,21 @@ def run_nodes(factories, doc: str, argv: list[str] | None = None, *, name: str,
         if rclpy.ok():
             raise
     finally:
-        # a teardown that blocks (in native code: the DDS participant's end, a join) must not
-        # leave a process that never exits: after TEARDOWN_TIMEOUT every thread's Python
-        # stack goes to stderr and the process exits with code 1
-        faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT, exit=True)
+        _arm_teardown_watchdog()
         for node in nodes:
             executor.remove_node(node)
         executor.shutdown(timeout_sec=0.0)
-        _stop(rclpy, nodes, stops)
         faulthandler.cancel_dump_traceback_later()
+        _stop(rclpy, nodes, stops)
     return 0
+
+
+def _arm_teardown_watchdog() -> None:
+    """A teardown that blocks (in native code: the DDS participant's end, a join) must not
+    leave a process that never exits: after TEARDOWN_TIMEOUT every thread's Python stack goes
+    to stderr and the process exits with code 1. Not armed while the nodes' own stop
+    callbacks run (a recorder closing its bag takes the time it needs)."""
+    faulthandler.dump_traceback_later(TEARDOWN_TIMEOUT, exit=True)
 
 
 def _ignore_signal(signum: int, frame) -> None:  # noqa: ARG001 - signal handler signature
@@ -110,6 +116,7 @@ def _stop(rclpy, nodes: list, stops: tuple) -> None:
     for node, stop in zip(nodes, stops):
         if stop is not None:
             stop(node)
+    _arm_teardown_watchdog()
     # shut down first, then destroy (the order of rclpy's own examples): on SIGINT or
     # SIGTERM rclpy's signal handling shuts the context down from its own thread, and a
     # node destroyed while that runs crashed (SIGSEGV in destroy_node, seen about once in
@@ -126,3 +133,4 @@ def _stop(rclpy, nodes: list, stops: tuple) -> None:
         node.destroy_node()
     if nodes:
         nodes[0].context.destroy()
+    faulthandler.cancel_dump_traceback_later()
