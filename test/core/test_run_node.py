@@ -48,7 +48,6 @@ def test_callback_failures_at_shutdown_and_otherwise(shutdown_first, code, text)
         assert 'Traceback' not in proc.stderr, proc.stderr
 
 
-
 TEARDOWN = '''
 import sys
 import threading
