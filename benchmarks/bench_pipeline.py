@@ -15,7 +15,8 @@ measures for --duration seconds and prints, from one run:
   estimate is conditioned on) to the pose's receipt at the listener: p50, p90, p99, max;
 * losses in the window: electrical samples lost (RLS lost_samples_total), actuator states
   missing at the EKF (input_missing_total), poses missing at the listener (stamp steps),
-  gaps in the recorder's bag (electrical first_sequence).
+  gaps in the recorder's bag (electrical first_sequence; the EKF's state, pose and twist
+  by their stamps).
 
 Goals of the service on this machine (printed beside the numbers, never judged here):
 three nodes <= 0.6 core, recorder <= 0.2 core, latency p50 <= 1.5 ms and p99 <= 5 ms, zero losses.
@@ -29,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import struct
 import subprocess
 import sys
 import tempfile
@@ -38,6 +40,7 @@ from pathlib import Path
 import numpy as np
 import psutil
 
+from tplatform_core import topics
 from tplatform_estimation.cli.demo import LAUNCH_FILE, node_environment, start, stop
 from tplatform_estimation.launch_yaml import LaunchError, find_package_share, load_launch
 
@@ -48,6 +51,11 @@ NODE_STATUS = {'amplifier_sim': 'amplifier_sim: driver',
                'pose_estimator': 'pose_estimator: filter'}
 #: The nodes of a process that composes several (the launch file's composed:=true).
 PROCESS_NODES = {'self_sensing': ('capacitance_estimator', 'pose_estimator')}
+#: The EKF's 1 kHz outputs, counted in the bag by their stamps.
+EKF_OUTPUTS = (topics.STATE_TOPIC, topics.POSE_TOPIC, topics.TWIST_TOPIC)
+NS = 1_000_000_000
+#: CDR: 4-byte encapsulation header, then std_msgs/Header: int32 sec, uint32 nanosec.
+STAMP = struct.Struct('<iI')
 GOAL_NODES_CORES = 0.6
 GOAL_RECORDER_CORES = 0.2
 GOAL_P50_MS = 1.5
@@ -86,6 +94,26 @@ def bag_gaps(bag: Path) -> tuple[int, int]:
     seqs.sort()
     missing = sum(max(0, b[0] - (a[0] + a[1])) for a, b in zip(seqs, seqs[1:]))
     return len(seqs), missing
+
+
+def bag_stamp_gaps(bag: Path, topics: tuple[str, ...]) -> dict[str, tuple[int, int]]:
+    """For each topic: (messages in the bag, messages missing between the first and the last
+    by their header stamps, at the median stamp step)."""
+    from rosbags.highlevel import AnyReader  # noqa: PLC0415 - only when a bag was recorded
+
+    out = {}
+    with AnyReader([bag]) as reader:
+        for topic in topics:
+            conns = [c for c in reader.connections if c.topic == topic]
+            stamps = np.array([sec * NS + nanosec for _, _, raw in reader.messages(connections=conns)
+                               for sec, nanosec in [STAMP.unpack_from(raw, 4)]], dtype=np.int64)
+            steps = np.diff(np.sort(stamps))
+            if not steps.size:
+                out[topic] = (stamps.size, 0)
+                continue
+            step = float(np.median(steps))
+            out[topic] = (stamps.size, int(np.sum(np.maximum(np.round(steps / step) - 1, 0))))
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -197,6 +225,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_record and bag.exists():
         blocks, gap = bag_gaps(bag)
         print(f'  samples missing in the bag:         {gap} ({blocks} electrical blocks recorded)')
+        for topic, (n, gone) in bag_stamp_gaps(bag, EKF_OUTPUTS).items():
+            print(f'  {topic.rsplit("/", 1)[-1] + " missing in the bag:":36s}{gone} ({n} recorded)')
     if dead:
         print(f'\nnodes that died during the run: {", ".join(dead)}')
     bad = {n: c for n, c in codes.items() if c != 0}

@@ -2,11 +2,18 @@
 
 Messages are stored as the CDR bytes that arrived (raw subscriptions), stamped
 with their receive time: the time DDS received them (system clock), or the node
-clock's time of the take under use_sim_time. Each topic is subscribed with the
-publishers' reliability (reliable only when every publisher offers it), so the
-sensor-data streams match and reliable streams lose nothing. The node wakes at most
-every BATCH_PERIOD and then writes what has queued (QUEUE_DEPTH per topic): a
-recorder's latency does not matter, its cost per wake-up does.
+clock's time of the take under use_sim_time. The node wakes at most every BATCH_PERIOD
+and then writes what has queued (QUEUE_DEPTH per topic): a recorder's latency does not
+matter, its cost per wake-up does.
+
+Every topic is subscribed best effort by default (``reliability: best_effort``): a
+best-effort reader matches every publisher, and a reliable publisher pays nothing for it
+beyond the send (no heartbeats, no acknowledgements; on the EKF's three 1 kHz outputs
+about a fifth of the pose_estimator's CPU). On one host the transport does not drop
+messages; what a reliable reader would save is bounded anyway by the writer's history
+(depth 10 = 10 ms of the 1 kHz outputs), while this reader's queue holds 2 s.
+``reliability: publishers`` subscribes as ``ros2 bag record`` does, reliable when every
+publisher offers it, for a recorder on another machine of a lossy network.
 
 Topic names are resolved as the node's own (relative names under its namespace, remapping
 applied), so the default list records the platform of the recorder's namespace:
@@ -61,6 +68,10 @@ RECORDER_PARAMS = ParamTable('recorder', (
               'in the node\'s namespace', item=str, read_only=True),
     ParamSpec('discovery_period', 0.5, 's', 'How often to look for publishers of topics not yet subscribed',
               low=0.05, high=10.0, read_only=True),
+    ParamSpec('reliability', 'best_effort', '-', 'How the topics are subscribed: best_effort '
+              '(every topic; the publishers pay no acknowledgements) or publishers (reliable '
+              'when every publisher of the topic offers it, as ros2 bag record)',
+              choices=('best_effort', 'publishers'), read_only=True),
 ))
 
 
@@ -113,10 +124,13 @@ class Recorder(Node):
             infos = self.get_publishers_info_by_topic(topic)
             if not infos:
                 continue
-            reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
+            offered = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
+            reliable = offered and self.params['reliability'] == 'publishers'
             qos = QoSProfile(depth=QUEUE_DEPTH, reliability=ReliabilityPolicy.RELIABLE
                              if reliable else ReliabilityPolicy.BEST_EFFORT)
-            self.bag.add_topic(topic, msgtype, sensor_data=not reliable)
+            # the bag offers what the publishers offered, so that a reliable subscriber
+            # of a replay matches as it did live
+            self.bag.add_topic(topic, msgtype, sensor_data=not offered)
             self.counts[topic] = 0
             self._subs[topic] = self.create_subscription(
                 message_class(msgtype), topic,
