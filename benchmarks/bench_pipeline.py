@@ -225,8 +225,10 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_record and bag.exists():
         blocks, gap = bag_gaps(bag)
         print(f'  samples missing in the bag:         {gap} ({blocks} electrical blocks recorded)')
+        # the whole bag, start-up included: the EKF's missing inputs are missing there too
         for topic, (n, gone) in bag_stamp_gaps(bag, EKF_OUTPUTS).items():
-            print(f'  {topic.rsplit("/", 1)[-1] + " missing in the bag:":36s}{gone} ({n} recorded)')
+            print(f'  {topic.rsplit("/", 1)[-1] + " missing in the bag:":36s}{gone} '
+                  f'({n} recorded over the whole run)')
     if dead:
         print(f'\nnodes that died during the run: {", ".join(dead)}')
     bad = {n: c for n, c in codes.items() if c != 0}
