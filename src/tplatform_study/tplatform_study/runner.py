@@ -13,9 +13,11 @@ results do not depend on where or in which order the units ran.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import ctypes
 import multiprocessing
 import os
-from collections.abc import Callable, Iterator
+import signal
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
 
 from tqdm import tqdm
@@ -47,23 +49,61 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def _serial(tasks: list[UnitTask]) -> Iterator[dict]:
+def _serial(tasks: list[UnitTask]) -> Generator[dict, None, None]:
     for task in tasks:
         yield run_unit(task)
 
 
-def _local_pool(tasks: list[UnitTask], workers: int) -> Iterator[dict]:
+#: prctl option: the signal a process gets when its parent ends (linux/prctl.h).
+PR_SET_PDEATHSIG = 1
+
+
+def _end_with_parent(parent: int) -> None:
+    """Start of a pool worker: it gets SIGTERM when the study's process ends, however that
+    ends (SIGKILL included), and stops at once when that process is already gone. Linux
+    only (prctl); elsewhere the parent's own stop of its workers is what remains."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM), 0, 0, 0)
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:
+        os._exit(1)
+
+
+def _stop_workers(pool: cf.ProcessPoolExecutor) -> None:
+    """End a pool's workers now: queued units are cancelled, running ones terminated."""
+    pool.shutdown(wait=False, cancel_futures=True)
+    processes = list((getattr(pool, '_processes', None) or {}).values())
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.join(timeout=10.0)
+
+
+def _local_pool(tasks: list[UnitTask], workers: int) -> Generator[dict, None, None]:
     # spawn, not fork: a fresh interpreter per worker (no inherited threads or locks), the
     # same start as a Dask worker's
     os.environ.update({k: os.environ.get(k, v) for k, v in SINGLE_THREAD_ENV.items()})
     ctx = multiprocessing.get_context('spawn')
-    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                                  initializer=_end_with_parent, initargs=(os.getpid(),))
+    finished = False
+    try:
         futures = [pool.submit(run_unit, task) for task in tasks]
         for future in cf.as_completed(futures):
             yield future.result()
+        finished = True
+    finally:
+        # a stopped study (Ctrl-C, SIGTERM, an error) leaves no worker behind: the units
+        # they were running are not stored and run again on resume
+        if finished:
+            pool.shutdown(wait=True)
+        else:
+            _stop_workers(pool)
 
 
-def _dask(tasks: list[UnitTask], address: str) -> Iterator[dict]:
+def _dask(tasks: list[UnitTask], address: str) -> Generator[dict, None, None]:
     try:
         from distributed import Client, as_completed  # noqa: PLC0415 - optional: clusters only
     except ImportError:
@@ -112,13 +152,16 @@ def run_study(spec: StudySpec, out: str, *, workers: int | None = None,
     log(f'running {len(tasks)} units on {where}')
     bar = tqdm(total=len(tasks), desc='units', unit='unit', disable=not progress,
                dynamic_ncols=True)
-    for result in results:
-        store.save(result)
-        status.ran += 1
-        if 'error' in result:
-            status.failed.append(int(result['unit']))
-            log(f"unit {result['unit']} failed (see {store.unit_folder(result['unit'])}/unit.log): "
-                + result['error'].strip().splitlines()[-1])
-        bar.update(1)
-    bar.close()
+    try:
+        for result in results:
+            store.save(result)
+            status.ran += 1
+            if 'error' in result:
+                status.failed.append(int(result['unit']))
+                log(f"unit {result['unit']} failed (see {store.unit_folder(result['unit'])}"
+                    "/unit.log): " + result['error'].strip().splitlines()[-1])
+            bar.update(1)
+    finally:
+        results.close()        # stopped early: the pool's workers end now, not at exit
+        bar.close()
     return status
