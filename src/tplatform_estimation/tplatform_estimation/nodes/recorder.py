@@ -9,9 +9,10 @@ matter, its cost per wake-up does.
 Every topic is subscribed best effort by default (``reliability: best_effort``): a
 best-effort reader matches every publisher, and a reliable publisher pays nothing for it
 beyond the send (no heartbeats, no acknowledgements; on the EKF's three 1 kHz outputs
-about a fifth of the pose_estimator's CPU). On one host the transport does not drop
-messages; what a reliable reader would save is bounded anyway by the writer's history
-(depth 10 = 10 ms of the 1 kHz outputs), while this reader's queue holds 2 s.
+about a fifth of the pose_estimator's CPU). On one host this lost nothing in
+bench_pipeline's 10 minutes (state, pose and twist complete in the bag), and what a
+reliable reader could repair is bounded anyway by the writer's history (depth 10: 10 ms of
+the 1 kHz outputs), while this reader's queue holds 2 s.
 ``reliability: publishers`` subscribes as ``ros2 bag record`` does, reliable when every
 publisher offers it, for a recorder on another machine of a lossy network.
 
