@@ -121,7 +121,9 @@ def test_replay_into_a_namespace_is_recorded_there(tmp_path, rclpy_context):
     recorder = subprocess.Popen(
         [str(installed_executable('tplatform_estimation', 'recorder')), '--ros-args',
          '-r', '__ns:=/robot_b', '-p', f'output_prefix:={tmp_path / "rec"}',
-         '-p', 'discovery_period:=0.1'],
+         '-p', 'discovery_period:=0.1',
+         # the replay below is a burst: reliable on both ends, or a loaded machine drops some
+         '-p', 'reliability:=publishers'],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         res = subprocess.run([str(installed_executable('tplatform_estimation', 'bag_player')),

@@ -12,9 +12,11 @@ beyond the send (no heartbeats, no acknowledgements; on the EKF's three 1 kHz ou
 about a fifth of the pose_estimator's CPU). On one host this lost nothing in
 bench_pipeline's 10 minutes (state, pose and twist complete in the bag), and what a
 reliable reader could repair is bounded anyway by the writer's history (depth 10: 10 ms of
-the 1 kHz outputs), while this reader's queue holds 2 s.
-``reliability: publishers`` subscribes as ``ros2 bag record`` does, reliable when every
-publisher offers it, for a recorder on another machine of a lossy network.
+the 1 kHz outputs), while this reader's queue holds 2 s. A burst is another matter: a bag
+replayed as fast as it goes (``bag_player --rate 0 --reliable``) outruns a best-effort
+reader on a loaded machine (57 of 300 messages lost in one test run). ``reliability:
+publishers`` subscribes as ``ros2 bag record`` does, reliable when every publisher offers
+it: for such a replay, or for a recorder on another machine of a lossy network.
 
 Topic names are resolved as the node's own (relative names under its namespace, remapping
 applied), so the default list records the platform of the recorder's namespace:
