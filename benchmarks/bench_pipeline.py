@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import struct
 import subprocess
 import sys
 import tempfile
@@ -40,6 +39,7 @@ from pathlib import Path
 import numpy as np
 import psutil
 
+from pipeline_probe import NS, STAMP
 from tplatform_core import topics
 from tplatform_estimation.cli.demo import LAUNCH_FILE, node_environment, start, stop
 from tplatform_estimation.launch_yaml import LaunchError, find_package_share, load_launch
@@ -53,9 +53,6 @@ NODE_STATUS = {'amplifier_sim': 'amplifier_sim: driver',
 PROCESS_NODES = {'self_sensing': ('capacitance_estimator', 'pose_estimator')}
 #: The EKF's 1 kHz outputs, counted in the bag by their stamps.
 EKF_OUTPUTS = (topics.STATE_TOPIC, topics.POSE_TOPIC, topics.TWIST_TOPIC)
-NS = 1_000_000_000
-#: CDR: 4-byte encapsulation header, then std_msgs/Header: int32 sec, uint32 nanosec.
-STAMP = struct.Struct('<iI')
 GOAL_NODES_CORES = 0.6
 GOAL_RECORDER_CORES = 0.2
 GOAL_P50_MS = 1.5
@@ -96,9 +93,18 @@ def bag_gaps(bag: Path) -> tuple[int, int]:
     return len(seqs), missing
 
 
+def missing_by_stamps(stamps_ns: np.ndarray) -> tuple[float, int]:
+    """(median stamp step [ns], messages missing between the first and the last stamp at
+    that step); (nan, 0) for fewer than two stamps."""
+    steps = np.diff(np.sort(stamps_ns))
+    if not steps.size:
+        return float('nan'), 0
+    step = float(np.median(steps))
+    return step, int(np.sum(np.maximum(np.round(steps / step) - 1, 0)))
+
+
 def bag_stamp_gaps(bag: Path, topics: tuple[str, ...]) -> dict[str, tuple[int, int]]:
-    """For each topic: (messages in the bag, messages missing between the first and the last
-    by their header stamps, at the median stamp step)."""
+    """For each topic: (messages in the bag, messages missing by their header stamps)."""
     from rosbags.highlevel import AnyReader  # noqa: PLC0415 - only when a bag was recorded
 
     out = {}
@@ -107,12 +113,7 @@ def bag_stamp_gaps(bag: Path, topics: tuple[str, ...]) -> dict[str, tuple[int, i
             conns = [c for c in reader.connections if c.topic == topic]
             stamps = np.array([sec * NS + nanosec for _, _, raw in reader.messages(connections=conns)
                                for sec, nanosec in [STAMP.unpack_from(raw, 4)]], dtype=np.int64)
-            steps = np.diff(np.sort(stamps))
-            if not steps.size:
-                out[topic] = (stamps.size, 0)
-                continue
-            step = float(np.median(steps))
-            out[topic] = (stamps.size, int(np.sum(np.maximum(np.round(steps / step) - 1, 0))))
+            out[topic] = (stamps.size, missing_by_stamps(stamps)[1])
     return out
 
 
@@ -204,9 +205,7 @@ def main(argv: list[str] | None = None) -> int:
 
     lat = np.asarray(data['latency_ns'], dtype=np.float64) * 1e-6
     stamps = np.asarray(data['stamp_ns'], dtype=np.int64)
-    steps = np.diff(np.sort(stamps))
-    step = float(np.median(steps)) if steps.size else float('nan')
-    missing = int(np.sum(np.maximum(np.round(steps / step) - 1, 0))) if steps.size else 0
+    step, missing = missing_by_stamps(stamps)
     if lat.size:
         p50, p90, p99 = np.percentile(lat, [50, 90, 99])
         print(f'\nlatency measurement -> pose at the listener [ms] over {lat.size} poses: '

@@ -88,19 +88,16 @@ def _local_pool(tasks: list[UnitTask], workers: int) -> Generator[dict, None, No
     ctx = multiprocessing.get_context('spawn')
     pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
                                   initializer=_end_with_parent, initargs=(os.getpid(),))
-    finished = False
     try:
         futures = [pool.submit(run_unit, task) for task in tasks]
         for future in cf.as_completed(futures):
             yield future.result()
-        finished = True
-    finally:
-        # a stopped study (Ctrl-C, SIGTERM, an error) leaves no worker behind: the units
-        # they were running are not stored and run again on resume
-        if finished:
-            pool.shutdown(wait=True)
-        else:
-            _stop_workers(pool)
+    except BaseException:
+        # a stopped study (Ctrl-C, SIGTERM, an error, the consumer's close) leaves no worker
+        # behind: the units they were running are not stored and run again on resume
+        _stop_workers(pool)
+        raise
+    pool.shutdown(wait=True)
 
 
 def _dask(tasks: list[UnitTask], address: str) -> Generator[dict, None, None]:
