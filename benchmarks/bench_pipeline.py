@@ -25,6 +25,7 @@ Examples:
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 600
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 60 --no-record --model EKF3
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 120 --no-record --composed
+    ./tplatform exec python benchmarks/bench_pipeline.py --duration 60 --record-reliability best_effort
 """
 from __future__ import annotations
 
@@ -127,6 +128,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--scenario', default='steps', help='amplifier_sim scenario (default steps)')
     ap.add_argument('--model', default='EKF2', choices=('EKF2', 'EKF3'))
     ap.add_argument('--no-record', action='store_true', help='leave the recorder out')
+    ap.add_argument('--record-reliability', choices=('publishers', 'best_effort'),
+                    help="the recorder's reliability (default: the launch file's)")
     ap.add_argument('--composed', action='store_true',
                     help='the RLS and the EKF in one process (launch argument composed:=true)')
     ap.add_argument('--keep', type=Path, help='folder for logs, probe data and bag (default: temporary)')
@@ -140,7 +143,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.composed:
         values['composed'] = 'true'
     try:        # a launch file with a record argument: say it; one without always records
-        launch = load_launch(path, {**values, 'record': 'false' if args.no_record else 'true'})
+        record = {'record': 'false' if args.no_record else 'true'}
+        if args.record_reliability:
+            record['record_reliability'] = args.record_reliability
+        launch = load_launch(path, {**values, **record})
     except LaunchError:
         launch = load_launch(path, values)
     actions = [a for a in launch.nodes if not (args.no_record and a.executable == 'recorder')]

@@ -1,6 +1,6 @@
-"""The recorder's reliability: best effort by default (a reliable publisher pays no
-acknowledgements for it), reliable on request when every publisher offers it; either way the
-bag offers the publishers' reliability, so that a replay matches a reliable subscriber."""
+"""The recorder's reliability: by default reliable when every publisher offers it (as ros2 bag
+record), best effort on request (a reliable publisher pays no acknowledgements for it); either
+way the bag offers the publishers' reliability, so that a replay matches a reliable subscriber."""
 from __future__ import annotations
 
 import pytest
@@ -12,7 +12,7 @@ TOPIC = '/qos_probe/pose'
 
 
 @pytest.mark.parametrize('reliability, expected', [
-    (None, 'BEST_EFFORT'),                 # the default
+    (None, 'RELIABLE'),                    # the default: publishers
     ('best_effort', 'BEST_EFFORT'),
     ('publishers', 'RELIABLE'),
 ])
@@ -49,3 +49,62 @@ def test_recorder_subscribes_as_its_reliability_says_and_the_bag_offers_the_publ
     offered = topic['offered_qos_profiles']
     offered = yaml.safe_load(offered) if isinstance(offered, str) else offered
     assert [p['reliability'] for p in offered] in ([1], ['reliable'])
+
+
+def test_a_best_effort_recorder_outrun_reports_what_the_bag_lacks(tmp_path, rclpy_context, start_node):
+    """A stopped best-effort recorder (SIGSTOP) misses most of a burst: DDS's message-lost event
+    makes it say so as it happens and in its summary, and every published message is either in
+    the bag or counted lost."""
+    import os
+    import select
+    import signal
+    import time
+
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    topic, burst = '/loss_probe/pose', 3000
+    bag = tmp_path / 'bag'
+    node = rclpy_context.create_node('loss_probe_publisher')
+    published = 0
+
+    def publish() -> None:
+        nonlocal published
+        msg = PoseWithCovarianceStamped()
+        msg.pose.pose.position.x = float(published)
+        pub.publish(msg)
+        published += 1
+
+    try:
+        pub = node.create_publisher(PoseWithCovarianceStamped, topic,
+                                    QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        recorder = start_node('tplatform_estimation', 'recorder', '--ros-args',
+                              '-p', f'output:={bag}', '-p', f'topics:=["{topic}"]',
+                              '-p', 'discovery_period:=0.1', '-p', 'reliability:=best_effort')
+        assert spin_until(node, lambda: pub.get_subscription_count() >= 1, timeout=60.0), \
+            recorder.stop()
+        publish()
+        recorder.proc.send_signal(signal.SIGSTOP)
+        try:
+            for _ in range(burst):      # far more than the transport queues for a reader
+                publish()
+        finally:
+            recorder.proc.send_signal(signal.SIGCONT)
+        # the reader sees the gap at the next message that arrives: publish until it says so
+        seen, deadline = b'', time.monotonic() + 60.0
+        while b'messages lost' not in seen and time.monotonic() < deadline:
+            publish()
+            ready, _, _ = select.select([recorder.proc.stdout], [], [], 0.05)
+            if ready:
+                seen += os.read(recorder.proc.stdout.fileno(), 65536)
+        out = seen.decode() + recorder.stop()
+    finally:
+        node.destroy_node()
+    assert 'messages lost' in out, out
+    summary = out.split('lost by the transport, not in the bag: ')[-1]
+    assert summary.startswith(f'{topic}: '), out
+    lost = int(summary.split(': ')[1].split()[0].rstrip(','))
+    meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    stored = meta['topics_with_message_count'][0]['message_count']
+    assert lost > 0 and stored < published
+    assert stored + lost == published, (stored, lost, published)

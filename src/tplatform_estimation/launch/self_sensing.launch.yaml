@@ -34,6 +34,13 @@ launch:
       true: a recorder writes the namespace's topics and /diagnostics to a bag; off by
       default, since a robot runs for hours (about 0.6 GB/h) and the recorder costs CPU
 - arg:
+    name: record_reliability
+    default: publishers
+    description: >-
+      how the recorder subscribes: publishers (reliable where the publishers offer it, as
+      ros2 bag record: reliable streams reach the bag complete) or best_effort (less CPU in
+      the publishers; a stall of the machine loses messages from the bag)
+- arg:
     name: bag
     default: ""
     description: >-
@@ -191,5 +198,7 @@ launch:
           value: $(var bag)
         - name: output_prefix
           value: bags/self_sensing
+        - name: reliability
+          value: $(var record_reliability)
         - name: use_sim_time
           value: $(var use_sim_time)

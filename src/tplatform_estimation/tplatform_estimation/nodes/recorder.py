@@ -6,17 +6,16 @@ clock's time of the take under use_sim_time. The node wakes at most every BATCH_
 and then writes what has queued (QUEUE_DEPTH per topic): a recorder's latency does not
 matter, its cost per wake-up does.
 
-Every topic is subscribed best effort by default (``reliability: best_effort``): a
-best-effort reader matches every publisher, and a reliable publisher pays nothing for it
-beyond the send (no heartbeats, no acknowledgements; on the EKF's three 1 kHz outputs
-about a fifth of the pose_estimator's CPU). On one host this lost nothing in
-bench_pipeline's 10 minutes (state, pose and twist complete in the bag), and what a
-reliable reader could repair is bounded anyway by the writer's history (depth 10: 10 ms of
-the 1 kHz outputs), while this reader's queue holds 2 s. A burst is another matter: a bag
-replayed as fast as it goes (``bag_player --rate 0 --reliable``) outruns a best-effort
-reader on a loaded machine (57 of 300 messages lost in one test run). ``reliability:
-publishers`` subscribes as ``ros2 bag record`` does, reliable when every publisher offers
-it: for such a replay, or for a recorder on another machine of a lossy network.
+A topic is subscribed as ``ros2 bag record`` does (``reliability: publishers``): reliable
+when every publisher of it offers reliable, so that reliable streams reach the bag complete
+through a stall of the machine (a 60 s soak on a loaded machine lost 170 ms of electrical
+samples to a best-effort recorder, none to a reliable one). ``reliability: best_effort``
+subscribes every topic best effort: a reliable publisher then pays nothing for the recorder
+beyond the send (no heartbeats, no acknowledgements; on the EKF's three 1 kHz outputs about
+a fifth of the pose_estimator's CPU), at the price of what a stall or a burst drops (57 of
+300 messages of a ``bag_player --rate 0`` replay on a loaded machine). What DDS reports
+lost (the subscription's message-lost event: sequence numbers that never arrived) is logged
+as it happens and counted per topic in the closing summary.
 
 Topic names are resolved as the node's own (relative names under its namespace, remapping
 applied), so the default list records the platform of the recorder's namespace:
@@ -37,6 +36,7 @@ import sys
 import time
 from pathlib import Path
 
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
@@ -71,9 +71,10 @@ RECORDER_PARAMS = ParamTable('recorder', (
               'in the node\'s namespace', item=str, read_only=True),
     ParamSpec('discovery_period', 0.5, 's', 'How often to look for publishers of topics not yet subscribed',
               low=0.05, high=10.0, read_only=True),
-    ParamSpec('reliability', 'best_effort', '-', 'How the topics are subscribed: best_effort '
-              '(every topic; the publishers pay no acknowledgements) or publishers (reliable '
-              'when every publisher of the topic offers it, as ros2 bag record)',
+    ParamSpec('reliability', 'publishers', '-', 'How the topics are subscribed: publishers '
+              '(reliable when every publisher of the topic offers it, as ros2 bag record) or '
+              'best_effort (every topic; the publishers pay no acknowledgements, a stall of '
+              'the recorder loses messages)',
               choices=('best_effort', 'publishers'), read_only=True),
 ))
 
@@ -103,6 +104,7 @@ class Recorder(Node):
         self.bag = bagio.BagWriter(self.path)
         self.bag.__enter__()
         self.counts: dict[str, int] = {}
+        self.lost: dict[str, int] = {}
         self._subs = {}
         self._time = NodeTime.of(self)       # follows a use_sim_time change at run time
         self._discover()
@@ -137,7 +139,9 @@ class Recorder(Node):
             self.counts[topic] = 0
             self._subs[topic] = self.create_subscription(
                 message_class(msgtype), topic,
-                lambda data, info, t=topic: self._store(t, data, info), qos, raw=True)
+                lambda data, info, t=topic: self._store(t, data, info), qos, raw=True,
+                event_callbacks=SubscriptionEventCallbacks(
+                    message_lost=lambda status, t=topic: self._lost(t, status)))
 
     def _store(self, topic: str, data: bytes, info: dict) -> None:
         stamp = (self.get_clock().now().nanoseconds if self._time.sim
@@ -145,10 +149,19 @@ class Recorder(Node):
         self.bag.write_raw(topic, data, stamp)
         self.counts[topic] += 1
 
+    def _lost(self, topic: str, status) -> None:
+        """DDS saw messages of ``topic`` that never reached this reader (a best-effort reader
+        outrun, or a reliable writer whose history moved on): they are missing from the bag."""
+        self.lost[topic] = status.total_count
+        self.get_logger().warning(f'{topic}: {status.total_count_change} messages lost, not in the '
+                                  f'bag ({status.total_count} so far)', throttle_duration_sec=5.0)
+
     def close(self) -> None:
         self.bag.__exit__(None, None, None)
         summary = ', '.join(f'{t}: {n}' for t, n in sorted(self.counts.items())) or 'nothing'
-        print(f'recorder: wrote {self.path} ({summary})', flush=True)
+        lost = ', '.join(f'{t}: {n}' for t, n in sorted(self.lost.items()) if n)
+        print(f'recorder: wrote {self.path} ({summary})'
+              + (f'; lost by the transport, not in the bag: {lost}' if lost else ''), flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:
