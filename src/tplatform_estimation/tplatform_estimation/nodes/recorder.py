@@ -36,7 +36,7 @@ import sys
 import time
 from pathlib import Path
 
-from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.event_handler import QoSMessageLostInfo, SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
@@ -149,9 +149,9 @@ class Recorder(Node):
         self.bag.write_raw(topic, data, stamp)
         self.counts[topic] += 1
 
-    def _lost(self, topic: str, status) -> None:
-        """DDS saw messages of ``topic`` that never reached this reader (a best-effort reader
-        outrun, or a reliable writer whose history moved on): they are missing from the bag."""
+    def _lost(self, topic: str, status: QoSMessageLostInfo) -> None:
+        """DDS saw sequence numbers of ``topic`` that never reached this reader (a best-effort
+        reader outrun): those messages are missing from the bag."""
         self.lost[topic] = status.total_count
         self.get_logger().warning(f'{topic}: {status.total_count_change} messages lost, not in the '
                                   f'bag ({status.total_count} so far)', throttle_duration_sec=5.0)
