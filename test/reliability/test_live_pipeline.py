@@ -74,6 +74,22 @@ def _stamp_of_first_after(rows, t_recv_ns: int, stamp_index: int = 1):
     return None, None
 
 
+#: A restarted node's stream resumes after a gap of at least this in its stamps [ns]: the kill
+#: pause (0.5 s or more) plus a process start; by stamps, since on a loaded machine this
+#: process can receive the killed node's last messages after the restart.
+RESTART_GAP_NS = 400_000_000
+
+
+def _first_after_restart(rows, after_stamp_ns: int) -> tuple[int | None, int | None]:
+    """(stamp, receipt) [ns] of the first row (recv, stamp, ...) stamped after a gap of
+    RESTART_GAP_NS that follows ``after_stamp_ns``: the restarted node's first message."""
+    stamps = sorted((r[1], r[0]) for r in rows if r[1] >= after_stamp_ns)
+    for (s0, _), (s1, r1) in zip(stamps, stamps[1:]):
+        if s1 - s0 >= RESTART_GAP_NS:
+            return s1, r1
+    return None, None
+
+
 def _wait_reacquired(monitor, after_stamp_ns: int, bound_s: float):
     deadline = time.monotonic() + bound_s + 15.0        # + the driver's lag behind the wall clock
     check = None
@@ -189,10 +205,10 @@ def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
         rls.start()         # whatever happened: the later tests need the RLS
     assert stale, 'the EKF did not mark its output stale while its input was gone'
     detect_ms = (stale[0][5] - t_kill) * 1e-6
-    assert monitor.wait_for(lambda: monitor.all.actuator and monitor.all.actuator[-1][0] > t_restart,
+    assert monitor.wait_for(lambda: _first_after_restart(monitor.all.actuator, last_state[1])[0],
                             timeout=120.0), 'the restarted RLS publishes nothing:\n' + rls.log()[-3000:]
     snap = monitor.snapshot()
-    back_stamp, back_recv = _stamp_of_first_after(snap.actuator, t_restart)
+    back_stamp, back_recv = _first_after_restart(snap.actuator, last_state[1])
     reacq_s, check = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
     _alive(pipe)
     lost_blocks = (back_stamp - last_state[1]) / 1e6 - 1
@@ -214,10 +230,10 @@ def test_ekf_killed_and_restarted_reacquires(live):
     time.sleep(0.5)
     t_restart = _now_ns()
     ekf.start()
-    assert monitor.wait_for(lambda: monitor.all.state and monitor.all.state[-1][0] > t_restart,
+    assert monitor.wait_for(lambda: _first_after_restart(monitor.all.state, last_pose[1])[0],
                             timeout=120.0), 'the restarted EKF publishes nothing:\n' + ekf.log()[-3000:]
     snap = monitor.snapshot()
-    first_stamp, first_recv = _stamp_of_first_after(snap.state, t_restart)
+    first_stamp, first_recv = _first_after_restart(snap.state, last_pose[1])
     reacq_s, _ = _wait_reacquired(monitor, first_stamp, REACQUIRE_BOUND_S)
     _alive(pipe)
     _row('EKF node SIGKILL, restarted 0.5 s later',
