@@ -46,6 +46,7 @@ from tplatform_estimation.cli.demo import LAUNCH_FILE, node_environment, start, 
 from tplatform_estimation.launch_yaml import LaunchError, find_package_share, load_launch
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent / 'tools'))   # the live-run harness: its bag figures
 NODES = ('amplifier_sim', 'capacitance_estimator', 'pose_estimator')
 NODE_STATUS = {'amplifier_sim': 'amplifier_sim: driver',
                'capacitance_estimator': 'capacitance_estimator: input /tplatform/electrical',
@@ -77,21 +78,6 @@ def value(report: dict, status: str, key: str) -> float:
         return float(report[status][key])
     except (KeyError, ValueError):
         return float('nan')
-
-
-def bag_gaps(bag: Path) -> tuple[int, int]:
-    """(electrical blocks in the bag, samples missing between them by first_sequence)."""
-    from rosbags.highlevel import AnyReader  # noqa: PLC0415 - only when a bag was recorded
-
-    seqs = []
-    with AnyReader([bag]) as reader:
-        conns = [c for c in reader.connections if c.topic == '/tplatform/electrical']
-        for conn, _, raw in reader.messages(connections=conns):
-            msg = reader.deserialize(raw, conn.msgtype)
-            seqs.append((int(msg.first_sequence), len(msg.voltage_1)))
-    seqs.sort()
-    missing = sum(max(0, b[0] - (a[0] + a[1])) for a, b in zip(seqs, seqs[1:]))
-    return len(seqs), missing
 
 
 def missing_by_stamps(stamps_ns: np.ndarray) -> tuple[float, int]:
@@ -228,7 +214,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f'  actuator states missing (EKF):      {delta(ekf, "input_missing_total")}')
     print(f'  poses missing at the listener:      {missing} (pose period {step * 1e-6:.3f} ms)')
     if not args.no_record and bag.exists():
-        blocks, gap = bag_gaps(bag)
+        from live_pipeline.figures import bag_gaps  # noqa: PLC0415 - from tools/ (path above)
+        blocks, _, gap = bag_gaps(bag)
         print(f'  samples missing in the bag:         {gap} ({blocks} electrical blocks recorded)')
         # the whole bag, start-up included: the EKF's missing inputs are missing there too
         for topic, (n, gone) in bag_stamp_gaps(bag, EKF_OUTPUTS).items():
