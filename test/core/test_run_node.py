@@ -93,3 +93,41 @@ def test_the_nodes_stop_callbacks_are_not_cut_short_by_the_teardown_timeout():
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert 'Timeout' not in proc.stderr, proc.stderr
+
+
+STARTUP_SIGNAL = '''
+import os
+import signal
+import sys
+import time
+import rclpy
+from rclpy.node import Node
+from tplatform_core.ros.cli import run_nodes
+
+
+def built():
+    return Node('run_node_built')
+
+
+def interrupted():
+    node = Node('run_node_interrupted')
+    os.kill(os.getpid(), signal.SIGINT)      # Ctrl-C while the start-up runs
+    deadline = time.monotonic() + 60.0
+    while rclpy.ok() and time.monotonic() < deadline:
+        time.sleep(0.01)                      # rclpy's handler shuts the context down
+    return node
+
+
+sys.exit(run_nodes((built, interrupted), 'doc', [], name='run_node_startup',
+                   on_stop=(lambda node: print('stopped', node.get_name(), flush=True),) * 2))
+'''
+
+
+def test_ctrl_c_during_the_start_up_stops_the_nodes_built_and_exits_cleanly():
+    """The executor is made on a context the signal has shut down: no traceback, exit 0, and
+    every node built runs its stop callback (a recorder closes its bag)."""
+    proc = subprocess.run([sys.executable, '-c', STARTUP_SIGNAL], capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert 'Traceback' not in proc.stderr and 'Exception ignored' not in proc.stderr, proc.stderr
+    assert proc.stdout.split() == ['stopped', 'run_node_built', 'stopped', 'run_node_interrupted']

@@ -70,11 +70,19 @@ def run_nodes(factories, doc: str, argv: list[str] | None = None, *, name: str,
     try:
         for factory in factories:
             nodes.append(factory())
+        executor = LeanExecutor(context=nodes[0].context, **(executor_options or {}))
     except startup_errors as exc:
         print(f'{name}: cannot start: {exc}', file=sys.stderr, flush=True)
         _stop(rclpy, nodes, stops)
         return 2
-    executor = LeanExecutor(context=nodes[0].context, **(executor_options or {}))
+    except Exception:  # noqa: BLE001 - re-raised unless the user stopped the start-up
+        # Ctrl-C or SIGTERM during the start-up shuts the context down under the code that
+        # creates entities ('the given context is not valid'): the stop asked for, not an
+        # error; the nodes already built stop as they would after a spin
+        if rclpy.ok():
+            raise
+        _stop(rclpy, nodes, stops)
+        return 0
     for node in nodes:
         executor.add_node(node)
     try:

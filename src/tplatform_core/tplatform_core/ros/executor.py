@@ -82,6 +82,9 @@ class LeanExecutor(SingleThreadedExecutor):
         """``min_wake_interval`` [s]: wait at least this long between two wake-ups, so that
         each handles a batch (for a node whose latency does not matter, e.g. a recorder:
         the queues must hold that much stream)."""
+        # rclpy's __del__ reads it: on a context already shut down (a signal during start-up)
+        # the construction fails, and would add an AttributeError at collection to that error
+        self._sigint_gc = None
         super().__init__(context=context)
         self.batch_limit = int(batch_limit)
         self.waitable_poll_period = float(waitable_poll_period)
