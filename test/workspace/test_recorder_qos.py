@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 import yaml
 
+from tplatform_core.bagio import read_messages
 from tplatform_testing import spin_until
 
 TOPIC = '/qos_probe/pose'
@@ -53,8 +54,9 @@ def test_recorder_subscribes_as_its_reliability_says_and_the_bag_offers_the_publ
 
 def test_a_best_effort_recorder_outrun_reports_what_the_bag_lacks(tmp_path, rclpy_context, start_node):
     """A stopped best-effort recorder (SIGSTOP) misses most of a burst: DDS's message-lost event
-    makes it say so as it happens and in its summary, and every published message is either in
-    the bag or counted lost."""
+    makes it say so as it happens and in its summary, and every message up to the last one the
+    bag holds is either in the bag or counted lost (later ones may still have been on their way
+    when the recorder was stopped)."""
     import os
     import select
     import signal
@@ -106,5 +108,54 @@ def test_a_best_effort_recorder_outrun_reports_what_the_bag_lacks(tmp_path, rclp
     lost = int(summary.split(': ')[1].split()[0].rstrip(','))
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
     stored = meta['topics_with_message_count'][0]['message_count']
+    indices = [int(m.msg.pose.pose.position.x) for m in read_messages(bag, [topic])]
+    assert len(indices) == stored and indices == sorted(indices)
     assert lost > 0 and stored < published
-    assert stored + lost == published, (stored, lost, published)
+    # messages 0 .. last stored: the burst's tail that reached the recorder is in the bag
+    assert stored + lost == indices[-1] + 1, (stored, lost, indices[-1], published)
+    assert indices[-1] > burst // 10, indices[-1]
+
+
+
+QUEUED_AT_STOP = '''
+import sys
+import rclpy
+from rclpy.duration import Duration
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from tplatform_estimation.nodes.recorder import Recorder
+
+topic, queued = '/queue_probe/pose', {queued}
+rclpy.init(args=['--ros-args', '-p', 'output:={bag}', '-p', f'topics:=["{{topic}}"]',
+                 '-p', 'discovery_period:=0.1'])
+recorder = Recorder()
+node = rclpy.create_node('queue_probe_publisher')
+pub = node.create_publisher(PoseWithCovarianceStamped, topic,
+                            QoSProfile(depth=queued, reliability=ReliabilityPolicy.RELIABLE))
+while topic not in recorder._subs or pub.get_subscription_count() < 1:
+    rclpy.spin_once(recorder, timeout_sec=0.1)     # its discovery timer subscribes
+for k in range(queued):
+    msg = PoseWithCovarianceStamped()
+    msg.pose.pose.position.x = float(k)
+    pub.publish(msg)
+# acknowledged by the recorder's reader: in its queue, and nobody has taken them
+assert pub.wait_for_all_acked(Duration(seconds=60)), 'not acknowledged'
+rclpy.shutdown()                                    # what Ctrl-C does
+recorder.close()
+'''
+
+
+def test_a_recorder_stopped_with_messages_queued_writes_them_all(tmp_path):
+    """Ctrl-C shuts the context down while messages that have reached the recorder are still
+    queued, not yet taken: they are in the bag all the same. In one process, so that "queued"
+    is certain: the publisher waits for the reader's acknowledgements, and nothing spins."""
+    import subprocess
+    import sys
+
+    bag, queued = tmp_path / 'bag', 200
+    proc = subprocess.run([sys.executable, '-c', QUEUED_AT_STOP.format(queued=queued, bag=bag)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert f'wrote {bag} (/queue_probe/pose: {queued})' in proc.stdout, proc.stdout + proc.stderr
+    meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert meta['topics_with_message_count'][0]['message_count'] == queued

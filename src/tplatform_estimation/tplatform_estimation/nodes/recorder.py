@@ -4,7 +4,8 @@ Messages are stored as the CDR bytes that arrived (raw subscriptions), stamped
 with their receive time: the time DDS received them (system clock), or the node
 clock's time of the take under use_sim_time. The node wakes at most every BATCH_PERIOD
 and then writes what has queued (QUEUE_DEPTH per topic): a recorder's latency does not
-matter, its cost per wake-up does.
+matter, its cost per wake-up does. On Ctrl-C (SIGINT, SIGTERM) what had reached the
+queues is written before the bag is closed.
 
 A topic is subscribed as ``ros2 bag record`` does (``reliability: publishers``): reliable
 when every publisher of it offers reliable, so that reliable streams reach the bag complete
@@ -156,7 +157,25 @@ class Recorder(Node):
         self.get_logger().warning(f'{topic}: {status.total_count_change} messages lost, not in the '
                                   f'bag ({status.total_count} so far)', throttle_duration_sec=5.0)
 
+    def _drain(self) -> None:
+        """Store what is still queued in the subscriptions. On Ctrl-C the context is shut
+        down before the executor takes what had already arrived; a take still works until
+        the node is destroyed. At most QUEUE_DEPTH a topic: publishers that go on sending
+        cannot hold the close up."""
+        for topic, sub in self._subs.items():
+            for _ in range(QUEUE_DEPTH):
+                try:
+                    with sub.handle:
+                        taken = sub.handle.take_message(sub.msg_type, True)
+                except Exception:  # noqa: BLE001 - an invalid handle: nothing more to take
+                    break
+                if taken is None:
+                    break
+                self._store(topic, *taken)
+
     def close(self) -> None:
+        """Write what has arrived, close the bag, print the summary."""
+        self._drain()
         self.bag.__exit__(None, None, None)
         summary = ', '.join(f'{t}: {n}' for t, n in sorted(self.counts.items())) or 'nothing'
         lost = ', '.join(f'{t}: {n}' for t, n in sorted(self.lost.items()) if n)
