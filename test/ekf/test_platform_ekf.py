@@ -305,6 +305,33 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
     np.testing.assert_allclose(res.full[:, :3], online, rtol=0.0, atol=1e-12)
 
 
+@pytest.mark.parametrize('name', ['EKF2', 'EKF3'])
+@pytest.mark.parametrize('volts', [(0.0, 0.0), (0.0, 750.0), (0.0, 1500.0)])
+def test_after_an_input_gap_the_filter_starts_on_the_branch_the_lengths_pick(bistable_models,
+                                                                           name, volts):
+    """At rest on one branch, then 4 s without input while the platform goes to the other
+    stable state at the same input: the recovery lands on that state (lengths and pose),
+    not on another root of the inversion near the held state (from the held state the
+    inversion lands 45 deg off for EKF2 at 0 / 750 V)."""
+    from tplatform_core.model.statics import find_equilibria
+    model = bistable_models[name]
+    u = np.square(np.asarray(volts))
+    stable = [represented(model, e.q) for e in find_equilibria(u, model.p) if e.stable]
+    assert len(stable) == 2
+    for before, after in (stable, stable[::-1]):
+        cfg = PoseEstimatorConfig.from_values(dict(model=name, initial_state='kinematic'))
+        est = PoseEstimator(cfg, model)
+        z_before, z_after = lengths_at(model, before), lengths_at(model, after)
+        for k in range(50):
+            est.step(1e-3 * k, z_before, u, [True, True])
+        assert abs(est.estimate().q[2] - before[2]) < 0.5 * DEG
+        rep = est.step(4.0, z_after, u, [True, True])
+        assert rep.status is EstimatorStatus.RECOVERED and 'input gap' in rep.text
+        q = est.estimate().q
+        np.testing.assert_allclose(lengths_at(model, q), z_after, atol=1e-9)
+        np.testing.assert_allclose(q, after, atol=1e-7)
+
+
 @pytest.mark.parametrize('platform_file', ['plant_default.yaml', 'paper_appendix.yaml'])
 def test_quasi_static_inversion_returns_the_equilibrium_where_14_does_not(platform_file):
     """At rest at a stable equilibrium of (12), the inversion with q_y in balance returns that

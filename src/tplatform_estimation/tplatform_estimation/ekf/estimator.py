@@ -32,7 +32,8 @@ from tplatform_estimation.ekf.kernel_args import AdvanceCall, FilterSettings, On
 from tplatform_estimation.ekf.models import EstimatorModel, build_model
 from tplatform_estimation.ekf.odometry import body_twist, ros_body_twist_covariance
 from tplatform_estimation.ekf.recovery import (FallbackState, LastGoodTracker, RecoveryEvent,
-                                               kinematic_start, reinitialise, rest_state)
+                                               kinematic_start, reinitialise, rest_state,
+                                               start_at_rest)
 from tplatform_estimation.ekf.reports import (Estimate, EstimatorStatus, OfflineResult,
                                               StepReport, chi2_band, describe_flags)
 
@@ -349,7 +350,7 @@ class PoseEstimator:
         if dt > self.config.staleness_timeout:
             reason = (f'input gap of {dt:.3f} s > staleness_timeout '
                       f'{self.config.staleness_timeout:g} s')
-            self._recover(t, reason)
+            self._recover(t, reason, after_gap=True)
             self._commit_measurement(t)
             return self._report(EstimatorStatus.RECOVERED, reason + ': re-initialised from '
                                 + self.recoveries[-1].source, stamp=t)
@@ -443,13 +444,24 @@ class PoseEstimator:
                 f'(last: {last.reason} -> {last.source}): the model keeps failing the '
                 'measurements, the estimate is not to be trusted')
 
-    def _recover(self, t: float, reason: str) -> None:
+    def _recover(self, t: float, reason: str, *, after_gap: bool = False) -> None:
         """Re-initialise at time t [s] by the rule of ekf.recovery (the fallback is the
-        tracked last good state) and restart the grid, the NIS monitor and the tracker."""
-        source = reinitialise(self.x, self.P, model=self.model,
-                              kinematic=self.config.recovery == 'kinematic',
-                              z=self.meas.z_new, mask=self.meas.m_new, guess=self.x,
-                              last_good=self.last_good.state, x0=self.x0, P0=self.P0)
+        tracked last good state) and restart the grid, the NIS monitor and the tracker.
+        ``after_gap``: no input for longer than staleness_timeout; with kinematic recovery
+        and both lengths valid the filter starts as at its first measurement, from the
+        rest state the lengths pick (the held state may be on the other branch by now)."""
+        kinematic = self.config.recovery == 'kinematic'
+        rest = None
+        if after_gap and kinematic and bool(np.all(self.meas.m_new > 0.5)):
+            rest = rest_state(self.model, self.meas.z_new, self.meas.u_new)
+        if rest is not None:
+            source = start_at_rest(self.x, self.P, rest, model=self.model, z=self.meas.z_new,
+                                   mask=self.meas.m_new, x0=self.x0, P0=self.P0,
+                                   otherwise=None)
+        else:
+            source = reinitialise(self.x, self.P, model=self.model, kinematic=kinematic,
+                                  z=self.meas.z_new, mask=self.meas.m_new, guess=self.x,
+                                  last_good=self.last_good.state, x0=self.x0, P0=self.P0)
         self.ws.reset_monitor()
         self._anchor_grid(t)
         self.meas.u_last[:] = self.meas.u_new
