@@ -103,6 +103,33 @@ def _wait_reacquired(monitor, after_stamp_ns: int, bound_s: float):
     return None, check
 
 
+def _why_not_reacquired(monitor, check, after_stamp_ns: int) -> str:
+    """What the estimates after ``after_stamp_ns`` looked like, for a failed re-acquisition:
+    per second of camera stamps, frames compared, alpha and q_x RMS, and the EKF's statuses."""
+    lines = []
+    if check is None or check.t_ns.size == 0:
+        lines.append('no camera frame with an estimate around it')
+    else:
+        t0 = after_stamp_ns
+        while t0 < check.t_ns[-1]:
+            sel = (check.t_ns >= t0) & (check.t_ns < t0 + 1_000_000_000)
+            if sel.any():
+                a, q = check.rms_deg_mm(t0, t0 + 999_999_999)
+                lines.append(f'+{(t0 - after_stamp_ns) * 1e-9:.0f} s: {int(sel.sum())} frames, '
+                             f'alpha RMS {a:.2f} deg, q_x RMS {q:.2f} mm')
+            t0 += 1_000_000_000
+    snap = monitor.snapshot()
+    valid = [s for s in snap.state if s[1] >= after_stamp_ns]
+    lines.append(f'{len(valid)} states after it, {sum(1 for s in valid if s[5])} valid; '
+                 f'{len(snap.ground_truth)} camera frames in all')
+    seen = []
+    for d in statuses(snap.diagnostics, 'pose_estimator: filter'):
+        if d[5] >= after_stamp_ns - 1_000_000_000 and d[3] not in seen:
+            seen.append(d[3])
+    lines += [f'EKF: {m}' for m in seen[:10]]
+    return '\n'.join(lines)
+
+
 def _stale_reports(monitor, name_part: str, sent_from_ns: int, sent_to_ns: int,
                    timeout: float = 15.0) -> list:
     """STALE statuses of ``name_part`` that the node sent (its header stamp, this host's
@@ -219,7 +246,8 @@ def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
          'its input returned',
          f'{lost_blocks:.0f} actuator states (the outage); electrical stream and bag unaffected')
     assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S, \
-        f'EKF not correct within {REACQUIRE_BOUND_S} s after its input returned'
+        f'EKF not correct within {REACQUIRE_BOUND_S} s after its input returned:\n' \
+        + _why_not_reacquired(monitor, check, back_stamp)
 
 
 def test_ekf_killed_and_restarted_reacquires(live):
@@ -234,14 +262,15 @@ def test_ekf_killed_and_restarted_reacquires(live):
                             timeout=120.0), 'the restarted EKF publishes nothing:\n' + ekf.log()[-3000:]
     snap = monitor.snapshot()
     first_stamp, first_recv = _first_after_restart(snap.state, last_pose[1])
-    reacq_s, _ = _wait_reacquired(monitor, first_stamp, REACQUIRE_BOUND_S)
+    reacq_s, check = _wait_reacquired(monitor, first_stamp, REACQUIRE_BOUND_S)
     _alive(pipe)
     _row('EKF node SIGKILL, restarted 0.5 s later',
          'no /tplatform/state (a supervisor sees the process exit)',
          f'EKF publishing {(first_recv - t_restart) * 1e-9:.1f} s after restart; correct '
          f'{reacq_s if reacq_s is None else round(reacq_s, 2)} s (stamp time) after its first estimate',
          f'{(first_stamp - last_pose[1]) / 1e6:.0f} ms of estimates (the outage); RLS unaffected')
-    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
+    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S, \
+        _why_not_reacquired(monitor, check, first_stamp)
 
 
 #: How long the driver is stopped, and how far behind its input a node may be on a loaded
@@ -293,7 +322,7 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     resumed = resume_reports(snap.diagnostics)
     back_stamp, back_recv = _stamp_of_first_after(snap.actuator, t_cont)
     valid_stamp = next(a[1] for a in snap.actuator if a[0] > t_cont and a[3] and a[4])
-    reacq_s, _ = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
+    reacq_s, check = _wait_reacquired(monitor, back_stamp, REACQUIRE_BOUND_S)
     rls_lost = [d[4].get('lost_samples_total') for d in statuses(snap.diagnostics,
                                                                  'capacitance_estimator: input')]
     _alive(pipe)
@@ -323,5 +352,6 @@ def test_electrical_stream_stops_stale_within_three_periods_and_resumes(live):
     # its own clock: the stop, less what it still had queued when the driver stopped
     assert STOP_S - LAG_S <= silence < 60.0, \
         f'RLS reported a longest silence of {silence} s for a {STOP_S} s stop'
-    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S
+    assert reacq_s is not None and reacq_s <= REACQUIRE_BOUND_S, \
+        _why_not_reacquired(monitor, check, back_stamp)
     assert not math.isnan(float(rls_values['input_age [s]']))
