@@ -32,8 +32,7 @@ from tplatform_estimation.ekf.kernel_args import AdvanceCall, FilterSettings, On
 from tplatform_estimation.ekf.models import EstimatorModel, build_model
 from tplatform_estimation.ekf.odometry import body_twist, ros_body_twist_covariance
 from tplatform_estimation.ekf.recovery import (FallbackState, LastGoodTracker, RecoveryEvent,
-                                               kinematic_start, reinitialise, rest_state,
-                                               start_at_rest)
+                                               kinematic_start, reinitialise, rest_state)
 from tplatform_estimation.ekf.reports import (Estimate, EstimatorStatus, OfflineResult,
                                               StepReport, chi2_band, describe_flags)
 
@@ -448,16 +447,17 @@ class PoseEstimator:
         """Re-initialise at time t [s] by the rule of ekf.recovery (the fallback is the
         tracked last good state) and restart the grid, the NIS monitor and the tracker.
         ``after_gap``: no input for longer than staleness_timeout; with kinematic recovery
-        and both lengths valid the filter starts as at its first measurement, from the
-        rest state the lengths pick (the held state may be on the other branch by now)."""
+        and both lengths valid the filter restarts at the rest state the lengths pick, with
+        P0 (module docstring of ekf.recovery: the held state may be on the other branch by
+        now, and the inversion from it can land on a root that the filter keeps)."""
         kinematic = self.config.recovery == 'kinematic'
         rest = None
         if after_gap and kinematic and bool(np.all(self.meas.m_new > 0.5)):
             rest = rest_state(self.model, self.meas.z_new, self.meas.u_new)
         if rest is not None:
-            source = start_at_rest(self.x, self.P, rest, model=self.model, z=self.meas.z_new,
-                                   mask=self.meas.m_new, x0=self.x0, P0=self.P0,
-                                   otherwise=None)
+            self.x[:] = rest
+            self.P[:, :] = self.P0
+            source = 'rest state'
         else:
             source = reinitialise(self.x, self.P, model=self.model, kinematic=kinematic,
                                   z=self.meas.z_new, mask=self.meas.m_new, guess=self.x,

@@ -16,9 +16,15 @@ and offline alike) takes the guess of the inversion and its fallback from
 :func:`rest_state`: the platform is at rest at a stable equilibrium of the model's statics
 for the input it has, and of the branches the lengths pick one. The inversion (3) with
 (14) has other roots, and from a guess on the other branch (x0) it fails or lands on one.
-After an input gap the online filter starts again the same way (the platform may have
-changed branch while nothing was heard): from the state held before the gap, the inversion
-can land on such a root, which fits the lengths exactly and which the filter then keeps.
+
+After an input gap the online filter restarts at that rest state itself, EKF2 included
+(:meth:`PoseEstimator._recover`): the platform may have changed branch while nothing was
+heard, and from the state held before the gap the inversion can land on such a root,
+which fits the lengths exactly and which the filter then keeps. Even on the right branch
+the inversion is ill-conditioned where the model is not the plant (the kinematic module
+says by how much): from its answer, at rest with P0, the calibrated EKF2 on plant_default
+can swing by a centimetre about an error of 2-3 deg and 5 mm until the next snap-through
+(8 s in a live run), where from the rest state it settles within a second.
 """
 from __future__ import annotations
 
@@ -120,15 +126,7 @@ def kinematic_start(x: np.ndarray, P: np.ndarray, *, model: EstimatorModel, z: n
     constraint, not EKF3's statics; where the two differ in q_y, the lengths, which barely
     see alpha, put the inverted alpha far off (14 deg on plant_default.yaml at 0 V).
     Its first updates move the rest state to the lengths, weighed by P0 and R."""
-    return start_at_rest(x, P, rest_state(model, z, u), model=model, z=z, mask=mask, x0=x0,
-                         P0=P0, otherwise=otherwise)
-
-
-def start_at_rest(x: np.ndarray, P: np.ndarray, rest: np.ndarray | None, *,
-                  model: EstimatorModel, z: np.ndarray, mask: np.ndarray, x0: np.ndarray,
-                  P0: np.ndarray, otherwise: FallbackState | None) -> str:
-    """:func:`kinematic_start` with its :func:`rest_state` ``rest`` (model state, or None)
-    already found."""
+    rest = rest_state(model, z, u)
     if rest is not None and (model.full_index is None or 1 in model.full_index):
         x[:] = rest
         P[:, :] = P0
