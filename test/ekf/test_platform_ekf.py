@@ -385,3 +385,38 @@ def test_quasi_static_inversion_refuses_bad_input():
     for z, u in (((np.nan, 0.04), (0.0, 0.0)), ((0.04, 0.04), (np.inf, 0.0))):
         q_out, ok, res = inv.solve(np.array(z), np.array(u), q)
         assert not ok and not np.isfinite(res) and np.all(np.isnan(q_out))
+
+
+@pytest.mark.parametrize('name', ['EKF2', 'EKF3'])
+def test_after_an_input_gap_with_one_length_invalid_the_restart_waits_for_both(bistable_models,
+                                                                             name):
+    """The first input after the gap has one length invalid (a restarted RLS still settling):
+    the filter goes on from its fallback, and the first input valid in both rows restarts it at
+    the rest state those lengths pick (the other branch here); online and stream chain alike."""
+    from tplatform_estimation.ekf.stream import run_stream
+    from tplatform_core.model.statics import find_equilibria
+    model = bistable_models[name]
+    u = np.zeros(2)
+    before, after = [represented(model, e.q) for e in find_equilibria(u, model.p) if e.stable]
+    z_before, z_after = lengths_at(model, before), lengths_at(model, after)
+    n, g = 330, 300                          # inputs, index of the first after the gap
+    t = np.concatenate([1e-3 * np.arange(g), 4.0 + 1e-3 * np.arange(n - g)])
+    Z = np.vstack([np.tile(z_before, (g, 1)), np.tile(z_after, (n - g, 1))])
+    U = np.zeros((n, 2))
+    valid = np.ones((n, 2), dtype=bool)
+    valid[g:g + 10, 1] = False               # the first 10 inputs after the gap: one row invalid
+    cfg = PoseEstimatorConfig.from_values(dict(model=name, initial_state='kinematic'))
+    est = PoseEstimator(cfg, model)
+    reports = [est.step(float(t[k]), Z[k], U[k], valid[k]) for k in range(n)]
+    assert reports[g].status is EstimatorStatus.RECOVERED and 'input gap' in reports[g].text
+    assert est.recoveries[-1].source == 'last_good'
+    assert all(r.status is EstimatorStatus.PARTIAL_INPUT for r in reports[g + 1:g + 10])
+    assert reports[g + 10].status is EstimatorStatus.INITIALISED, reports[g + 10].text
+    assert 'rest state' in reports[g + 10].text and 'after an input gap' in reports[g + 10].text
+    assert not est.rest_restart_pending and len(est.recoveries) == 1
+    assert abs(est.estimate().q[2] - after[2]) < 0.5 * DEG
+    # the stream chain (compiled loop between the Python steps) ends in the same state
+    streamed = PoseEstimator(cfg, model)
+    run_stream(streamed, t, Z, U, valid)
+    np.testing.assert_array_equal(streamed.x, est.x)
+    np.testing.assert_array_equal(streamed.P, est.P)

@@ -198,6 +198,9 @@ class PoseEstimator:
         #: started from x0 only because the first measurement was not valid in every row:
         #: the first one that is re-initialises by the kinematic inversion
         self.kinematic_start_pending = False
+        #: restarted after an input gap from a measurement not valid in every row: the first
+        #: one that is restarts the filter at the rest state (see _recover)
+        self.rest_restart_pending = False
         self.t = math.nan
         self._t_prev = math.nan
         self.last_good.clear()
@@ -239,6 +242,7 @@ class PoseEstimator:
         self.P[:, :] = P
         self.ws.reset_monitor()
         self.last_good.drop_candidate()
+        self.rest_restart_pending = False     # the state given replaces the pending restart
         note = ' (EKF2: q_y, q_y_dot follow from (14))' if self.model.name == 'EKF2' else ''
         self.status_text = 'state set' + note
         return True, 'ok' + note
@@ -353,6 +357,14 @@ class PoseEstimator:
             self._commit_measurement(t)
             return self._report(EstimatorStatus.RECOVERED, reason + ': re-initialised from '
                                 + self.recoveries[-1].source, stamp=t)
+        if self.rest_restart_pending and complete:
+            self.rest_restart_pending = False
+            rest = rest_state(self.model, self.meas.z_new, self.meas.u_new)
+            if rest is not None:
+                self.x[:] = rest
+                self.P[:, :] = self.P0
+                return self._start(t, 'rest state', note or 'the first measurement valid in '
+                                   'every row after an input gap')
         try:
             steps, flags, t_last = self._advance(self._t_prev, t)
         except ArithmeticError:
@@ -447,12 +459,14 @@ class PoseEstimator:
         """Re-initialise at time t [s] by the rule of ekf.recovery (the fallback is the
         tracked last good state) and restart the grid, the NIS monitor and the tracker.
         ``after_gap``: no input for longer than staleness_timeout; with kinematic recovery
-        and both lengths valid the filter restarts at the rest state the lengths pick, with
-        P0 (module docstring of ekf.recovery: the held state may be on the other branch by
-        now, and the inversion from it can land on a root that the filter keeps)."""
+        the filter restarts at the rest state the lengths pick, with P0 (module docstring of
+        ekf.recovery: the held state may be on the other branch by now, and the inversion
+        from it can land on a root that the filter keeps), at once when both lengths are
+        valid, else from the fallback until the first measurement that has both."""
         kinematic = self.config.recovery == 'kinematic'
+        complete = bool(np.all(self.meas.m_new > 0.5))
         rest = None
-        if after_gap and kinematic and bool(np.all(self.meas.m_new > 0.5)):
+        if after_gap and kinematic and complete:
             rest = rest_state(self.model, self.meas.z_new, self.meas.u_new)
         if rest is not None:
             self.x[:] = rest
@@ -467,6 +481,7 @@ class PoseEstimator:
         self.meas.u_last[:] = self.meas.u_new
         self.last_good.restart()
         self.kinematic_start_pending = False
+        self.rest_restart_pending = after_gap and kinematic and not complete
         self.t = t
         self.recoveries.append(RecoveryEvent(t=t, reason=reason, source=source))
 

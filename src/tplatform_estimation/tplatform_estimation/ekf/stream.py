@@ -81,7 +81,7 @@ def run_stream(est: PoseEstimator, t: np.ndarray, z: np.ndarray, u: np.ndarray,
     in_python = 0
     k = 0
     while k < K:
-        if est.initialised and not est.kinematic_start_pending:
+        if est.initialised and not (est.kinematic_start_pending or est.rest_restart_pending):
             state[kc.STATE_T_PREV] = est._t_prev
             state[kc.STATE_T] = est.t
             state[kc.STATE_STATUS] = _CODE[est.status]
