@@ -44,7 +44,11 @@ def _tables():
 @pytest.fixture(scope='module')
 def live(rclpy_context, length_map_file, tmp_path_factory):
     work = tmp_path_factory.mktemp('live_pipeline')
-    pipe = LiveSystem(work, length_map_file, params=EKF_PARAMS, ekf=True)
+    # UDP only: Fast DDS's shared-memory transport can leave a subscriber that was killed
+    # and restarted deaf to publishers that outlived it (README, "A node restarted after a
+    # crash"); the nodes' own recovery is what these tests judge
+    env = {**os.environ, 'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
+    pipe = LiveSystem(work, length_map_file, params=EKF_PARAMS, ekf=True, env=env)
     monitor = Monitor(topics=('actuator', 'state', 'ground_truth', 'diagnostics'))
     pipe.start()
     try:
