@@ -37,7 +37,8 @@ import sys
 import time
 from pathlib import Path
 
-from rclpy.event_handler import QoSMessageLostInfo, SubscriptionEventCallbacks
+from rclpy.event_handler import (QoSMessageLostInfo, QoSSubscriptionEventType,
+                                 SubscriptionEventCallbacks)
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
@@ -158,9 +159,9 @@ class Recorder(Node):
                                   f'bag ({status.total_count} so far)', throttle_duration_sec=5.0)
 
     def _drain(self) -> None:
-        """Store what is still queued in the subscriptions. On Ctrl-C the context is shut
-        down before the executor takes what had already arrived; a take still works until
-        the node is destroyed. At most QUEUE_DEPTH a topic: publishers that go on sending
+        """Store what is still queued in the subscriptions, and take the last message-lost
+        status. On Ctrl-C the context is shut down before the executor takes what had
+        already arrived; a take still works until the node is destroyed. At most QUEUE_DEPTH a topic: publishers that go on sending
         cannot hold the close up."""
         for topic, sub in self._subs.items():
             for _ in range(QUEUE_DEPTH):
@@ -172,6 +173,17 @@ class Recorder(Node):
                 if taken is None:
                     break
                 self._store(topic, *taken)
+            # the executor polls events periodically: the last loss may not have been seen
+            for handler in sub.event_handlers:
+                if handler.event_type != QoSSubscriptionEventType.RCL_SUBSCRIPTION_MESSAGE_LOST:
+                    continue
+                try:
+                    handler._ready_to_take_data = True   # noqa: SLF001 - take outside a wait
+                    status = handler.take_data()
+                except Exception:  # noqa: BLE001 - an invalid handle: the count stays
+                    continue
+                if status is not None and status.total_count > self.lost.get(topic, 0):
+                    self.lost[topic] = status.total_count
 
     def close(self) -> None:
         """Write what has arrived, close the bag, print the summary."""
