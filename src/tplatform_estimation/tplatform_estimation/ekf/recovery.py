@@ -18,9 +18,10 @@ for the input it has, and of the branches the lengths pick one. The inversion (3
 (14) has other roots, and from a guess on the other branch (x0) it fails or lands on one.
 
 After an input gap the online filter restarts at that rest state itself, EKF2 included,
-at the first input valid in both rows (:meth:`PoseEstimator._recover`): the platform may have changed branch while nothing was
-heard, and from the state held before the gap the inversion can land on such a root,
-which fits the lengths exactly and which the filter then keeps. Even on the right branch
+at the first input valid in both rows (:meth:`PoseEstimator._recover`): the platform may
+have changed branch while nothing was heard, and from the state held before the gap the
+inversion can land on such a root, which fits the lengths exactly and which the filter
+then keeps. Even on the right branch
 the inversion is ill-conditioned where the model is not the plant (the kinematic module
 says by how much): from its answer, at rest with P0, the calibrated EKF2 on plant_default
 can swing by a centimetre about an error of 2-3 deg and 5 mm until the next snap-through

@@ -161,8 +161,8 @@ class Recorder(Node):
     def _drain(self) -> None:
         """Store what is still queued in the subscriptions, and take the last message-lost
         status. On Ctrl-C the context is shut down before the executor takes what had
-        already arrived; a take still works until the node is destroyed. At most QUEUE_DEPTH a topic: publishers that go on sending
-        cannot hold the close up."""
+        already arrived; a take still works until the node is destroyed. At most
+        QUEUE_DEPTH a topic: publishers that go on sending cannot hold the close up."""
         for topic, sub in self._subs.items():
             for _ in range(QUEUE_DEPTH):
                 try:
