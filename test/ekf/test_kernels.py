@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
-from standin_models import (OSC_P, PEND_P, osc_A, osc_C, osc_f, osc_h, osc_matrices, pend_A,
-                            pend_C, pend_f, pend_h)
+from standin_models import OSC_P, PEND_P, osc_A, osc_C, osc_f, osc_h, osc_matrices
 from tplatform_estimation.ekf import kernels as kn
 
 SF = np.array([1e-4, 1e-4, 1e-2, 2e-2])
@@ -20,19 +19,9 @@ W0 = np.zeros(3)
 
 
 @pytest.fixture(scope='module')
-def osc():
-    return kn.build_filter_kernels(osc_f, osc_A, osc_h, osc_C, 4, 2)
-
-
-@pytest.fixture(scope='module')
 def osc2():
     # the same model declared second order: (21b) uses the [0 I] upper half of A
     return kn.build_filter_kernels(osc_f, osc_A, osc_h, osc_C, 4, 2, second_order=True)
-
-
-@pytest.fixture(scope='module')
-def pend():
-    return kn.build_filter_kernels(pend_f, pend_A, pend_h, pend_C, 2, 2)
 
 
 def exact_predict(x, P, h, u):

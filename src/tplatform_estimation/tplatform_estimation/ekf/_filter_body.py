@@ -22,7 +22,8 @@ from tplatform_estimation.ekf.constants import (
     CFG_SUBSTEPS,
     FLAG_NO_MEASUREMENT, FLAG_NONFINITE, FLAG_NIS_ALARM, FLAG_P_NOT_PD,
     FLAG_PARTIAL_MEASUREMENT, FLAG_RK45_LIMIT, FLAG_S_NOT_PD, FLAGS_FATAL, INFO_FLAGS, INFO_NIS,
-    INFO_NIS_MEAN, INFO_ROWS, INFO_SUBSTEPS, METHOD_FWE, METHOD_RK45, RUN_BEFORE, RUN_DONE,
+    INFO_NIS_MEAN, INFO_ROWS, INFO_SUBSTEPS, METHOD_FWE, METHOD_RK45, METHOD_ROSENBROCK,
+    ROS2_GAMMA, RUN_BEFORE, RUN_DONE,
     RUN_FATAL, STATE_CAND_T, STATE_HAS_CAND, STATE_HAS_GOOD, STATE_ROWS, STATE_STATUS,
     STATE_T, STATE_T_PREV, STATUS_INITIALISED, STATUS_NO_VALID_INPUT, STATUS_OK,
     STATUS_PARTIAL_INPUT, STATUS_RECOVERED, STATUS_RK45_LIMIT)
@@ -96,8 +97,180 @@ def deriv(x, P, u, w, Sf, p, fx, Ab, kx, kP, st, cov):
 
 
 @njit(cache=CACHE, error_model='numpy', inline='always')
+def invert_slot(kP, src, dst):
+    # kP[dst] = kP[src]^-1 by Gauss-Jordan with partial pivoting; kP[src] is destroyed.
+    # A singular matrix gives inf/NaN, which the step's finiteness check reports.
+    for i in range(n):
+        for j in range(n):
+            kP[dst, i, j] = 1.0 if i == j else 0.0
+    for c in range(n):
+        piv = c
+        best = abs(kP[src, c, c])
+        for r in range(c + 1, n):
+            if abs(kP[src, r, c]) > best:
+                best = abs(kP[src, r, c])
+                piv = r
+        if piv != c:
+            for j in range(n):
+                t = kP[src, c, j]
+                kP[src, c, j] = kP[src, piv, j]
+                kP[src, piv, j] = t
+                t = kP[dst, c, j]
+                kP[dst, c, j] = kP[dst, piv, j]
+                kP[dst, piv, j] = t
+        d = 1.0 / kP[src, c, c]
+        for j in range(n):
+            kP[src, c, j] *= d
+            kP[dst, c, j] *= d
+        for r in range(n):
+            if r == c:
+                continue
+            fct = kP[src, r, c]
+            if fct != 0.0:
+                for j in range(n):
+                    kP[src, r, j] -= fct * kP[src, c, j]
+                    kP[dst, r, j] -= fct * kP[dst, c, j]
+
+@njit(cache=CACHE, error_model='numpy', inline='always')
+def tri_index(i, j):
+    # position of entry (i, j), i <= j, in the row-wise upper triangle of an n x n matrix
+    return i * n - (i * (i - 1)) // 2 + (j - i)
+
+@njit(cache=CACHE, error_model='numpy', inline='always')
+def lyapunov_rhs(A, P, Sf, flat, dst):
+    # flat[dst + r] = (A P + P A^T + S_f) (21b) at upper-triangle position r
+    for i in range(n):
+        for j in range(i, n):
+            s = 0.0
+            for q in range(n):
+                s += A[i, q] * P[q, j] + P[i, q] * A[j, q]
+            if i == j:
+                s += Sf[i]
+            flat[dst + tri_index(i, j)] = s
+
+@njit(cache=CACHE, error_model='numpy', inline='always')
+def lu_solve_flat(flat, lu, piv, rhs, N):
+    # solve (LU from lu_factor_flat) x = flat[rhs:rhs+N] in place
+    for r in range(N):
+        k = int(flat[piv + r])
+        if k != r:
+            t = flat[rhs + r]
+            flat[rhs + r] = flat[rhs + k]
+            flat[rhs + k] = t
+    for r in range(N):
+        s = flat[rhs + r]
+        for c in range(r):
+            s -= flat[lu + r * N + c] * flat[rhs + c]
+        flat[rhs + r] = s
+    for r in range(N - 1, -1, -1):
+        s = flat[rhs + r]
+        for c in range(r + 1, N):
+            s -= flat[lu + r * N + c] * flat[rhs + c]
+        flat[rhs + r] = s / flat[lu + r * N + r]
+
+# A call, not inlined (as rk45): inlined into every caller of fixed_step it would
+# double the compile time of the kernels.
+@njit(cache=CACHE, error_model='numpy')
+def rosenbrock_step(x, P, tau, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab, ubuf,
+                    cov):
+    # ROS2 on (21a)-(21b), L-stable, so one step may span the beam's compression mode
+    # (Section III-C) that bounds the explicit schemes' step. With y = (x, P) and
+    # F = ((21a), (21b)):
+    #   (I - g h W) k1 = F(y),  (I - g h W) k2 = F(y + h k1) - 2 k1,  y+ = y + h (3/2 k1 + 1/2 k2),
+    # W = [A 0; 0 L], A = df/dx (22) at x, L(K) = A K + K A^T. W drops d(A P)/dx, which
+    # a W-method may (order 2 for any W). L keeps the stiff modes of (21b) (rates
+    # lambda_i + lambda_j of A) stable and a stationary P exact. kP slots 0-1: I - g h A
+    # and its inverse; from slot 8 on, flat: the LU of I - g h L on P's upper triangle
+    # (N = n(n+1)/2 unknowns), its pivots and P's two stages.
+    g = ROS2_GAMMA
+    set_u(ubuf, u0, u1, tau / hfull)
+    model_fA(x, ubuf, w, p, fx, Ab)
+    for i in range(n):
+        kx[0, i] = fx[i]
+        for j in range(n):
+            kP[0, i, j] = (1.0 if i == j else 0.0) - g * hh * Ab[i, j]
+    invert_slot(kP, 0, 1)
+    for i in range(n):
+        s = 0.0
+        for k in range(n):
+            s += kP[1, i, k] * kx[0, k]
+        kx[1, i] = s
+        xs[i] = x[i] + hh * s
+    N = n * (n + 1) // 2
+    flat = kP.reshape(kP.size)
+    lu = 8 * n * n
+    piv = lu + N * N
+    k1 = piv + N
+    k2 = k1 + N
+    if cov:
+        # I - g h L as an N x N matrix on the upper triangle (K symmetric), LU-factored
+        for r in range(N * N):
+            flat[lu + r] = 0.0
+        for i in range(n):
+            for j in range(i, n):
+                row = lu + tri_index(i, j) * N
+                flat[row + tri_index(i, j)] += 1.0
+                for q in range(n):
+                    c = tri_index(q, j) if q <= j else tri_index(j, q)
+                    flat[row + c] -= g * hh * Ab[i, q]
+                    c = tri_index(q, i) if q <= i else tri_index(i, q)
+                    flat[row + c] -= g * hh * Ab[j, q]
+        for c in range(N):
+            best = abs(flat[lu + c * N + c])
+            k = c
+            for r in range(c + 1, N):
+                if abs(flat[lu + r * N + c]) > best:
+                    best = abs(flat[lu + r * N + c])
+                    k = r
+            flat[piv + c] = k
+            if k != c:
+                for j in range(N):
+                    t = flat[lu + c * N + j]
+                    flat[lu + c * N + j] = flat[lu + k * N + j]
+                    flat[lu + k * N + j] = t
+            d = flat[lu + c * N + c]
+            for r in range(c + 1, N):
+                fct = flat[lu + r * N + c] / d
+                flat[lu + r * N + c] = fct
+                if fct != 0.0:
+                    for j in range(c + 1, N):
+                        flat[lu + r * N + j] -= fct * flat[lu + c * N + j]
+        lyapunov_rhs(Ab, P, Sf, flat, k1)
+        lu_solve_flat(flat, lu, piv, k1, N)
+        for i in range(n):
+            for j in range(i, n):
+                v = P[i, j] + hh * flat[k1 + tri_index(i, j)]
+                Ps[i, j] = v
+                Ps[j, i] = v
+    set_u(ubuf, u0, u1, (tau + hh) / hfull)
+    model_fA(xs, ubuf, w, p, fx, Ab)
+    for i in range(n):
+        kx[2, i] = fx[i] - 2.0 * kx[1, i]
+    for i in range(n):
+        s = 0.0
+        for k in range(n):
+            s += kP[1, i, k] * kx[2, k]
+        x[i] += hh * (1.5 * kx[1, i] + 0.5 * s)
+    if not cov:
+        return
+    lyapunov_rhs(Ab, Ps, Sf, flat, k2)
+    for r in range(N):
+        flat[k2 + r] -= 2.0 * flat[k1 + r]
+    lu_solve_flat(flat, lu, piv, k2, N)
+    for i in range(n):
+        for j in range(i, n):
+            r = tri_index(i, j)
+            v = P[i, j] + hh * (1.5 * flat[k1 + r] + 0.5 * flat[k2 + r])
+            P[i, j] = v
+            P[j, i] = v
+
+@njit(cache=CACHE, error_model='numpy', inline='always')
 def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,
                ubuf, cov):
+    if method == METHOD_ROSENBROCK:
+        rosenbrock_step(x, P, tau, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab, ubuf,
+                        cov)
+        return
     set_u(ubuf, u0, u1, tau / hfull)
     deriv(x, P, ubuf, w, Sf, p, fx, Ab, kx, kP, 0, cov)
     if method == METHOD_FWE:

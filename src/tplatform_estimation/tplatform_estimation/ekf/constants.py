@@ -23,11 +23,13 @@ FLAGS_FATAL = FLAG_NONFINITE | FLAG_P_NOT_PD | FLAG_NIS_ALARM
 METHOD_FWE = 0
 METHOD_RK4 = 1
 METHOD_RK45 = 2
-METHOD_CODES = {'fwe': METHOD_FWE, 'rk4': METHOD_RK4, 'rk45': METHOD_RK45}
+METHOD_ROSENBROCK = 3
+METHOD_CODES = {'fwe': METHOD_FWE, 'rk4': METHOD_RK4, 'rk45': METHOD_RK45,
+                'rosenbrock': METHOD_ROSENBROCK}
 
 # -- cfg vector layout (float64) ----------------------------------------------------------
 CFG_METHOD = 0        # METHOD_* code
-CFG_SUBSTEPS = 1      # fixed substeps per interval (fwe, rk4) [-]
+CFG_SUBSTEPS = 1      # fixed substeps per interval (fwe, rk4, rosenbrock) [-]
 CFG_RTOL = 2          # RK45 relative tolerance [-]
 CFG_ATOL_X = 3        # RK45 absolute tolerance on x [SI]
 CFG_ATOL_P = 4        # RK45 absolute tolerance on P entries [SI^2]
@@ -71,6 +73,10 @@ _DP_A = np.array([
 ])
 # 5th-order minus embedded 4th-order weights: the local error estimate.
 _DP_E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
+
+# ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999, SIAM J. Sci. Comput. 20(4)): gamma of the
+# L-stable two-stage Rosenbrock-W method, second order for any W matrix.
+ROS2_GAMMA = 1.0 + 1.0 / np.sqrt(2.0)
 
 # -- whole-run online loop (run_measurements): return codes, state vector, status codes ----
 RUN_DONE = 0          # every measurement handled

@@ -72,6 +72,13 @@ class FilterKernels(NamedTuple):
     run_measurements: Callable
 
 
+def stage_slots(n: int) -> int:
+    """First dimension of FilterWorkspace.kP: 8 stage matrices, then the Rosenbrock
+    integrator's flat scratch (an N x N LU, its N pivots and two N-vectors, N = n(n+1)/2)."""
+    N = n * (n + 1) // 2
+    return 8 + -(-(N * N + 3 * N) // (n * n))
+
+
 @dataclass
 class FilterWorkspace:
     """Preallocated scratch arrays of one filter instance (shapes fixed by n, m, NIS window).
@@ -81,7 +88,7 @@ class FilterWorkspace:
     """
 
     kx: np.ndarray      # (8, n): integrator stages of x
-    kP: np.ndarray      # (8, n, n): integrator stages of P
+    kP: np.ndarray      # (stage_slots(n), n, n): integrator stages of P
     xs: np.ndarray      # (n,): stage state x
     Ps: np.ndarray      # (n, n): stage state P
     fx: np.ndarray      # (n,): model f output
@@ -106,7 +113,7 @@ class FilterWorkspace:
 
     @classmethod
     def allocate(cls, n: int, m: int, nis_window: int) -> 'FilterWorkspace':
-        return cls(kx=np.zeros((8, n)), kP=np.zeros((8, n, n)), xs=np.zeros(n),
+        return cls(kx=np.zeros((8, n)), kP=np.zeros((stage_slots(n), n, n)), xs=np.zeros(n),
                    Ps=np.zeros((n, n)), fx=np.zeros(n), Ab=np.zeros((n, n)), ubuf=np.zeros(2),
                    Cbuf=np.zeros((m, n)), hbuf=np.zeros(m), Kbuf=np.zeros((n, m)),
                    PCt=np.zeros((n, n)), T=np.zeros((n, n)), TCt=np.zeros((n, n)),
