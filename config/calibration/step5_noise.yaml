@@ -4,7 +4,7 @@
 calibration_step:
   step: 5
   name: noise
-  date: '2026-12-24T03:08:02+00:00'
+  date: '2026-12-24T23:10:37+00:00'
   bag: sine
   bag_path: bags/sine
   bag_sha256: 9d889664fa2ee1ad442739dbef32fa22206ab896c5882167b9c17a2525f55432
@@ -21,10 +21,11 @@ calibration_step:
       EKF2_rk4_400Hz, EKF2_rk4_1000Hz, EKF2_rk4_3200Hz, EKF2_rk4_25600Hz, EKF2_rk45_400Hz,
       EKF2_rk45_1000Hz, EKF2_rk45_3200Hz, EKF2_rk45_25600Hz, EKF3_fwe_400Hz, EKF3_fwe_1000Hz,
       EKF3_fwe_3200Hz, EKF3_fwe_25600Hz, EKF3_rk4_400Hz, EKF3_rk4_1000Hz, EKF3_rk4_3200Hz,
-      EKF3_rk4_25600Hz, EKF3_rk45_400Hz, EKF3_rk45_1000Hz, EKF3_rk45_3200Hz, EKF3_rk45_25600Hz]
+      EKF3_rk4_25600Hz, EKF3_rk45_400Hz, EKF3_rk45_1000Hz, EKF3_rk45_3200Hz, EKF3_rk45_25600Hz,
+      EKF3_rosenbrock_400Hz, EKF3_rosenbrock_1000Hz, EKF3_rosenbrock_3200Hz, EKF3_rosenbrock_25600Hz]
   upstream: {length_map: 988d8f8a45f6f6bcc439d96d87403d25d7bf914900711f5e753ed234f4fc4a9a,
     reduced: ea43e6028b6d58e595e8d84aa455c36432b456244a1aa45a7be3cbd6b8e136ec}
-  seconds: 157.33
+  seconds: 208.91
   result:
     noise_file: noise_tuning.yaml
     tuning_windows_s:
@@ -44,7 +45,7 @@ calibration_step:
       rms_error: {q_x_mm: 22.166621517952922, q_y_mm: 3.9415496661261358, alpha_deg: 11.314020278130535}
       recoveries: 50
       evaluations: 5
-      seconds: 0.2
+      seconds: 0.1
       message: 'diverges in the first 0.25 s with every start value tried (50 recoveries
         in 100 steps: covariance not positive definite)'
     - model: EKF2
@@ -58,7 +59,7 @@ calibration_step:
       rms_error: {q_x_mm: 8.364164827559886, q_y_mm: 1.0259993417429631, alpha_deg: 4.574153566075792}
       recoveries: 54
       evaluations: 5
-      seconds: 0.0
+      seconds: 0.1
       message: 'diverges in the first 0.25 s with every start value tried (54 recoveries
         in 250 steps: covariance not positive definite)'
     - model: EKF2
@@ -73,7 +74,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.416171045157624, q_y_mm: 0.05747845544766008, alpha_deg: 0.25901006595871107}
       recoveries: 0
       evaluations: 61
-      seconds: 2.2
+      seconds: 2.8
       message: ''
     - model: EKF2
       integrator: fwe
@@ -86,7 +87,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.48554484193567987, q_y_mm: 0.0518063063860479, alpha_deg: 0.3059447427845956}
       recoveries: 0
       evaluations: 61
-      seconds: 5.3
+      seconds: 6.8
       message: ''
     - model: EKF2
       integrator: rk4
@@ -100,7 +101,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.4208749058139746, q_y_mm: 0.05666756668767131, alpha_deg: 0.25250283936224005}
       recoveries: 0
       evaluations: 61
-      seconds: 0.6
+      seconds: 0.8
       message: ''
     - model: EKF2
       integrator: rk4
@@ -114,7 +115,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.4199428623091645, q_y_mm: 0.05692896438934225, alpha_deg: 0.25193963662498836}
       recoveries: 0
       evaluations: 61
-      seconds: 1.4
+      seconds: 1.7
       message: ''
     - model: EKF2
       integrator: rk4
@@ -127,7 +128,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.4153991185657525, q_y_mm: 0.05695972637767504, alpha_deg: 0.25377963551255023}
       recoveries: 0
       evaluations: 61
-      seconds: 4.3
+      seconds: 5.1
       message: ''
     - model: EKF2
       integrator: rk4
@@ -140,7 +141,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.28596902103323907, q_y_mm: 0.06049086052153914, alpha_deg: 0.2829806246488664}
       recoveries: 0
       evaluations: 61
-      seconds: 10.5
+      seconds: 12.9
       message: ''
     - model: EKF2
       integrator: rk45
@@ -149,12 +150,12 @@ calibration_step:
       S_f: [3.803474842875097e-10, 1.1487632136129842e-08, 0.0009947511737538118,
         177.9014165077357]
       S_h: [4.712769234340788e-09, 8.609042181269782e-10]
-      cost: 0.2440216759143487
-      cost_start: 0.43851085243611765
-      rms_error: {q_x_mm: 0.4207675115618876, q_y_mm: 0.05666541927546303, alpha_deg: 0.25251813278792773}
+      cost: 0.24402167591434856
+      cost_start: 0.43851085243611826
+      rms_error: {q_x_mm: 0.42076751156188735, q_y_mm: 0.05666541927546299, alpha_deg: 0.2525181327879278}
       recoveries: 0
       evaluations: 61
-      seconds: 3.0
+      seconds: 4.0
       message: ''
     - model: EKF2
       integrator: rk45
@@ -163,12 +164,12 @@ calibration_step:
       S_f: [7.288230064130611e-10, 1.2237233617880539e-08, 0.0015362721616061195,
         241.52848443590693]
       S_h: [1.1469540148361442e-08, 1.984462670140255e-09]
-      cost: 0.24306547560458114
-      cost_start: 0.2445382510554862
-      rms_error: {q_x_mm: 0.4199413970396447, q_y_mm: 0.05692893784417817, alpha_deg: 0.251940061706959}
+      cost: 0.24306547560458086
+      cost_start: 0.2445382510554868
+      rms_error: {q_x_mm: 0.41994139703964456, q_y_mm: 0.05692893784417811, alpha_deg: 0.2519400617069587}
       recoveries: 0
       evaluations: 61
-      seconds: 4.2
+      seconds: 5.3
       message: ''
     - model: EKF2
       integrator: rk45
@@ -181,7 +182,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.41539910672160446, q_y_mm: 0.05695972612635659, alpha_deg: 0.25377963910359896}
       recoveries: 0
       evaluations: 61
-      seconds: 6.3
+      seconds: 7.2
       message: ''
     - model: EKF2
       integrator: rk45
@@ -194,7 +195,7 @@ calibration_step:
       rms_error: {q_x_mm: 0.2859690210286235, q_y_mm: 0.06049086052212445, alpha_deg: 0.28298062465369384}
       recoveries: 0
       evaluations: 61
-      seconds: 15.4
+      seconds: 19.2
       message: ''
     - model: EKF3
       integrator: fwe
@@ -235,7 +236,7 @@ calibration_step:
       rms_error: {q_x_mm: 22.350821339696605, q_y_mm: 4.0130128231987525, alpha_deg: 11.681716092787791}
       recoveries: 800
       evaluations: 5
-      seconds: 0.3
+      seconds: 0.2
       message: 'diverges in the first 0.25 s with every start value tried (800 recoveries
         in 800 steps: covariance not positive definite)'
     - model: EKF3
@@ -249,7 +250,7 @@ calibration_step:
       rms_error: {q_x_mm: 2.904078618904131, q_y_mm: 1.4530712934148307, alpha_deg: 9.40087798122127}
       recoveries: 6400
       evaluations: 5
-      seconds: 2.2
+      seconds: 2.5
       message: 'diverges in the first 0.25 s with every start value tried (6400 recoveries
         in 6400 steps: covariance not positive definite)'
     - model: EKF3
@@ -306,7 +307,7 @@ calibration_step:
       rms_error: {q_x_mm: 1.0937338170880677, q_y_mm: 0.1327622287602537, alpha_deg: 0.46391886187434644}
       recoveries: 0
       evaluations: 61
-      seconds: 9.0
+      seconds: 12.0
       message: ''
     - model: EKF3
       integrator: rk45
@@ -315,58 +316,115 @@ calibration_step:
       S_f: [1.1184349225863305e-10, 1.1436359508093823e-08, 2.2648209322486406e-08,
         0.01138874385787919, 0.005722221318346062, 0.34803019056702406]
       S_h: [8.571795169261224e-09, 1.058076934241213e-09]
-      cost: 0.4486034289279659
-      cost_start: 2.421810168114894
-      rms_error: {q_x_mm: 0.5804471602173241, q_y_mm: 0.08969303426805338, alpha_deg: 0.32193117700434015}
+      cost: 0.44860342892796595
+      cost_start: 2.4218101681148982
+      rms_error: {q_x_mm: 0.5804471602173237, q_y_mm: 0.08969303426805347, alpha_deg: 0.321931177004341}
       recoveries: 0
       evaluations: 64
-      seconds: 19.8
+      seconds: 21.7
       message: ''
     - model: EKF3
       integrator: rk45
       update_rate: 1000.0
       status: ok
-      S_f: [3.137348966058361e-10, 1.6573867137959808e-07, 7.794441460347584e-09,
-        0.030940707293195664, 0.014098017444362653, 0.038822912218039914]
-      S_h: [1.2733634929199875e-08, 1.7751721089413303e-09]
-      cost: 0.41279747665232425
-      cost_start: 0.4488377435001082
-      rms_error: {q_x_mm: 0.5663076669955484, q_y_mm: 0.08716089391517312, alpha_deg: 0.29068209701715614}
+      S_f: [2.7837847707070744e-10, 1.5273719223708022e-07, 1.1740320768093883e-08,
+        0.028765549081344096, 0.01638751769555471, 0.0279889362416127]
+      S_h: [1.4524214666512209e-08, 1.7459134901698318e-09]
+      cost: 0.4156523380041772
+      cost_start: 0.4488377435001085
+      rms_error: {q_x_mm: 0.5639914274396827, q_y_mm: 0.08859911415237783, alpha_deg: 0.2995266344586743}
       recoveries: 0
-      evaluations: 61
-      seconds: 24.3
+      evaluations: 56
+      seconds: 25.4
       message: ''
     - model: EKF3
       integrator: rk45
       update_rate: 3200.0
       status: ok
-      S_f: [4.0412408070532246e-10, 1.724017606375282e-07, 1.0040073717817434e-08,
-        0.033831361275603954, 0.01815975334942925, 0.050008060563725636]
-      S_h: [3.4796059839071603e-08, 5.2155025146665835e-09]
-      cost: 0.41228111171155896
-      cost_start: 0.4128387652019447
-      rms_error: {q_x_mm: 0.5674477213599621, q_y_mm: 0.08846223418884631, alpha_deg: 0.2871561045098353}
+      S_f: [6.225145103864147e-10, 1.7607774600924621e-07, 2.625389761318697e-08,
+        0.03207664061013922, 0.036646035505488075, 0.004064435324368289]
+      S_h: [3.7070176806000015e-08, 4.745103391091539e-09]
+      cost: 0.4111207167202684
+      cost_start: 0.41437348911719574
+      rms_error: {q_x_mm: 0.5644763158497127, q_y_mm: 0.0893868651888551, alpha_deg: 0.29068401039051533}
       recoveries: 0
-      evaluations: 41
-      seconds: 25.1
+      evaluations: 39
+      seconds: 25.6
       message: ''
     - model: EKF3
       integrator: rk45
       update_rate: 25600.0
       status: ok
-      S_f: [1.1929670450867144e-10, 6.787601446678535e-08, 4.098007994740463e-08,
-        0.005897271729835847, 0.05790494026510235, 0.07418161167528187]
-      S_h: [2.2132365101645102e-06, 2.0965993937586177e-08]
-      cost: 1.435358194663375
-      cost_start: 1.6139483819515992
-      rms_error: {q_x_mm: 1.100444456800608, q_y_mm: 0.1322560008603551, alpha_deg: 0.4548500218716228}
+      S_f: [6.834118889018893e-10, 7.686617563180326e-08, 7.231923006219844e-08, 0.006367266833314156,
+        0.015187893259151531, 0.015714929642400625]
+      S_h: [1.903361308951921e-06, 1.9643685075326398e-08]
+      cost: 1.4362884721425686
+      cost_start: 1.590909041408793
+      rms_error: {q_x_mm: 1.1004775845104053, q_y_mm: 0.1323690744160804, alpha_deg: 0.45575869302838573}
       recoveries: 0
       evaluations: 61
-      seconds: 22.6
+      seconds: 25.5
+      message: ''
+    - model: EKF3
+      integrator: rosenbrock
+      update_rate: 400.0
+      status: diverged
+      S_f: [1.0e-10, 1.0e-10, 1.0e-08, 0.001, 0.001, 1.0]
+      S_h: [1.1098443278545518e-09, 1.1098443278545518e-09]
+      cost: null
+      cost_start: null
+      rms_error: {q_x_mm: 9.576758903416383, q_y_mm: 1.1908905986909577, alpha_deg: 5.384541161241427}
+      recoveries: 24
+      evaluations: 5
+      seconds: 0.0
+      message: 'diverges in the first 0.25 s with every start value tried (24 recoveries
+        in 100 steps: covariance not positive definite)'
+    - model: EKF3
+      integrator: rosenbrock
+      update_rate: 1000.0
+      status: ok
+      S_f: [1.3509854417103752e-08, 5.456978276739012e-07, 2.4365462876042383e-06,
+        0.11070217111385572, 1.1051798810714066, 128.542320044567]
+      S_h: [4.148769406215971e-08, 6.064005411512605e-09]
+      cost: 0.41920500898322405
+      cost_start: 1016.3402635464136
+      rms_error: {q_x_mm: 0.5729011751428504, q_y_mm: 0.0844466887877091, alpha_deg: 0.2895824740138063}
+      recoveries: 0
+      evaluations: 65
+      seconds: 2.6
+      message: ''
+    - model: EKF3
+      integrator: rosenbrock
+      update_rate: 3200.0
+      status: ok
+      S_f: [4.471267387524546e-09, 1.16956241747361e-05, 4.169916660665617e-07, 1.43195963511173,
+        2.224839832012992, 113.57289473119651]
+      S_h: [1.157344021527833e-05, 1.2873790824214462e-06]
+      cost: 0.43737641500806523
+      cost_start: 0.46390860280307555
+      rms_error: {q_x_mm: 0.5841338273230603, q_y_mm: 0.08422072999684756, alpha_deg: 0.29844757567079766}
+      recoveries: 0
+      evaluations: 64
+      seconds: 7.7
+      message: ''
+    - model: EKF3
+      integrator: rosenbrock
+      update_rate: 25600.0
+      status: ok
+      S_f: [4.212121067056079e-08, 5.000659866925419e-06, 8.270895614535177e-08, 0.32552888364234966,
+        0.4106393211150326, 264.29720731710154]
+      S_h: [0.005700160523101836, 4.578522167355434e-06]
+      cost: 1.4295306051945218
+      cost_start: 1.5039188445979148
+      rms_error: {q_x_mm: 1.099523818589878, q_y_mm: 0.13171687365094614, alpha_deg: 0.45080887607019837}
+      recoveries: 0
+      evaluations: 61
+      seconds: 18.6
       message: ''
   fit:
     diverged: [EKF2_fwe_400Hz, EKF2_fwe_1000Hz, EKF3_fwe_400Hz, EKF3_fwe_1000Hz, EKF3_fwe_3200Hz,
-      EKF3_fwe_25600Hz, EKF3_rk4_400Hz, EKF3_rk4_1000Hz, EKF3_rk4_3200Hz]
+      EKF3_fwe_25600Hz, EKF3_rk4_400Hz, EKF3_rk4_1000Hz, EKF3_rk4_3200Hz, EKF3_rosenbrock_400Hz]
     ok: [EKF2_fwe_3200Hz, EKF2_fwe_25600Hz, EKF2_rk4_400Hz, EKF2_rk4_1000Hz, EKF2_rk4_3200Hz,
       EKF2_rk4_25600Hz, EKF2_rk45_400Hz, EKF2_rk45_1000Hz, EKF2_rk45_3200Hz, EKF2_rk45_25600Hz,
-      EKF3_rk4_25600Hz, EKF3_rk45_400Hz, EKF3_rk45_1000Hz, EKF3_rk45_3200Hz, EKF3_rk45_25600Hz]
+      EKF3_rk4_25600Hz, EKF3_rk45_400Hz, EKF3_rk45_1000Hz, EKF3_rk45_3200Hz, EKF3_rk45_25600Hz,
+      EKF3_rosenbrock_1000Hz, EKF3_rosenbrock_3200Hz, EKF3_rosenbrock_25600Hz]

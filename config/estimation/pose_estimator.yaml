@@ -3,8 +3,8 @@
     # Estimator model: EKF3 = full model (12), 6 states; EKF2 = reduced model (17), 4 states
     # default: EKF2; allowed: one of 'EKF2', 'EKF3'
     model: EKF2
-    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, adaptive Dormand-Prince RK45, or 'auto': the integrator of Table I for the model (EKF2: rk4, EKF3: rk45)
-    # default: auto; allowed: one of 'auto', 'fwe', 'rk4', 'rk45'
+    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, adaptive Dormand-Prince RK45 (the paper's three), the L-stable Rosenbrock method ROS2 (fixed step; stable over the stiff beam compression of EKF3), or 'auto': the integrator of Table I for the model (EKF2: rk4, EKF3: rosenbrock)
+    # default: auto; allowed: one of 'auto', 'fwe', 'rk4', 'rk45', 'rosenbrock'
     integrator: auto
     # Accept a model, integrator and rate that is known to diverge (the calibration marks it diverged, or Fig. 8: EKF3 with fwe at any rate or rk4 below 25.6 kHz, EKF2 with fwe below 3.2 kHz); false refuses it
     # default: false; allowed: any bool
@@ -15,7 +15,7 @@
     # Filter update frequency; l_DE and u are interpolated linearly between measurements (above the measurement rate) or decimated (below it) [Hz]
     # default: 1000.0; allowed: [1, 1e+06]
     update_rate: 1000.0
-    # Fixed integrator substeps per update interval (fwe, rk4)
+    # Fixed integrator substeps per update interval (fwe, rk4, rosenbrock)
     # default: 1; allowed: [1, 1000]
     substeps: 1
     # RK45 relative tolerance on x and P

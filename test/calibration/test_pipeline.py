@@ -162,10 +162,12 @@ def test_table_only_tunes_the_configurations_of_table_one(experiment_bag, tmp_pa
     assert calibrate_cli.main([str(experiment_bag), '--table-only', '--params', str(params),
                                '--out', str(out), '--quiet']) == 0
     step5 = yaml.safe_load((out / 'step5_noise.yaml').read_text())['calibration_step']
-    # each Table I configuration with the 400 Hz tuning it starts from, as in the standard set
+    # each Table I configuration with the 400 Hz tunings it may start from, as in the
+    # standard set (the Rosenbrock EKF3's own, else RK45's)
+    from tplatform_estimation.calibration.tuning import tuning_starts
     assert set(TABLE_SET) < set(TABLE_TUNING_SET) <= set(STANDARD_SET)
     assert {(m, i, r) for m, i, r in TABLE_TUNING_SET if r != 1000.0} == \
-        {(m, i, 400.0) for m, i, _ in TABLE_SET}
+        {(m, s, 400.0) for m, i, _ in TABLE_SET for s in tuning_starts(m, i)}
     assert sorted(step5['settings']['configurations']) == \
         sorted(config_key(*c) for c in TABLE_TUNING_SET)
     step6 = yaml.safe_load((out / ESTIMATOR_NOISE_FILE).read_text())

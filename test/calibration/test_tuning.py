@@ -4,9 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tplatform_estimation.calibration.tuning import (STANDARD_SET, TuningData, estimator_model,
-                                                     evaluate_noise, most_active_window,
-                                                     tune_noise)
+from tplatform_estimation.calibration.tuning import (STANDARD_SET, TABLE_TUNING_SET, NoiseTuning,
+                                                     TuningData, estimator_model, evaluate_noise,
+                                                     most_active_window, tune_noise,
+                                                     tuning_start)
 from tplatform_estimation.ekf.config import PoseEstimatorConfig
 
 
@@ -62,6 +63,31 @@ def test_standard_set_covers_fig8():
         for model in ('EKF2', 'EKF3'):
             for integ in ('fwe', 'rk4', 'rk45'):
                 assert (model, integ, rate) in STANDARD_SET
+        assert ('EKF3', 'rosenbrock', rate) in STANDARD_SET
+    assert set(TABLE_TUNING_SET) <= set(STANDARD_SET)
+
+
+def _tuned(model, integrator, rate, status='ok', cost=1.0):
+    return NoiseTuning(model=model, integrator=integrator, update_rate=rate, status=status,
+                       S_f=(1.0,), S_h=(1.0, 1.0), cost=cost, rms=np.zeros(3), recoveries=0,
+                       evaluations=1, seconds=0.0)
+
+
+def test_a_tuning_starts_from_its_integrators_tuning_at_the_next_lower_rate():
+    done = [_tuned('EKF2', 'fwe', 400.0, 'diverged'), _tuned('EKF2', 'fwe', 1000.0, 'diverged'),
+            _tuned('EKF2', 'rk4', 400.0), _tuned('EKF2', 'rk4', 1000.0),
+            _tuned('EKF3', 'rk45', 400.0), _tuned('EKF3', 'rosenbrock', 400.0, 'diverged')]
+    assert tuning_start('EKF2', 'rk4', 3200.0, done) is done[3]
+    assert tuning_start('EKF2', 'rk4', 400.0, done) is None            # the lowest: cold
+    # the same integrator diverged below: cold, however good the others are there
+    assert tuning_start('EKF2', 'fwe', 3200.0, done) is None
+    # Rosenbrock falls back to RK45 at that rate, and only there
+    assert tuning_start('EKF3', 'rosenbrock', 1000.0, done) is done[4]
+    assert tuning_start('EKF3', 'rosenbrock', 1000.0, done[:4] + done[5:]) is None
+    # what --table-only tunes holds every start of Table I's configurations
+    assert ('EKF3', 'rk45', 400.0) in TABLE_TUNING_SET
+    assert ('EKF3', 'rosenbrock', 400.0) in TABLE_TUNING_SET
+    assert ('EKF2', 'rk4', 400.0) in TABLE_TUNING_SET
 
 
 def test_widening_stops_at_the_range_of_s_f(truth, signals):

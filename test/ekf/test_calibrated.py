@@ -50,14 +50,14 @@ def test_config_key_and_the_fig8_table():
 
 def test_integrator_auto_is_the_table_i_integrator():
     assert resolve_config({'model': 'EKF2'}).config.integrator == 'rk4'
-    assert resolve_config({'model': 'EKF3'}).config.integrator == 'rk45'
+    assert resolve_config({'model': 'EKF3'}).config.integrator == 'rosenbrock'
     assert resolve_config({'model': 'EKF3', 'integrator': 'rk4', 'update_rate': 25600.0}
                           ).config.integrator == 'rk4'
 
 
 def test_the_calibration_supplies_what_is_not_given(tmp_path):
     cal = _calibration(tmp_path)
-    r = resolve_config({'model': 'EKF3'}, (), cal)
+    r = resolve_config({'model': 'EKF3', 'integrator': 'rk45'}, (), cal)
     assert r.config.S_f_ekf3 == tuple(SF3) and r.config.S_h == (4e-9, 5e-9)
     assert r.config.rk45_max_substeps == 700
     assert r.config.platform_file == str(tmp_path / PLATFORM_FILE)
@@ -127,7 +127,7 @@ def test_the_committed_calibration_runs_table_i_calibrated():
     """The node's defaults with the committed calibration: both Table I configurations
     calibrated and widened, nothing uncalibrated."""
     cal = load_calibration(ROOT / 'config' / 'calibration')
-    for model, integ in (('EKF2', 'rk4'), ('EKF3', 'rk45')):
+    for model, integ in (('EKF2', 'rk4'), ('EKF3', 'rosenbrock')):
         r = resolve_config({'model': model}, (), cal)
         assert r.config.integrator == integ
         assert r.noise_source.startswith(f'calibration {model}_{integ}_1000Hz (tuned, velocity')

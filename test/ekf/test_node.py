@@ -188,7 +188,7 @@ def test_node_estimates_publishes_and_serves(rclpy_context, node_proc, sim):
         assert not r.successful and 'integrator' in r.reason
         r = set_param('platform_file', 'no_such_platform.yaml')
         assert not r.successful and 'platform_file' in r.reason
-        assert set_param('model', 'EKF3').successful      # integrator auto: rk45
+        assert set_param('model', 'EKF3').successful      # integrator auto: rosenbrock
         r = set_param('integrator', 'rk4')
         assert not r.successful and 'diverges below 25.6 kHz' in r.reason, r.reason
         # after the reset the first message initialises (kinematic inversion, which is
@@ -205,7 +205,7 @@ def test_node_estimates_publishes_and_serves(rclpy_context, node_proc, sim):
         assert spin_until(node, lambda: any(s.name == 'pose_estimator: filter'
                                             for arr in diags for s in arr.status), timeout=10.0)
         kv = {v.key: v.value for arr in diags for s in arr.status for v in s.values}
-        assert kv['model'] == 'EKF3' and kv['integrator'] == 'rk45', kv
+        assert kv['model'] == 'EKF3' and kv['integrator'] == 'rosenbrock', kv
         assert kv['calibration'] == 'none' and 'uncalibrated' in kv['configuration_warnings']
     finally:
         node.destroy_node()
@@ -310,7 +310,7 @@ def _start_log(exe, *args: str, until: str, timeout: float = 180.0) -> tuple[str
     ((), ('EKF2, rk4 at 1000 Hz; noise: calibration EKF2_rk4_1000Hz (tuned, velocity',
           'estimator_noise.yaml', 'platform_identified.yaml')),
     (('--ros-args', '--params-file', 'config/estimation/pose_estimator.yaml', '-p',
-      'model:=EKF3'), ('EKF3, rk45 at 1000 Hz; noise: calibration EKF3_rk45_1000Hz',
+      'model:=EKF3'), ('EKF3, rosenbrock at 1000 Hz; noise: calibration EKF3_rosenbrock_1000Hz',
                        'estimator_noise.yaml')),
 ], ids=['no parameter file', 'node file, model EKF3'])
 def test_node_runs_the_installed_calibration_by_default(repo_root, args, expected):

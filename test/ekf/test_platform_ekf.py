@@ -266,7 +266,12 @@ def test_kinematic_start_waits_for_a_complete_measurement_and_takes_its_branch(b
     # lengths the inversion (3) with (14) can match: the rest state as the model holds it
     q_neg = represented(model, stable_rest_states(model)[0])
     z = lengths_at(model, q_neg)
-    cfg = PoseEstimatorConfig.from_values(dict(model=name, initial_state='kinematic'))
+    # EKF3 on the adaptive RK45: from x0 on the other branch, the one-row updates throw the
+    # uncalibrated filter's velocity to hundreds of rad/s, which RK45 follows in substeps
+    # and one fixed Rosenbrock step per millisecond does not (it diverges, and recovers)
+    integrator = 'rk45' if name == 'EKF3' else 'auto'
+    cfg = PoseEstimatorConfig.from_values(dict(model=name, initial_state='kinematic',
+                                               integrator=integrator))
     est = PoseEstimator(cfg, model)
     assert model.to_full(est.x0, est.P0)[0][2] > 0.0
     K, k_complete = 60, 20

@@ -38,7 +38,7 @@ def test_composed_estimators_publish_report_and_stop_cleanly(rclpy_context, tmp_
         assert monitor.wait_for(up, START_DEADLINE), 'no poses and reports: ' + _log(composed)[-3000:]
         text = _log(composed)
         # each node read its own section and its own -p NODE:KEY arguments
-        assert 'estimating [q; q_dot] with EKF3, rk45' in text, text[-3000:]
+        assert 'estimating [q; q_dot] with EKF3, rosenbrock' in text, text[-3000:]
         assert 'lambda = 0.92' in text, text[-3000:]
         snap = monitor.snapshot()
         stamps = [p[1] for p in snap.pose]

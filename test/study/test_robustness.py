@@ -203,11 +203,11 @@ def test_filters_their_calibration_refuses_are_breakdowns_and_the_model_is_evalu
     shutil.copytree(ROOT / 'config' / 'calibration', cal)
     noise_file = cal / 'estimator_noise.yaml'
     doc = yaml.safe_load(noise_file.read_text())
-    # EKF3-RK45 at 1 kHz is also the open-loop model's configuration: its noise plays no part
-    # there, so the model is still evaluated
+    # Table I's EKF3 at 1 kHz is also the open-loop model's configuration: its noise plays
+    # no part there, so the model is still evaluated
     for e in doc['configurations']:
         if (e['model'], e['integrator'], float(e['update_rate'])) in (
-                ('EKF2', 'rk4', 1000.0), ('EKF3', 'rk45', 1000.0)):
+                ('EKF2', 'rk4', 1000.0), ('EKF3', 'rosenbrock', 1000.0)):
             e.update(diverged=True, message='needed 25 recoveries with the best noise found')
     noise_file.write_text(yaml.safe_dump(doc, sort_keys=False))
     values = {**SMALL, 'units': 1, 'drift_kinds': (), 'duration': 1.0,

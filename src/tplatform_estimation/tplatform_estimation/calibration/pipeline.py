@@ -60,7 +60,7 @@ from tplatform_estimation.calibration.length_map_step import (ActuatorSignals, a
 from tplatform_estimation.calibration.reduced import fit_tau_y
 from tplatform_estimation.calibration.tuning import (STANDARD_SET, NoiseTuning, TuningData,
                                                      estimator_model, most_active_window,
-                                                     tune_noise_on)
+                                                     tune_noise_on, tuning_start)
 from tplatform_estimation.calibration.consistency import fit_covariance_scale
 from tplatform_estimation.calibration.widening import WIDEN_TOLERANCE, widen
 from tplatform_estimation.ekf.calibrated import (ESTIMATOR_NOISE_FILE, PLATFORM_FILE,
@@ -419,14 +419,14 @@ class CalibrationRun:
         models = {name: estimator_model(self.identified, name, self.reduced_d_y)
                   for name in {c[0] for c in self.configs}}
         sh_1k = float(np.mean(self.map_residual_rms ** 2))
-        previous: dict[tuple[str, str], NoiseTuning] = {}
+        # rk45 before rosenbrock, each by rate: what a tuning starts from is done before it
         order = sorted(self.configs, key=lambda c: (c[0], c[1], c[2]))
         bar = _bar(len(order), 'step 5 noise', self.progress)
         self.noise = []
         for model_name, integ, rate in order:
             base = self.base_config(model_name, integ, rate)
-            prev = previous.get((model_name, integ))
-            if prev is not None and prev.status == 'ok':
+            prev = tuning_start(model_name, integ, rate, self.noise)
+            if prev is not None:
                 sf0 = prev.S_f
                 sh0 = tuple(x * rate / prev.update_rate for x in prev.S_h)
                 step = 0.5
@@ -440,7 +440,6 @@ class CalibrationRun:
                                 min_evals=int(self.values['tuning_min_evals']),
                                 time_budget=float(self.values['tuning_time_budget']),
                                 log_step=step)
-            previous[(model_name, integ)] = res
             self.noise.append(res)
             text = (f'{res.key}: {res.status}, alpha RMS {res.rms[2]:.3f} deg, '
                     f'{res.evaluations} passes, {res.seconds:.0f} s')

@@ -1,6 +1,6 @@
 """Step 5: S_f and S_h of each estimator configuration by numerical optimisation (Section V-E).
 
-For a configuration (model EKF2/EKF3 x integrator fwe/rk4/rk45 x update rate) the
+For a configuration (model EKF2/EKF3 x integrator fwe/rk4/rk45/rosenbrock x update rate) the
 diagonals of S_f (n entries) and S_h (2) are found by minimising the estimator's mean
 squared q error against the camera (mm, mm, deg as in Table I; the integral squared error
 per unit time at the camera's fixed frame rate) on a calibration recording:
@@ -53,22 +53,58 @@ class _OutOfTime(Exception):
     """The time budget of a tuning ran out (the best point so far is kept)."""
 LOG10_BOUNDS = (-20.0, 6.0)
 #: Standard set of configurations: covers Fig. 8 (rates 400 Hz, 1 kHz, 3.2 kHz, 25.6 kHz
-#: for both models and all three integrators).
+#: for both models and the paper's three integrators) and EKF3 with the Rosenbrock
+#: integrator at the same rates (Table I's EKF3; EKF2 is not stiff).
 STANDARD_RATES = (400.0, 1000.0, 3200.0, 25600.0)
+PAPER_INTEGRATORS = ('fwe', 'rk4', 'rk45')
 STANDARD_SET: tuple[tuple[str, str, float], ...] = tuple(
-    (model, integ, rate) for model in ('EKF2', 'EKF3') for integ in ('fwe', 'rk4', 'rk45')
-    for rate in STANDARD_RATES)
+    (model, integ, rate) for model in ('EKF2', 'EKF3') for integ in PAPER_INTEGRATORS
+    for rate in STANDARD_RATES) + tuple(('EKF3', 'rosenbrock', rate) for rate in STANDARD_RATES)
 #: Table I's configurations (evaluation.inputs.TABLE_ESTIMATORS): what the nodes run by
 #: default, and all that evaluate and a robustness study use.
 TABLE_SET: tuple[tuple[str, str, float], ...] = tuple(
     (str(s['model']), str(s['integrator']), float(s['update_rate']))
     for s in TABLE_ESTIMATORS.values())
-#: What step 5 tunes for TABLE_SET: each configuration and the lowest standard rate of the
-#: same model and integrator, which its tuning starts from as in STANDARD_SET (the
-#: objective is flat: a cold start ends elsewhere, and on some units diverges), so the
-#: noise of the Table I configurations is the standard set's. 4 of its 24 configurations.
+#: The integrator whose tuning a Rosenbrock configuration starts from when its own at the
+#: lower rate is not usable: the adaptive RK45 integrates the same model to the same
+#: accuracy (the Rosenbrock EKF3 diverges at 400 Hz: second order is too coarse for the
+#: 86 Hz mode of (12) at 2.5 ms).
+ROSENBROCK_FALLBACK = 'rk45'
+
+
+def tuning_starts(model: str, integrator: str) -> tuple[str, ...]:
+    """The integrators whose tuning at the next lower rate step 5 may start (model,
+    integrator) from, in order of preference."""
+    if integrator == 'rosenbrock':
+        return (integrator, ROSENBROCK_FALLBACK)
+    return (integrator,)
+
+
+def tuning_start(model: str, integrator: str, rate: float,
+                 done: Sequence['NoiseTuning']) -> 'NoiseTuning | None':
+    """The tuning that step 5 starts (model, integrator, rate [Hz]) from: the usable ('ok')
+    tuning of the same model at the next lower rate tuned, of the first integrator of
+    :func:`tuning_starts` that has one there; None (a cold start) otherwise."""
+    below = [r.update_rate for r in done if r.model == model and r.update_rate < rate
+             and r.integrator == integrator]
+    if not below:
+        return None
+    lower = max(below)
+    for integ in tuning_starts(model, integrator):
+        for r in done:
+            if (r.model, r.integrator, r.update_rate) == (model, integ, lower) \
+                    and r.status == 'ok':
+                return r
+    return None
+
+
+#: What step 5 tunes for TABLE_SET: each configuration and, at the lowest standard rate,
+#: the tunings it starts from (:func:`tuning_start`; the objective is flat: a cold start
+#: ends elsewhere, and on some units diverges), so the noise of the Table I configurations
+#: is the standard set's.
 TABLE_TUNING_SET: tuple[tuple[str, str, float], ...] = tuple(sorted(
-    set(TABLE_SET) | {(m, i, STANDARD_RATES[0]) for m, i, _ in TABLE_SET}))
+    set(TABLE_SET) | {(m, start, STANDARD_RATES[0]) for m, i, _ in TABLE_SET
+                      for start in tuning_starts(m, i)}))
 
 
 @dataclass(frozen=True)

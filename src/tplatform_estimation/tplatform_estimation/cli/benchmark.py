@@ -16,6 +16,8 @@ import sys
 import time
 from pathlib import Path
 
+from tplatform_estimation.ekf.config import INTEGRATORS
+
 EPILOG = """examples:
   ros2 run tplatform_estimation benchmark bags/sine bags/modulated_sine bags/steps \\
       bags/stairs bags/manual_pushing --out results/fig8
@@ -38,7 +40,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--rates', type=float, nargs='+', default=None, metavar='HZ')
     ap.add_argument('--models', nargs='+', default=['EKF2', 'EKF3'], choices=['EKF2', 'EKF3'])
     ap.add_argument('--integrators', nargs='+', default=['fwe', 'rk4', 'rk45'],
-                    choices=['fwe', 'rk4', 'rk45'])
+                    choices=INTEGRATORS,
+                    help="default: the paper's three (Fig. 8); rosenbrock also")
     ap.add_argument('--max-duration', type=float, default=8.0, metavar='S',
                     help='use the first S seconds of each bag (default 8; 0 = whole bags)')
     ap.add_argument('--full', action='store_true',

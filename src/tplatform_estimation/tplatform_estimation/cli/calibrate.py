@@ -11,6 +11,8 @@ import sys
 import time
 from pathlib import Path
 
+from tplatform_estimation.ekf.config import INTEGRATORS
+
 EPILOG = """examples:
   calibrate bags/sine                         # all steps, standard set, into config/calibration
   calibrate bags/sine --resume                # skip steps whose output matches this bag
@@ -21,8 +23,9 @@ EPILOG = """examples:
 steps: 1 length_map, 2 kinematics, 3 dynamics, 4 reduced (tau_y), 5 noise (S_f, S_h),
 6 estimator_noise (the noise the estimators run: tuned, velocity noise widened).
 Standard set of step 5: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz (Fig. 8
-needs it); --table-only: Table I's EKF3 RK45 and EKF2 RK4 at 1 kHz, what the nodes run by
-default and evaluate uses, with the 400 Hz tunings they start from.
+needs it), and EKF3 x rosenbrock at the same rates; --table-only: Table I's EKF3 Rosenbrock
+and EKF2 RK4 at 1 kHz, what the nodes run by default and evaluate uses, with the 400 Hz
+tunings they start from.
 Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
 length_map.yaml, platform_identified.yaml, noise_tuning.yaml, estimator_noise.yaml (read by
 pose_estimator and evaluate).
@@ -50,14 +53,15 @@ def build_parser() -> argparse.ArgumentParser:
                              'config/estimation/capacitance_estimator.yaml if present)')
     parser.add_argument('--models', nargs='+', choices=('EKF2', 'EKF3'), default=None,
                         help='step 5: models (default both)')
-    parser.add_argument('--integrators', nargs='+', choices=('fwe', 'rk4', 'rk45'),
-                        default=None, help='step 5: integrators (default all)')
+    parser.add_argument('--integrators', nargs='+', choices=INTEGRATORS, default=None,
+                        help="step 5: integrators (default the standard set's: fwe, rk4, rk45, "
+                             'and rosenbrock for EKF3)')
     parser.add_argument('--rates', nargs='+', type=float, default=None, metavar='HZ',
                         help='step 5: update rates [Hz] (default 400 1000 3200 25600)')
     parser.add_argument('--table-only', action='store_true',
-                        help="step 5 and 6: only Table I's configurations (EKF3 rk45, EKF2 rk4 "
-                             'at 1000 Hz) and the 400 Hz tunings they start from, not the '
-                             'standard set; their noise is the standard set\'s')
+                        help="step 5 and 6: only Table I's configurations (EKF3 rosenbrock, "
+                             'EKF2 rk4 at 1000 Hz) and the 400 Hz tunings they start from, '
+                             'not the standard set; their noise is the standard set\'s')
     parser.add_argument('--quiet', action='store_true', help='no progress bars')
     return parser
 
@@ -69,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
     from tplatform_estimation.calibration.pipeline import (CALIBRATE_PARAMS,  # noqa: PLC0415
                                                            CalibrationError, run_pipeline)
     from tplatform_estimation.calibration.tuning import (STANDARD_RATES,  # noqa: PLC0415
-                                                         TABLE_TUNING_SET)
+                                                         STANDARD_SET, TABLE_TUNING_SET)
     from tplatform_core.model.platform_params import PlatformParamsError  # noqa: PLC0415
     from tplatform_core.params import ParameterError  # noqa: PLC0415
     from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS  # noqa: PLC0415
@@ -82,9 +86,11 @@ def main(argv: list[str] | None = None) -> int:
             rls_file = default if default.is_file() else None
         rls_values = CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(rls_file) if rls_file else {}
         models = args.models or ['EKF2', 'EKF3']
-        integrators = args.integrators or ['fwe', 'rk4', 'rk45']
         rates = args.rates or list(STANDARD_RATES)
-        configs = [(m, i, r) for m in models for i in integrators for r in rates]
+        # each model with the integrators given, else with those of the standard set
+        integrators = {m: args.integrators or list(dict.fromkeys(
+            i for mm, i, _ in STANDARD_SET if mm == m)) for m in models}
+        configs = [(m, i, r) for m in models for i in integrators[m] for r in rates]
         if args.table_only:
             if args.models or args.integrators or args.rates:
                 print('calibrate: --table-only and --models/--integrators/--rates exclude '

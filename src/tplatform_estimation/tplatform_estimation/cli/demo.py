@@ -510,7 +510,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument('--seed', default=None, help='seed of the simulated noise (default: the launch file\'s)')
     ap.add_argument('--model', default=None, help='EKF2 or EKF3 (default: the launch file\'s)')
     ap.add_argument('--integrator', default=None,
-                    help='pose_estimator integrator: auto, fwe, rk4, rk45 (default: the launch file\'s)')
+                    help='pose_estimator integrator: auto, fwe, rk4, rk45, rosenbrock '
+                         '(default: the launch file\'s)')
     ap.add_argument('--namespace', default=None, metavar='NS',
                     help='namespace of every node, e.g. robot_a (default: the launch file\'s, the root)')
     ap.add_argument('--sim', action=argparse.BooleanOptionalAction, default=None,

@@ -6,7 +6,7 @@ same configuration run the same numbers:
 
 1. the parameter values as given (node: parameter file, ``-p``, run-time changes;
    offline: the node's parameter file and the tool's overrides);
-2. ``integrator: auto`` becomes the model's Table I integrator (EKF2 rk4, EKF3 rk45);
+2. ``integrator: auto`` becomes the model's Table I integrator (EKF2 rk4, EKF3 rosenbrock);
 3. the calibration (``calibration`` parameter; written by ``calibrate``) supplies every
    *calibrated* key (``ParamSpec.calibrated``: identified platform, EKF2's d_y, S_f, S_h,
    RK45 bound, covariance scale) for the running (model, integrator, rate) that was not

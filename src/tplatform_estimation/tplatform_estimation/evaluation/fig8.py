@@ -36,6 +36,7 @@ RATES = (400.0, 800.0, 1600.0, 3200.0, 6400.0, 12800.0, 25600.0)
 DEFAULT_RATES = (400.0, 1000.0, 3200.0, 25600.0)
 RK45_MAX_SUBSTEPS = 512
 MODELS = ('EKF2', 'EKF3')
+#: The paper's integrators (Fig. 8); a run may add others (ekf.config.INTEGRATORS).
 INTEGRATORS = ('fwe', 'rk4', 'rk45')
 #: Mean alpha RMS error [deg] above which a configuration counts as diverged (the paper
 #: omits "diverging configurations and those with large average errors").
@@ -258,23 +259,26 @@ def plot(results: Sequence[ConfigResult], path) -> None:
     import matplotlib.pyplot as plt  # noqa: PLC0415
 
     fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
-    markers = {'fwe': 'o-', 'rk4': 's-', 'rk45': '^-'}
+    markers = {'fwe': 'o-', 'rk4': 's-', 'rk45': '^-', 'rosenbrock': 'D-'}
+    # the paper's three, then any other integrator the run has
+    integrators = list(INTEGRATORS) + sorted({r.integrator for r in results} - set(INTEGRATORS))
     for col, model in enumerate(MODELS):
         good = [r for r in results if r.model == model and not r.diverged]
         top = max([r.mean_alpha_deg for r in good], default=1.0) * 1.3
-        for integ in INTEGRATORS:
+        for integ in integrators:
             rs = [r for r in results if r.model == model and r.integrator == integ]
             if not rs:
                 continue
             ok = [r for r in rs if not r.diverged]
             bad = [r for r in rs if r.diverged]
             line = ax[0, col].plot([r.rate for r in ok], [r.mean_alpha_deg for r in ok],
-                                   markers[integ], label=integ.upper())[0]
+                                   markers.get(integ, 'v-'), label=integ.upper())[0]
             if bad:
                 ax[0, col].plot([r.rate for r in bad], [top] * len(bad), 'x', ms=9,
                                 color=line.get_color(), label=f'{integ.upper()} diverged')
             ax[1, col].plot([r.rate for r in ok], [r.real_time_factor for r in ok],
-                            markers[integ], color=line.get_color(), label=integ.upper())
+                            markers.get(integ, 'v-'), color=line.get_color(),
+                            label=integ.upper())
         ax[0, col].set_title(model)
         ax[0, col].set_ylabel('mean alpha RMS error [deg]')
         ax[1, col].set_ylabel('real-time factor')

@@ -27,20 +27,23 @@ from tplatform_estimation.ekf.calibrated import (Calibration, CalibrationFileErr
                                                  ConfigurationRefused, ResolvedConfig,
                                                  find_calibration,
                                                  load_calibration, resolve_config)
-from tplatform_estimation.ekf.config import POSE_ESTIMATOR_PARAMS, PoseEstimatorConfig
+from tplatform_estimation.ekf.config import (POSE_ESTIMATOR_PARAMS, TABLE_INTEGRATOR,
+                                             PoseEstimatorConfig)
 from tplatform_core.params import ParameterError, read_ros_params_file
 from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, CapacitanceEstimatorConfig,
                                       LengthMap, LengthMapError)
 
-#: Table I's estimators at the paper's 1 kHz update rate (Section V-D): EKF3 integrates the
-#: stiff full model (12) with the adaptive RK45 (at 1 kHz the only stable choice, Section
-#: V-E), EKF2 the reduced model with RK4, the paper's real-time choice. The open-loop
-#: "Model" column is the full model (12) by the same RK45 without the measurement update.
+#: Table I's estimators at the paper's 1 kHz update rate (Section V-D), with the
+#: integrators of ``ekf.config.TABLE_INTEGRATOR``: EKF3 integrates the stiff full model (12)
+#: with the L-stable Rosenbrock method (of the paper's three only the adaptive RK45 is
+#: stable there, at about 15 substeps a step, Section V-E), EKF2 the reduced model with RK4,
+#: the paper's real-time choice. The open-loop "Model" column is the full model (12) by the
+#: same integrator without the measurement update.
 TABLE_ESTIMATORS: dict[str, dict[str, Any]] = {
-    'EKF3': {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0},
-    'EKF2': {'model': 'EKF2', 'integrator': 'rk4', 'update_rate': 1000.0},
+    'EKF3': {'model': 'EKF3', 'integrator': TABLE_INTEGRATOR['EKF3'], 'update_rate': 1000.0},
+    'EKF2': {'model': 'EKF2', 'integrator': TABLE_INTEGRATOR['EKF2'], 'update_rate': 1000.0},
 }
-OPEN_LOOP = {'model': 'EKF3', 'integrator': 'rk45', 'update_rate': 1000.0}
+OPEN_LOOP = {'model': 'EKF3', 'integrator': TABLE_INTEGRATOR['EKF3'], 'update_rate': 1000.0}
 
 
 class InputsError(ValueError):
