@@ -13,7 +13,8 @@ import pytest
 from tplatform_testing import ROOT
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.stream import PUBLISH_WITHOUT_STEP, published, run_stream
-from tplatform_estimation.evaluation.chain import SelfSensingChain
+from tplatform_estimation.evaluation.chain import (SelfSensingChain, estimate_stamp_ns,
+                                                   estimate_stamps_ns)
 from tplatform_estimation.evaluation.recording import load_recording
 from tplatform_estimation.evaluation.stream_chain import COMPILED, REFERENCE, run_chain
 from tplatform_estimation.rls import kernels as rk
@@ -156,3 +157,14 @@ def test_blocks_of_different_lengths_run_the_reference_chain(setup):
     got = run_chain(rec, inputs.rls, lmap, configs)
     assert got.path == REFERENCE and 'different lengths' in got.reason
     assert got.estimates['EKF2'].stamp_ns.shape[0] > 400
+
+
+def test_stamps_of_a_whole_run_are_the_nodes_stamps():
+    # ties at half a nanosecond round to even in both; times of a long run and odd grids
+    rng = np.random.default_rng(3)
+    t = np.concatenate([np.arange(8) * 0.5e-9, rng.uniform(0.0, 3600.0, 2000),
+                        np.arange(2000) * 1e-3, np.arange(100) * (1.0 / 3200.0)])
+    origin = 1_766_000_000_123_456_789
+    got = estimate_stamps_ns(t, origin)
+    assert got.dtype == np.int64
+    assert got.tolist() == [estimate_stamp_ns(float(x), origin) for x in t]

@@ -39,6 +39,12 @@ def estimate_stamp_ns(t: float, origin_ns: int) -> int:
     return int(origin_ns) + int(round(t * 1e9))
 
 
+def estimate_stamps_ns(t: np.ndarray, origin_ns: int) -> np.ndarray:
+    """:func:`estimate_stamp_ns` of every core time t [s] (K,), as int64 [ns]; equal to
+    it element by element (np.rint rounds half to even as round does)."""
+    return int(origin_ns) + np.rint(np.asarray(t, dtype=np.float64) * 1e9).astype(np.int64)
+
+
 def actuator_measurement(stamp_ns: int, origin_ns: int, length, drive_voltage, valid
                          ) -> tuple[float, np.ndarray, np.ndarray, list[bool]]:
     """ActuatorState fields -> the arguments of ``PoseEstimator.step`` as the pose node

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tplatform_estimation.evaluation.chain import ActuatorTrace, actuator_measurement
+from tplatform_estimation.evaluation.chain import ActuatorTrace
 from tplatform_estimation.evaluation.stream_chain import rls_stream_or_chain
 from tplatform_estimation.evaluation.inputs import EvaluationInputs
 from tplatform_estimation.evaluation.recording import Recording
@@ -14,14 +14,10 @@ from tplatform_estimation.rls import LengthMap
 
 
 def estimator_inputs(act: ActuatorTrace) -> tuple[np.ndarray, np.ndarray]:
-    """(t [s], u [V^2]) as the pose estimator receives them, but with t absolute (stamps)."""
-    t = act.t
-    u = np.empty((t.shape[0], 2))
-    origin = int(act.stamp_ns[0])
-    for k in range(t.shape[0]):
-        _, _, u[k], _ = actuator_measurement(act.stamp_ns[k], origin, act.length[k],
-                                             act.drive_voltage[k], act.valid[k])
-    return t, u
+    """(t [s], u [V^2]) as the pose estimator receives them, but with t absolute (stamps):
+    u = v_DE^2 (8) of every row, as :func:`~.chain.actuator_measurement` computes it."""
+    v = np.asarray(act.drive_voltage, dtype=np.float64)
+    return act.t, v * v
 
 
 @dataclass

@@ -27,7 +27,7 @@ from tplatform_estimation.ekf.config import PoseEstimatorConfig
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.ekf.stream import published, run_stream
 from tplatform_estimation.evaluation.chain import (ActuatorTrace, EstimateTrace,
-                                                   SelfSensingChain, estimate_stamp_ns)
+                                                   SelfSensingChain, estimate_stamps_ns)
 from tplatform_estimation.evaluation.recording import Recording
 from tplatform_estimation.rls import CapacitanceEstimator, CapacitanceEstimatorConfig, LengthMap
 
@@ -91,7 +91,7 @@ def pose_stream(act: ActuatorTrace, config: PoseEstimatorConfig) -> tuple[Estima
     rows = run_stream(est, t, act.length, u, act.valid)
     x6, cov = published(est, rows)
     compute = time.perf_counter() - t0
-    stamps = np.array([estimate_stamp_ns(float(s), origin) for s in rows.t], dtype=np.int64)
+    stamps = estimate_stamps_ns(rows.t, origin)
     return _trace(est, stamps, x6, cov, rows.valid, rows.status_values(), compute), \
         rows.python_steps
 

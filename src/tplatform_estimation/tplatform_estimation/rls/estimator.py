@@ -477,8 +477,9 @@ class CapacitanceEstimator:
         n = voltage.shape[2]
         stamps = np.asarray(stamp_ns, dtype=np.int64)
         # stamp of each accepted block's last sample, as SequenceTracker.commit computes it
-        out_stamp = np.array([int(s) + round((n - 1) * float(tp) * 1e9) for s, tp in
-                              zip(stamps[is_accepted], period[is_accepted])], dtype=np.int64)
+        # (np.rint rounds half to even as round does)
+        out_stamp = stamps[is_accepted] + np.rint(
+            (n - 1) * np.asarray(period, dtype=np.float64)[is_accepted] * 1e9).astype(np.int64)
         seq.old_run = int(seq_state[K.SQ_OLD_RUN])
         if accepted:
             last = int(np.flatnonzero(is_accepted)[-1])
