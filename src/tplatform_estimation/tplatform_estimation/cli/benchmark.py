@@ -24,7 +24,7 @@ EPILOG = """examples:
   benchmark bags/*/ --full --out results/fig8_full      # 7 rates, whole bags (long)
   benchmark bags/sine bags/steps --rates 400 3200 --max-duration 5 --out /tmp/fig8
 
-Default: rates 400, 1600, 6400, 25600 Hz on the first 8 s of each bag, which keeps
+Default: rates 400 Hz, 1 kHz, 3.2 kHz, 25.6 kHz (Fig. 8) on the first 8 s of each bag, which keeps
 the run within a few minutes on 2 cores; --full: 400 Hz to 25.6 kHz in octaves on
 whole bags.
 """
