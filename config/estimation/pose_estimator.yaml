@@ -3,7 +3,7 @@
     # Estimator model: EKF3 = full model (12), 6 states; EKF2 = reduced model (17), 4 states
     # default: EKF2; allowed: one of 'EKF2', 'EKF3'
     model: EKF2
-    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, adaptive Dormand-Prince RK45 (the paper's three), the L-stable Rosenbrock method ROS2 (fixed step; stable over the stiff beam compression of EKF3), or 'auto': the integrator of Table I for the model (EKF2: rk4, EKF3: rosenbrock)
+    # Integration of the prediction (21a)-(21b): forward Euler, classic RK4, adaptive Dormand-Prince RK45 (the paper's three), the L-stable Rosenbrock method ROS2 (fixed step, stable over the stiff beam compression of EKF3; an interval whose P would not stay positive definite is redone with up to 64 times the steps), or 'auto': the integrator of Table I for the model (EKF2: rk4, EKF3: rosenbrock)
     # default: auto; allowed: one of 'auto', 'fwe', 'rk4', 'rk45', 'rosenbrock'
     integrator: auto
     # Accept a model, integrator and rate that is known to diverge (the calibration marks it diverged, or Fig. 8: EKF3 with fwe at any rate or rk4 below 25.6 kHz, EKF2 with fwe below 3.2 kHz); false refuses it

@@ -162,14 +162,22 @@ def test_table_only_tunes_the_configurations_of_table_one(experiment_bag, tmp_pa
     assert calibrate_cli.main([str(experiment_bag), '--table-only', '--params', str(params),
                                '--out', str(out), '--quiet']) == 0
     step5 = yaml.safe_load((out / 'step5_noise.yaml').read_text())['calibration_step']
-    # each Table I configuration with the 400 Hz tunings it may start from, as in the
-    # standard set (the Rosenbrock EKF3's own, else RK45's)
+    # each Table I configuration with its own integrator at 400 Hz, which it starts from as
+    # in the standard set; a fallback start (RK45 for the Rosenbrock EKF3) only on demand
     from tplatform_estimation.calibration.tuning import tuning_starts
     assert set(TABLE_SET) < set(TABLE_TUNING_SET) <= set(STANDARD_SET)
     assert {(m, i, r) for m, i, r in TABLE_TUNING_SET if r != 1000.0} == \
-        {(m, s, 400.0) for m, i, _ in TABLE_SET for s in tuning_starts(m, i)}
+        {(m, i, 400.0) for m, i, _ in TABLE_SET}
     assert sorted(step5['settings']['configurations']) == \
         sorted(config_key(*c) for c in TABLE_TUNING_SET)
+    tuned = {(e['model'], e['integrator'], e['update_rate']): e['status']
+             for e in step5['result']['configurations']}
+    fallbacks = {(m, s, 400.0) for m, i, _ in TABLE_SET for s in tuning_starts(m, i)[1:]}
+    assert set(TABLE_TUNING_SET) <= set(tuned) <= set(TABLE_TUNING_SET) | fallbacks
+    for m, i, _ in TABLE_SET:
+        for s in tuning_starts(m, i)[1:]:
+            # tuned exactly when the own start was not usable
+            assert ((m, s, 400.0) in tuned) == (tuned[(m, i, 400.0)] != 'ok')
     step6 = yaml.safe_load((out / ESTIMATOR_NOISE_FILE).read_text())
     assert {(e['model'], e['integrator'], e['update_rate'])
-            for e in step6['configurations']} == set(TABLE_TUNING_SET)
+            for e in step6['configurations']} == set(tuned)

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from tplatform_estimation.calibration.tuning import (STANDARD_SET, TABLE_TUNING_SET, NoiseTuning,
+                                                     missing_start,
                                                      TuningData, estimator_model, evaluate_noise,
                                                      most_active_window, tune_noise,
                                                      tuning_start)
@@ -84,10 +85,20 @@ def test_a_tuning_starts_from_its_integrators_tuning_at_the_next_lower_rate():
     # Rosenbrock falls back to RK45 at that rate, and only there
     assert tuning_start('EKF3', 'rosenbrock', 1000.0, done) is done[4]
     assert tuning_start('EKF3', 'rosenbrock', 1000.0, done[:4] + done[5:]) is None
-    # what --table-only tunes holds every start of Table I's configurations
-    assert ('EKF3', 'rk45', 400.0) in TABLE_TUNING_SET
+    # what --table-only tunes holds the own-integrator start of Table I's configurations;
+    # a fallback start is tuned on demand, only when the own one is not usable
     assert ('EKF3', 'rosenbrock', 400.0) in TABLE_TUNING_SET
     assert ('EKF2', 'rk4', 400.0) in TABLE_TUNING_SET
+    assert ('EKF3', 'rk45', 400.0) not in TABLE_TUNING_SET
+    own_failed = [_tuned('EKF3', 'rosenbrock', 400.0, 'diverged')]
+    assert missing_start('EKF3', 'rosenbrock', 1000.0, own_failed) == ('EKF3', 'rk45', 400.0)
+    assert missing_start('EKF3', 'rosenbrock', 1000.0,
+                         own_failed + [_tuned('EKF3', 'rk45', 400.0, 'diverged')]) is None
+    assert missing_start('EKF3', 'rosenbrock', 1000.0, done) is None          # has its start
+    assert missing_start('EKF3', 'rosenbrock', 1000.0, [_tuned('EKF3', 'rosenbrock', 400.0)]) \
+        is None
+    assert missing_start('EKF3', 'rosenbrock', 400.0, own_failed) is None     # nothing below
+    assert missing_start('EKF2', 'fwe', 3200.0, done) is None                 # no fallback
 
 
 def test_widening_stops_at_the_range_of_s_f(truth, signals):

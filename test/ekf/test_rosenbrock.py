@@ -155,6 +155,65 @@ def test_rosenbrock_takes_a_step_a_hundred_times_the_fast_time_constant(stiff):
     np.testing.assert_array_equal(P, P.T)
 
 
+@njit(cache=True)
+def cubic_f(x, u, w, p, out):
+    # x0' = u0 - k x0^3: from rest, a large drive sweeps x0 within one step from where
+    # A = 0 to where A = -3 k x0^2 is stiff; x1 a plain decay
+    out[0] = u[0] - p[0] * x[0] ** 3
+    out[1] = -x[1]
+
+
+@njit(cache=True)
+def cubic_A(x, u, w, p, out):
+    out[0, 0] = -3.0 * p[0] * x[0] ** 2
+    out[0, 1] = 0.0
+    out[1, 0] = 0.0
+    out[1, 1] = -1.0
+
+
+@pytest.fixture(scope='module')
+def cubic():
+    return kn.build_filter_kernels(cubic_f, cubic_A, stiff_h, stiff_C, 2, 2)
+
+
+def test_an_interval_whose_covariance_step_leaves_the_cone_is_redone_in_halves(cubic):
+    # W = A at the start (here 0) misses the stiffness met within the step: one ROS2 step
+    # of P then ends negative (P + h S + h A(x_s) (P + h S), h |A(x_s)| = 3). The interval
+    # is redone with twice the steps until P is positive definite.
+    p = np.array([1000.0])
+    x0 = np.zeros(2)
+    P0 = np.diag([1e-4, 1e-4])
+    sf = np.array([1e-2, 1e-4])
+    u = np.array([1000.0, 0.0])
+    h = 1e-3
+    A = np.zeros((2, 2))
+    cubic_A(x0, u, W0, p, A)
+    x_s = x0 + h * np.linalg.solve(np.eye(2) - ROS2_GAMMA * h * A, np.array([u[0], 0.0]))
+    A_s = np.zeros((2, 2))
+    cubic_A(x_s, u, W0, p, A_s)
+    one_step_P00 = P0[0, 0] + h * sf[0] + h * 2.0 * A_s[0, 0] * (P0[0, 0] + h * sf[0]) / 2.0
+    assert one_step_P00 < 0.0          # the single step would leave the cone
+    x, P, flags, steps = predict(cubic, x0, P0, h, u, u, sf, p, kn.make_cfg('rosenbrock'))
+    assert flags == 0 and steps > 1
+    assert np.all(np.linalg.eigvalsh(P) > 0.0)
+    np.testing.assert_array_equal(P, P.T)
+    # and the halved steps follow the adaptive RK45 (the same interval, tight tolerances)
+    xr, Pr, rflags, _ = predict(cubic, x0, P0, h, u, u, sf, p,
+                                kn.make_cfg('rk45', rtol=1e-10, atol_x=1e-14, atol_P=1e-16,
+                                            max_substeps=100000))
+    assert rflags == 0
+    assert x[0] == pytest.approx(xr[0], rel=0.05)
+    assert P[0, 0] == pytest.approx(Pr[0, 0], rel=0.5)
+
+
+def test_an_interval_that_stays_in_the_cone_is_one_step(stiff):
+    p = np.array([STIFF_RATE])
+    _, _, flags, steps = predict(stiff, np.array([1.0, 0.0]), np.diag([1.0, 1e-2]), 1e-3,
+                                 np.array([1.0, 0.0]), np.array([1.0, 0.0]),
+                                 np.array([1e-2, 1e-4]), p, kn.make_cfg('rosenbrock'))
+    assert flags == 0 and steps == 1
+
+
 def test_ekf3_at_one_step_per_millisecond_follows_rk45():
     # the full model (12) near the vertical configuration: a fast beam-compression mode
     # (Section III-C) that bounds the explicit step; open loop for 0.3 s after a step of

@@ -59,8 +59,9 @@ from tplatform_estimation.calibration.length_map_step import (ActuatorSignals, a
                                                               fit_length_map_step)
 from tplatform_estimation.calibration.reduced import fit_tau_y
 from tplatform_estimation.calibration.tuning import (STANDARD_SET, NoiseTuning, TuningData,
-                                                     estimator_model, most_active_window,
-                                                     tune_noise_on, tuning_start)
+                                                     estimator_model, missing_start,
+                                                     most_active_window, tune_noise_on,
+                                                     tuning_start)
 from tplatform_estimation.calibration.consistency import fit_covariance_scale
 from tplatform_estimation.calibration.widening import WIDEN_TOLERANCE, widen
 from tplatform_estimation.ekf.calibrated import (ESTIMATOR_NOISE_FILE, PLATFORM_FILE,
@@ -423,7 +424,8 @@ class CalibrationRun:
         order = sorted(self.configs, key=lambda c: (c[0], c[1], c[2]))
         bar = _bar(len(order), 'step 5 noise', self.progress)
         self.noise = []
-        for model_name, integ, rate in order:
+
+        def tune(model_name: str, integ: str, rate: float) -> None:
             base = self.base_config(model_name, integ, rate)
             prev = tuning_start(model_name, integ, rate, self.noise)
             if prev is not None:
@@ -447,6 +449,15 @@ class CalibrationRun:
                 bar.set_postfix_str(text)
                 bar.update(1)
             self.log('step 5: ' + text)
+
+        for config in order:
+            # a start that the configuration lacks (its own integrator failed below) is
+            # tuned first, on demand
+            while (start := missing_start(*config, self.noise)) is not None:
+                if bar is not None:
+                    bar.total += 1
+                tune(*start)
+            tune(*config)
         if bar is not None:
             bar.close()
         self.write_noise_file()

@@ -67,8 +67,7 @@ TABLE_SET: tuple[tuple[str, str, float], ...] = tuple(
     for s in TABLE_ESTIMATORS.values())
 #: The integrator whose tuning a Rosenbrock configuration starts from when its own at the
 #: lower rate is not usable: the adaptive RK45 integrates the same model to the same
-#: accuracy (the Rosenbrock EKF3 diverges at 400 Hz: second order is too coarse for the
-#: 86 Hz mode of (12) at 2.5 ms).
+#: accuracy.
 ROSENBROCK_FALLBACK = 'rk45'
 
 
@@ -80,16 +79,21 @@ def tuning_starts(model: str, integrator: str) -> tuple[str, ...]:
     return (integrator,)
 
 
+def _lower_rate(model: str, integrator: str, rate: float,
+                done: Sequence['NoiseTuning']) -> float | None:
+    below = [r.update_rate for r in done if r.model == model and r.update_rate < rate
+             and r.integrator == integrator]
+    return max(below) if below else None
+
+
 def tuning_start(model: str, integrator: str, rate: float,
                  done: Sequence['NoiseTuning']) -> 'NoiseTuning | None':
     """The tuning that step 5 starts (model, integrator, rate [Hz]) from: the usable ('ok')
     tuning of the same model at the next lower rate tuned, of the first integrator of
     :func:`tuning_starts` that has one there; None (a cold start) otherwise."""
-    below = [r.update_rate for r in done if r.model == model and r.update_rate < rate
-             and r.integrator == integrator]
-    if not below:
+    lower = _lower_rate(model, integrator, rate, done)
+    if lower is None:
         return None
-    lower = max(below)
     for integ in tuning_starts(model, integrator):
         for r in done:
             if (r.model, r.integrator, r.update_rate) == (model, integ, lower) \
@@ -98,13 +102,31 @@ def tuning_start(model: str, integrator: str, rate: float,
     return None
 
 
-#: What step 5 tunes for TABLE_SET: each configuration and, at the lowest standard rate,
-#: the tunings it starts from (:func:`tuning_start`; the objective is flat: a cold start
-#: ends elsewhere, and on some units diverges), so the noise of the Table I configurations
-#: is the standard set's.
+def missing_start(model: str, integrator: str, rate: float,
+                  done: Sequence['NoiseTuning']) -> tuple[str, str, float] | None:
+    """The configuration step 5 tunes first, on demand, so that (model, integrator, rate
+    [Hz]) need not start cold: when its own integrator's tuning at the next lower rate is
+    not usable, the first fallback of :func:`tuning_starts` at that rate not tuned yet;
+    None when there is a start, no lower rate, or every fallback was tried."""
+    if tuning_start(model, integrator, rate, done) is not None:
+        return None
+    lower = _lower_rate(model, integrator, rate, done)
+    if lower is None:
+        return None
+    tried = {(r.model, r.integrator, r.update_rate) for r in done}
+    for integ in tuning_starts(model, integrator)[1:]:
+        if (model, integ, lower) not in tried:
+            return (model, integ, lower)
+    return None
+
+
+#: What step 5 tunes for TABLE_SET: each configuration and the same integrator at the
+#: lowest standard rate, which its tuning starts from (:func:`tuning_start`; the objective
+#: is flat: a cold start ends elsewhere, and on some units diverges), and on demand a
+#: fallback start (:func:`missing_start`), so the noise of the Table I configurations is
+#: the standard set's.
 TABLE_TUNING_SET: tuple[tuple[str, str, float], ...] = tuple(sorted(
-    set(TABLE_SET) | {(m, start, STANDARD_RATES[0]) for m, i, _ in TABLE_SET
-                      for start in tuning_starts(m, i)}))
+    set(TABLE_SET) | {(m, i, STANDARD_RATES[0]) for m, i, _ in TABLE_SET}))
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ from tplatform_estimation.ekf.constants import (
     FLAG_NO_MEASUREMENT, FLAG_NONFINITE, FLAG_NIS_ALARM, FLAG_P_NOT_PD,
     FLAG_PARTIAL_MEASUREMENT, FLAG_RK45_LIMIT, FLAG_S_NOT_PD, FLAGS_FATAL, INFO_FLAGS, INFO_NIS,
     INFO_NIS_MEAN, INFO_ROWS, INFO_SUBSTEPS, METHOD_FWE, METHOD_RK45, METHOD_ROSENBROCK,
-    ROS2_GAMMA, RUN_BEFORE, RUN_DONE,
+    ROS2_GAMMA, ROSENBROCK_MAX_HALVINGS, RUN_BEFORE, RUN_DONE,
     RUN_FATAL, STATE_CAND_T, STATE_HAS_CAND, STATE_HAS_GOOD, STATE_ROWS, STATE_STATUS,
     STATE_T, STATE_T_PREV, STATUS_INITIALISED, STATUS_NO_VALID_INPUT, STATUS_OK,
     STATUS_PARTIAL_INPUT, STATUS_RECOVERED, STATUS_RK45_LIMIT)
@@ -184,7 +184,7 @@ def lu_solve_flat(flat, lu, piv, rhs, N):
             s -= flat[lu + r * N + c] * flat[rhs + c]
         flat[rhs + r] = s / flat[lu + r * N + r]
 
-# A call, not inlined (as rk45): inlined into every caller of fixed_step it would
+# A call, not inlined (as rk45): inlined into rosenbrock_interval it would
 # double the compile time of the kernels.
 @njit(cache=CACHE, error_model='numpy')
 def rosenbrock_step(x, P, tau, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab, ubuf,
@@ -283,10 +283,7 @@ def rosenbrock_step(x, P, tau, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, 
 @njit(cache=CACHE, error_model='numpy', inline='always')
 def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,
                ubuf, cov):
-    if method == METHOD_ROSENBROCK:
-        rosenbrock_step(x, P, tau, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab, ubuf,
-                        cov)
-        return
+    # FWE or RK4 (the Rosenbrock method: rosenbrock_interval)
     set_u(ubuf, u0, u1, tau / hfull)
     deriv(x, P, ubuf, w, Sf, p, fx, Ab, kx, kP, 0, cov)
     if method == METHOD_FWE:
@@ -324,6 +321,39 @@ def fixed_step(x, P, tau, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, f
             for j in range(n):
                 P[i, j] += sixth * (kP[0, i, j] + 2.0 * kP[1, i, j] + 2.0 * kP[2, i, j]
                                     + kP[3, i, j])
+
+@njit(cache=CACHE, error_model='numpy')
+def rosenbrock_interval(x, P, hfull, nsub, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab, ubuf,
+                        cov):
+    # nsub Rosenbrock steps over hfull; returns (0, steps taken). The W-method's P step
+    # keeps P symmetric but not always positive definite: across a violent transient (a
+    # filter started far from the plant, velocities of tens of rad/s) one step of P may
+    # leave the cone. The interval is then redone from its start with twice the steps,
+    # up to ROSENBROCK_MAX_HALVINGS times, as RK45 subdivides; an interval that passes at
+    # once is the plain fixed-step method. x, P at the start are kept in kx[7], kP[7];
+    # kP[6] holds the trial Cholesky factor.
+    for i in range(n):
+        kx[7, i] = x[i]
+        for j in range(n):
+            kP[7, i, j] = P[i, j]
+    steps = nsub
+    for attempt in range(ROSENBROCK_MAX_HALVINGS + 1):
+        hh = hfull / steps
+        for s in range(steps):
+            rosenbrock_step(x, P, s * hh, hh, hfull, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,
+                            ubuf, cov)
+        ok = all_finite(x)
+        if ok and cov:
+            ok = all_finite_2d(P) and cholesky_lower(P, n, kP[6])
+        if ok or attempt == ROSENBROCK_MAX_HALVINGS:
+            break
+        for i in range(n):
+            x[i] = kx[7, i]
+            for j in range(n):
+                P[i, j] = kP[7, i, j]
+        steps *= 2
+    return 0, steps
+
 
 @njit(cache=CACHE, error_model='numpy')
 def rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux, cov):
@@ -419,6 +449,9 @@ def predict(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, au
     if method == METHOD_RK45:
         return rk45(x, P, hfull, u0, u1, w, Sf, p, cfg, kx, kP, xs, Ps, fx, Ab, ubuf, aux, cov)
     nsub = max(1, int(cfg[CFG_SUBSTEPS]))
+    if method == METHOD_ROSENBROCK:
+        return rosenbrock_interval(x, P, hfull, nsub, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx,
+                                   Ab, ubuf, cov)
     hh = hfull / nsub
     for s in range(nsub):
         fixed_step(x, P, s * hh, hh, hfull, method, u0, u1, w, Sf, p, kx, kP, xs, Ps, fx, Ab,

@@ -20,8 +20,9 @@ MODELS = ('EKF2', 'EKF3')
 INTEGRATORS = ('fwe', 'rk4', 'rk45', 'rosenbrock')
 #: The integrator of each model in Table I at 1 kHz: RK4 for the reduced model (17), the
 #: paper's real-time choice (Section V-E); for the stiff full model (12) the L-stable
-#: Rosenbrock method, one step per update, where the explicit RK45 needs about 15 (its
-#: stability bound, Section III-C) for the same estimates.
+#: Rosenbrock method, one step per update (halved where P would leave the positive
+#: definite cone), where the explicit RK45 needs about 15 (its stability bound, Section
+#: III-C) for the same estimates.
 TABLE_INTEGRATOR = {'EKF2': 'rk4', 'EKF3': 'rosenbrock'}
 
 POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
@@ -29,9 +30,10 @@ POSE_ESTIMATOR_PARAMS = ParamTable('pose_estimator', (
               'EKF2 = reduced model (17), 4 states', choices=MODELS),
     ParamSpec('integrator', 'auto', '-', "Integration of the prediction (21a)-(21b): "
               "forward Euler, classic RK4, adaptive Dormand-Prince RK45 (the paper's three), "
-              "the L-stable Rosenbrock method ROS2 (fixed step; stable over the stiff beam "
-              "compression of EKF3), or 'auto': the integrator of Table I for the model "
-              '(EKF2: rk4, EKF3: rosenbrock)',
+              "the L-stable Rosenbrock method ROS2 (fixed step, stable over the stiff beam "
+              "compression of EKF3; an interval whose P would not stay positive definite is "
+              "redone with up to 64 times the steps), or 'auto': the integrator of Table I "
+              'for the model (EKF2: rk4, EKF3: rosenbrock)',
               choices=('auto',) + INTEGRATORS),
     ParamSpec('allow_unstable', False, '-', 'Accept a model, integrator and rate that is '
               'known to diverge (the calibration marks it diverged, or Fig. 8: EKF3 with '

@@ -26,6 +26,9 @@ METHOD_RK45 = 2
 METHOD_ROSENBROCK = 3
 METHOD_CODES = {'fwe': METHOD_FWE, 'rk4': METHOD_RK4, 'rk45': METHOD_RK45,
                 'rosenbrock': METHOD_ROSENBROCK}
+#: Halvings of the Rosenbrock step that an interval may take to keep P positive
+#: definite and x, P finite (at most 2**6 = 64 steps of the configured ones)
+ROSENBROCK_MAX_HALVINGS = 6
 
 # -- cfg vector layout (float64) ----------------------------------------------------------
 CFG_METHOD = 0        # METHOD_* code
