@@ -228,7 +228,13 @@ def test_rls_killed_and_restarted_ekf_stale_then_reacquires(live):
     last_state = monitor.snapshot().actuator[-1]
     rls.kill()
     try:
-        time.sleep(1.0)
+        # the RLS stays down for 1 s and until the EKF has sent a STALE report (by the
+        # report's own stamp): on a loaded host the report can come later than 1 s
+        def stale_since_kill():
+            return [d for d in statuses(monitor.all.diagnostics, 'pose_estimator: filter')
+                    if d[2] == DIAG_STALE and d[5] >= t_kill]
+        monitor.wait_for(lambda: _now_ns() - t_kill >= 1_000_000_000 and bool(stale_since_kill()),
+                         timeout=30.0)
         t_down = _now_ns()
         stale = _stale_reports(monitor, 'pose_estimator: filter', t_kill, t_down)
     finally:
