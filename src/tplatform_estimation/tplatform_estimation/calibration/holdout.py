@@ -29,15 +29,14 @@ from tplatform_estimation.calibration.pipeline import (LENGTH_MAP_FILE, PLATFORM
 from tplatform_estimation.calibration.simulate import Sampler, input_grid, simulate_full
 from tplatform_estimation.ekf.estimator import PoseEstimator
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
-from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS
+from tplatform_estimation.calibration.tuning import TABLE_SET
 from tplatform_core.model import load_platform
 from tplatform_core.model.statics import minimum_from
 from tplatform_estimation.rls import LengthMap
 
 #: Accept any recording here (manual pushing has no drive): only the camera is required.
 _ANY_BAG = {'min_duration': 0.5, 'min_frames': 10, 'min_drive_span': 0.0, 'min_alpha_span': 0.0}
-DEFAULT_CONFIGS = tuple((str(s['model']), str(s['integrator']), float(s['update_rate']))
-                        for s in TABLE_ESTIMATORS.values())
+DEFAULT_CONFIGS = TABLE_SET
 
 
 @dataclass

@@ -166,7 +166,8 @@ def lyapunov_rhs(A, P, Sf, flat, dst):
 
 @njit(cache=CACHE, error_model='numpy', inline='always')
 def lu_solve_flat(flat, lu, piv, rhs, N):
-    # solve (LU from lu_factor_flat) x = flat[rhs:rhs+N] in place
+    # solve L U x = flat[rhs:rhs+N] in place, with the row-pivoted LU that
+    # rosenbrock_step factors into flat[lu:], its pivots at flat[piv:]
     for r in range(N):
         k = int(flat[piv + r])
         if k != r:
