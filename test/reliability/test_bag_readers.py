@@ -99,7 +99,7 @@ def test_recording_decodes_the_streams_at_once_or_message_by_message(tmp_path, g
     assert rec.first_sequence.tolist() == written
     assert rec.stamp_ns.tolist() == [k * 10**6 for k in range(MESSAGES)]
     x = np.sin(np.arange(SAMPLES) * 0.1)
-    assert all(np.array_equal(v, np.stack([x, x])) for v in rec.voltage + rec.current)
+    assert all(np.array_equal(v, np.stack([x, x])) for v in [*rec.voltage, *rec.current])
     skipped = [w for w in caught if issubclass(w.category, bagio.BagWarning)]
     assert bool(skipped) == bool(garbage_every), [str(w.message) for w in caught]
     assert rec.applied_t.shape == (0,) and rec.t_camera.shape == (0,)

@@ -39,10 +39,11 @@ class RecordingError(ValueError):
 class Recording:
     """One bag's data (SI units, times in s from the epoch of the stamps).
 
-    ``blocks_*``: per ElectricalSamples message, in bag order; ``voltage``/``current``:
-    (n_blocks, 2, N) [V]/[A] when all blocks have the same length N, else per-block
-    lists are in ``ragged`` (the chain handles both). ``truth_*``: camera frames
-    sorted by exposure stamp.
+    Per ElectricalSamples message, in bag order: ``first_sequence``, ``stamp_ns``,
+    ``sample_period``, ``voltage``/``current`` [V]/[A]; the latter two are one
+    (B, 2, N) array when every block has the same N samples per channel, else lists of
+    B (2, N_b) arrays (both index as ``voltage[b]`` -> (2, N_b); the chain takes both).
+    Camera frames sorted by exposure stamp.
     """
 
     path: Path
@@ -50,8 +51,8 @@ class Recording:
     first_sequence: np.ndarray      # (B,) uint64 sequence index of each block's first sample
     stamp_ns: np.ndarray            # (B,) int64 stamp of each block's first sample [ns]
     sample_period: np.ndarray       # (B,) [s]
-    voltage: list[np.ndarray]       # B arrays (2, N_b) [V]
-    current: list[np.ndarray]       # B arrays (2, N_b) [A]
+    voltage: np.ndarray | list[np.ndarray]   # (B, 2, N) or B arrays (2, N_b) [V]
+    current: np.ndarray | list[np.ndarray]   # (B, 2, N) or B arrays (2, N_b) [A]
     applied_t: np.ndarray           # (A,) stamps of /tplatform/applied_voltage [s]
     applied_voltage: np.ndarray     # (A, 2) drive actually applied [V]
     t_camera: np.ndarray             # (F,) camera exposure stamps [s]
@@ -138,8 +139,8 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
         end_ns = int(stamps[0]) + int(round(max_duration * 1e9))
         keep_blocks = stamps < end_ns
     kept = np.flatnonzero(keep_blocks)
-    volts = [np.stack([blocks['voltage_1'][i], blocks['voltage_2'][i]]) for i in kept]
-    amps = [np.stack([blocks['current_1'][i], blocks['current_2'][i]]) for i in kept]
+    volts = _channel_pairs(blocks['voltage_1'], blocks['voltage_2'], kept)
+    amps = _channel_pairs(blocks['current_1'], blocks['current_2'], kept)
     app = _decode_stream(path, raws[applied], types[applied], _APPLIED_FIELDS)
     cam = _decode_stream(path, raws[truth], types[truth], _CAMERA_FIELDS)
     app_t = app['stamp_ns'].reshape(-1) * 1e-9
@@ -163,6 +164,16 @@ def load_recording(path: str | Path, *, require_truth: bool = True,
         q_camera=np.asarray(cam['q'], float).reshape(-1, 3)[order][keep],
         truth_length=np.asarray(cam['length'], float).reshape(-1, 2)[order][keep],
     )
+
+
+def _channel_pairs(ch1: np.ndarray | list[np.ndarray], ch2: np.ndarray | list[np.ndarray],
+                   kept: np.ndarray) -> np.ndarray | list[np.ndarray]:
+    """The blocks ``kept`` of two channels (per block N samples each) as one (B, 2, N) array
+    when both are decoded as (K, N) arrays of one N, else as B (2, N_b) arrays."""
+    if isinstance(ch1, np.ndarray) and isinstance(ch2, np.ndarray) \
+            and ch1.ndim == 2 and ch1.shape == ch2.shape and ch1.shape[1] >= 1:
+        return np.stack([ch1[kept], ch2[kept]], axis=1)
+    return [np.stack([ch1[i], ch2[i]]) for i in kept]
 
 
 def _stamp_ns(msg: Any) -> int:

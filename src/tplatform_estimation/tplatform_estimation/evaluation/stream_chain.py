@@ -52,9 +52,13 @@ class ChainResult:
 
 def stacked_blocks(rec: Recording) -> tuple[np.ndarray, np.ndarray] | None:
     """(voltage, current) as (B, 2, N) arrays when every block has the same N >= 1 samples
-    per channel, else None."""
+    per channel, else None (the recording's own arrays when it holds them so)."""
     if rec.blocks == 0:
         return None
+    if isinstance(rec.voltage, np.ndarray) and isinstance(rec.current, np.ndarray):
+        ok = rec.voltage.ndim == 3 and rec.voltage.shape[1:2] == (2,) \
+            and rec.voltage.shape[2] >= 1 and rec.current.shape == rec.voltage.shape
+        return (rec.voltage, rec.current) if ok else None
     shape = rec.voltage[0].shape
     if len(shape) != 2 or shape[0] != 2 or shape[1] < 1:
         return None
