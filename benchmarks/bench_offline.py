@@ -6,8 +6,10 @@ chain (``evaluation.stream_chain``, where this tree has it) and by the node-orde
 (``evaluation.chain.SelfSensingChain``, one call per message), and how many times real
 time that is (recording duration / compute; CPU time is the figure that a loaded
 machine does not distort). With ``--calibrate BAG`` also ``calibrate``'s wall and CPU time
-per step (all steps, standard set, into a temporary folder; step 5 stops tuning a
-configuration after its wall-time budget, so on a loaded machine it does fewer passes). Numba compile time is not
+per step (all steps, into a temporary folder: Table I's configurations as ``calibrate BAG``,
+with ``--standard-set`` Fig. 8's sweep as ``calibrate BAG --standard-set``; step 5 stops
+tuning a configuration after its wall-time budget, so on a loaded machine it does fewer
+passes). Numba compile time is not
 included: the kernels are loaded from the cache (``warm_kernels``) and every path is run
 once on the first 0.2 s of the first bag before the timings.
 
@@ -110,36 +112,44 @@ def bench_bags(bags: list[Path], repeat: int) -> None:
                                              for k, v in PARTS.items() if v > 0.0), flush=True)
 
 
-def bench_calibrate(bag: Path) -> None:
+def bench_calibrate(bag: Path, standard_set: bool) -> None:
     """calibrate's steps one after the other (each one run_pipeline call that computes it and
     loads the steps before it from their records), wall and CPU time of each."""
     from tplatform_estimation.calibration.pipeline import STEP_NAMES, run_pipeline  # noqa: PLC0415
+    from tplatform_estimation.calibration.tuning import (STANDARD_SET,  # noqa: PLC0415
+                                                         TABLE_TUNING_SET)
+    configs = STANDARD_SET if standard_set else TABLE_TUNING_SET
+    what = f'{bag}{" --standard-set" if standard_set else ""}'
     rows = []
     with tempfile.TemporaryDirectory() as out:
         for name in STEP_NAMES:
             with Clock() as c:
-                run_pipeline(bag, out, steps=[name], log=lambda s: None, progress=False)
+                run_pipeline(bag, out, steps=[name], configs=configs, log=lambda s: None,
+                             progress=False)
             rows.append((name, c.wall, c.cpu))
-            print(f'calibrate {bag} step {name:16} wall {c.wall:7.1f} s  cpu {c.cpu:7.1f} s',
+            print(f'calibrate {what} step {name:16} wall {c.wall:7.1f} s  cpu {c.cpu:7.1f} s',
                   flush=True)
-    print(f'calibrate {bag} total{"":17} wall {sum(r[1] for r in rows):7.1f} s  '
+    print(f'calibrate {what} total{"":17} wall {sum(r[1] for r in rows):7.1f} s  '
           f'cpu {sum(r[2] for r in rows):7.1f} s')
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(
         description=__doc__.split('\n')[0],
-        epilog='example: bench_offline.py bags/steps --calibrate bags/sine')
+        epilog='example: bench_offline.py bags/steps --calibrate bags/sine [--standard-set]')
     ap.add_argument('bags', nargs='*', type=Path)
     ap.add_argument('--repeat', type=int, default=3, metavar='N',
                     help='runs per bag and chain (the median is printed; default 3)')
     ap.add_argument('--calibrate', type=Path, default=None, metavar='BAG',
                     help='also time calibrate on this bag, per step')
+    ap.add_argument('--standard-set', action='store_true',
+                    help="with --calibrate: Fig. 8's sweep (calibrate --standard-set), not only "
+                         "Table I's configurations")
     args = ap.parse_args()
     if args.bags:
         bench_bags(args.bags, max(1, args.repeat))
     if args.calibrate is not None:
-        bench_calibrate(args.calibrate)
+        bench_calibrate(args.calibrate, args.standard_set)
 
 
 if __name__ == '__main__':

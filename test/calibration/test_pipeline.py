@@ -144,22 +144,30 @@ def test_holdout_check_scores_model_and_estimators(calibrated, experiment_bag):
     assert '| synthetic_sine | Model |' in format_rows(rows)
 
 
-def test_table_only_tunes_the_configurations_of_table_one(experiment_bag, tmp_path, capsys):
-    """calibrate --table-only: steps 5 and 6 for Table I's estimators alone (what evaluate and
-    the nodes' defaults use); it excludes the standard set's selectors."""
+def test_calibrate_tunes_the_configurations_of_table_one_and_the_sweep_on_request(
+        experiment_bag, tmp_path):
+    """calibrate: steps 5 and 6 for Table I's estimators (what evaluate, a study and the
+    nodes' defaults use); --standard-set or its selectors: Fig. 8's sweep, or a part of it."""
     from tplatform_estimation.calibration.tuning import STANDARD_SET, TABLE_SET, TABLE_TUNING_SET
     from tplatform_estimation.cli import calibrate as calibrate_cli
     from tplatform_estimation.ekf.calibrated import config_key
     from tplatform_estimation.evaluation.inputs import TABLE_ESTIMATORS
     assert TABLE_SET == tuple((s['model'], s['integrator'], s['update_rate'])
                               for s in TABLE_ESTIMATORS.values())
+
+    def configs(*argv):
+        return calibrate_cli.tuning_configs(calibrate_cli.build_parser().parse_args(
+            [str(experiment_bag), *argv]))
+    assert configs() == list(TABLE_TUNING_SET)
+    assert configs('--standard-set') == list(STANDARD_SET)
+    assert configs('--models', 'EKF2', '--rates', '1000') == \
+        [('EKF2', i, 1000.0) for i in ('fwe', 'rk4', 'rk45')]
+    assert configs('--standard-set', '--integrators', 'rosenbrock', '--models', 'EKF3') == \
+        [('EKF3', 'rosenbrock', r) for r in (400.0, 1000.0, 3200.0, 25600.0)]
     params = tmp_path / 'fast.yaml'
     params.write_text(yaml.safe_dump({'calibrate': {'ros__parameters': FAST}}))
     out = tmp_path / 'cal'
-    assert calibrate_cli.main([str(experiment_bag), '--table-only', '--models', 'EKF2',
-                               '--out', str(out), '--quiet']) == 2
-    assert '--table-only and --models' in capsys.readouterr().err
-    assert calibrate_cli.main([str(experiment_bag), '--table-only', '--params', str(params),
+    assert calibrate_cli.main([str(experiment_bag), '--params', str(params),
                                '--out', str(out), '--quiet']) == 0
     step5 = yaml.safe_load((out / 'step5_noise.yaml').read_text())['calibration_step']
     # each Table I configuration with its own integrator at 400 Hz, which it starts from as

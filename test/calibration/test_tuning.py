@@ -85,7 +85,7 @@ def test_a_tuning_starts_from_its_integrators_tuning_at_the_next_lower_rate():
     # Rosenbrock falls back to RK45 at that rate, and only there
     assert tuning_start('EKF3', 'rosenbrock', 1000.0, done) is done[4]
     assert tuning_start('EKF3', 'rosenbrock', 1000.0, done[:4] + done[5:]) is None
-    # what --table-only tunes holds the own-integrator start of Table I's configurations;
+    # what calibrate tunes by default holds the own-integrator start of Table I's configurations;
     # a fallback start is tuned on demand, only when the own one is not usable
     assert ('EKF3', 'rosenbrock', 400.0) in TABLE_TUNING_SET
     assert ('EKF2', 'rk4', 400.0) in TABLE_TUNING_SET

@@ -58,8 +58,8 @@ from tplatform_estimation.calibration.kinematics import (KinematicFit, Kinematic
 from tplatform_estimation.calibration.length_map_step import (ActuatorSignals, actuator_signals,
                                                               fit_length_map_step)
 from tplatform_estimation.calibration.reduced import fit_tau_y
-from tplatform_estimation.calibration.tuning import (STANDARD_SET, NoiseTuning, TuningData,
-                                                     estimator_model, missing_start,
+from tplatform_estimation.calibration.tuning import (TABLE_TUNING_SET, NoiseTuning,
+                                                     TuningData, estimator_model, missing_start,
                                                      most_active_window, tune_noise_on,
                                                      tuning_start)
 from tplatform_estimation.calibration.consistency import fit_covariance_scale
@@ -214,7 +214,7 @@ class CalibrationRun:
 
     def __init__(self, bag: str | Path, out_dir: str | Path, values: dict | None = None,
                  rls_values: dict | None = None,
-                 configs: Sequence[tuple[str, str, float]] = STANDARD_SET,
+                 configs: Sequence[tuple[str, str, float]] = TABLE_TUNING_SET,
                  log: Callable[[str], None] = print, progress: bool = True) -> None:
         self.values = CALIBRATE_PARAMS.validate(dict(values or {}))
         self.out = Path(out_dir)
@@ -644,7 +644,7 @@ def parse_steps(steps: Sequence[str] | None) -> list[str]:
 def run_pipeline(bag: str | Path, out_dir: str | Path = 'config/calibration', *,
                  steps: Sequence[str] | None = None, resume: bool = False,
                  values: dict | None = None, rls_values: dict | None = None,
-                 configs: Sequence[tuple[str, str, float]] = STANDARD_SET,
+                 configs: Sequence[tuple[str, str, float]] = TABLE_TUNING_SET,
                  log: Callable[[str], None] = print, progress: bool = True) -> PipelineResult:
     """Run the calibration steps on ``bag`` and write their results to ``out_dir``.
 
@@ -652,7 +652,8 @@ def run_pipeline(bag: str | Path, out_dir: str | Path = 'config/calibration', *,
     are loaded from their records, which must belong to this bag. ``resume``: skip a
     selected step whose record is still valid. ``values``: :data:`CALIBRATE_PARAMS`;
     ``rls_values``: capacitance_estimator parameters for step 1; ``configs``: the
-    (model, integrator, update rate [Hz]) set of step 5.
+    (model, integrator, update rate [Hz]) set of steps 5 and 6 (default Table I's, as
+    ``calibrate``; :data:`~.tuning.STANDARD_SET` for Fig. 8's sweep).
     Raises :class:`~tplatform_estimation.calibration.bagdata.BadBagError` for a bag that
     cannot calibrate, :class:`CalibrationError` for a step that cannot run.
     """

@@ -14,18 +14,20 @@ from pathlib import Path
 from tplatform_estimation.ekf.config import INTEGRATORS
 
 EPILOG = """examples:
-  calibrate bags/sine                         # all steps, standard set, into config/calibration
+  calibrate bags/sine                         # all steps, Table I's estimators, into config/calibration
   calibrate bags/sine --resume                # skip steps whose output matches this bag
-  calibrate bags/sine --table-only --out /tmp/cal   # Table I's configurations (fast)
+  calibrate bags/sine --standard-set          # and every configuration of Fig. 8's sweep (slow)
   calibrate bags/sine --steps 5 --models EKF2 --rates 1000 --out /tmp/cal
   calibrate bags/sine --params config/calibration/calibrate.yaml
 
 steps: 1 length_map, 2 kinematics, 3 dynamics, 4 reduced (tau_y), 5 noise (S_f, S_h),
 6 estimator_noise (the noise the estimators run: tuned, velocity noise widened).
-Standard set of step 5: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz (Fig. 8
-needs it), and EKF3 x rosenbrock at the same rates; --table-only: Table I's EKF3 Rosenbrock
-and EKF2 RK4 at 1 kHz, what the nodes run by default and evaluate uses, with the 400 Hz
-tunings they start from.
+Steps 5 and 6 tune by default Table I's EKF3 Rosenbrock and EKF2 RK4 at 1 kHz (what the
+nodes run by default, evaluate and a robustness study use) and the 400 Hz tunings they
+start from. --standard-set: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz and
+EKF3 x rosenbrock at the same rates, so that Fig. 8 runs on calibrated noise everywhere
+(fig8 tunes a configuration the calibration lacks itself, and says so);
+--models/--integrators/--rates: a part of that set. Table I's noise is the same either way.
 Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
 length_map.yaml, platform_identified.yaml, noise_tuning.yaml, estimator_noise.yaml (read by
 pose_estimator and evaluate).
@@ -51,19 +53,33 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument('--rls-params', metavar='FILE', default=None,
                         help='capacitance_estimator parameter file for step 1 (default '
                              'config/estimation/capacitance_estimator.yaml if present)')
+    parser.add_argument('--standard-set', action='store_true',
+                        help="steps 5 and 6: the standard set (Fig. 8's sweep) instead of "
+                             "Table I's configurations and the 400 Hz tunings they start from")
     parser.add_argument('--models', nargs='+', choices=('EKF2', 'EKF3'), default=None,
-                        help='step 5: models (default both)')
+                        help='steps 5 and 6: the standard set for these models only')
     parser.add_argument('--integrators', nargs='+', choices=INTEGRATORS, default=None,
-                        help="step 5: integrators (default the standard set's: fwe, rk4, rk45, "
-                             'and rosenbrock for EKF3)')
+                        help="steps 5 and 6: the standard set for these integrators only "
+                             "(the standard set's: fwe, rk4, rk45, and rosenbrock for EKF3)")
     parser.add_argument('--rates', nargs='+', type=float, default=None, metavar='HZ',
-                        help='step 5: update rates [Hz] (default 400 1000 3200 25600)')
-    parser.add_argument('--table-only', action='store_true',
-                        help="step 5 and 6: only Table I's configurations (EKF3 rosenbrock, "
-                             'EKF2 rk4 at 1000 Hz) and the 400 Hz tunings they start from, '
-                             'not the standard set; their noise is the standard set\'s')
+                        help='steps 5 and 6: the standard set at these update rates [Hz] only '
+                             "(the standard set's: 400 1000 3200 25600)")
     parser.add_argument('--quiet', action='store_true', help='no progress bars')
     return parser
+
+
+def tuning_configs(args: argparse.Namespace) -> list[tuple[str, str, float]]:
+    """The (model, integrator, update rate [Hz]) that steps 5 and 6 tune for ``args``."""
+    from tplatform_estimation.calibration.tuning import (STANDARD_RATES,  # noqa: PLC0415
+                                                         STANDARD_SET, TABLE_TUNING_SET)
+    if not (args.standard_set or args.models or args.integrators or args.rates):
+        return list(TABLE_TUNING_SET)
+    models = args.models or ['EKF2', 'EKF3']
+    rates = args.rates or list(STANDARD_RATES)
+    # each model with the integrators given, else with those of the standard set
+    integrators = {m: args.integrators or list(dict.fromkeys(
+        i for mm, i, _ in STANDARD_SET if mm == m)) for m in models}
+    return [(m, i, r) for m in models for i in integrators[m] for r in rates]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -72,8 +88,6 @@ def main(argv: list[str] | None = None) -> int:
     from tplatform_estimation.calibration.bagdata import BadBagError  # noqa: PLC0415
     from tplatform_estimation.calibration.pipeline import (CALIBRATE_PARAMS,  # noqa: PLC0415
                                                            CalibrationError, run_pipeline)
-    from tplatform_estimation.calibration.tuning import (STANDARD_RATES,  # noqa: PLC0415
-                                                         STANDARD_SET, TABLE_TUNING_SET)
     from tplatform_core.model.platform_params import PlatformParamsError  # noqa: PLC0415
     from tplatform_core.params import ParameterError  # noqa: PLC0415
     from tplatform_estimation.rls import CAPACITANCE_ESTIMATOR_PARAMS  # noqa: PLC0415
@@ -85,18 +99,7 @@ def main(argv: list[str] | None = None) -> int:
             default = Path('config/estimation/capacitance_estimator.yaml')
             rls_file = default if default.is_file() else None
         rls_values = CAPACITANCE_ESTIMATOR_PARAMS.load_yaml(rls_file) if rls_file else {}
-        models = args.models or ['EKF2', 'EKF3']
-        rates = args.rates or list(STANDARD_RATES)
-        # each model with the integrators given, else with those of the standard set
-        integrators = {m: args.integrators or list(dict.fromkeys(
-            i for mm, i, _ in STANDARD_SET if mm == m)) for m in models}
-        configs = [(m, i, r) for m in models for i in integrators[m] for r in rates]
-        if args.table_only:
-            if args.models or args.integrators or args.rates:
-                print('calibrate: --table-only and --models/--integrators/--rates exclude '
-                      'each other', file=sys.stderr)
-                return 2
-            configs = list(TABLE_TUNING_SET)
+        configs = tuning_configs(args)
         if args.quiet:
             def log(msg: str) -> None:
                 print(msg, flush=True)

@@ -31,8 +31,9 @@ from tplatform_estimation.ekf import kernels as kn
 from tplatform_estimation.ekf.filterpy_twin import FilterpyTwin
 
 RATES = (400.0, 800.0, 1600.0, 3200.0, 6400.0, 12800.0, 25600.0)
-#: Default: the rates of the calibration's standard set (calibrate step 5), so that the
-#: default run uses tuned noise everywhere without tuning of its own.
+#: Default: the rates of the calibration's standard set (``calibrate --standard-set``), so
+#: that the default run on such a calibration uses tuned noise everywhere without tuning
+#: of its own.
 DEFAULT_RATES = (400.0, 1000.0, 3200.0, 25600.0)
 RK45_MAX_SUBSTEPS = 512
 MODELS = ('EKF2', 'EKF3')
