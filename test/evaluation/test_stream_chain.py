@@ -16,7 +16,8 @@ from tplatform_estimation.ekf.stream import PUBLISH_WITHOUT_STEP, published, run
 from tplatform_estimation.evaluation.chain import (SelfSensingChain, estimate_stamp_ns,
                                                    estimate_stamps_ns)
 from tplatform_estimation.evaluation.recording import load_recording
-from tplatform_estimation.evaluation.stream_chain import COMPILED, REFERENCE, run_chain
+from tplatform_estimation.evaluation.stream_chain import (COMPILED, REFERENCE, run_chain,
+                                                          stacked_blocks)
 from tplatform_estimation.rls import kernels as rk
 
 BAGS = ROOT / 'bags'
@@ -145,6 +146,19 @@ def test_python_paths_of_the_filter_bit_identical(setup):
             [(e.t, e.reason) for e in ref.recoveries]
         np.testing.assert_array_equal(est.x, ref.x)
         np.testing.assert_array_equal(est.P, ref.P)
+
+
+def test_a_bag_of_one_block_length_is_read_as_one_array_that_the_chain_takes_as_it_is():
+    rec = load_recording(BAGS / 'steps', max_duration=0.5)
+    assert isinstance(rec.voltage, np.ndarray) and rec.voltage.shape == (rec.blocks, 2, 10)
+    assert rec.current.shape == rec.voltage.shape
+    volts, amps = stacked_blocks(rec)
+    assert volts is rec.voltage and amps is rec.current
+    # the same blocks as lists: stacked into equal arrays
+    lists = dataclasses.replace(rec, voltage=list(rec.voltage), current=list(rec.current))
+    v2, i2 = stacked_blocks(lists)
+    np.testing.assert_array_equal(v2, volts)
+    np.testing.assert_array_equal(i2, amps)
 
 
 def test_blocks_of_different_lengths_run_the_reference_chain(setup):
