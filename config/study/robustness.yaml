@@ -40,12 +40,18 @@
     # simulated time of each evaluation scenario (0: one pass of the scenario) [s]
     # default: 0.0; allowed: [0, 3600]
     duration: 0.0
-    # parameter groups changed between calibration and use, one case per kind and level (kinematic, the parameters of l_DE(q) (3): a_j, b_j, v_j, w_j, b_top, l_cr,j; dynamic, those of (8)-(12) only: C_hj, eta_j, d_x, d_y, d_alpha; elastic: C_hj; dielectric: epsilon_r,j); the unchanged case is always evaluated
-    # default: [kinematic, dynamic, elastic, dielectric]; allowed: a list of strings, each one of 'kinematic', 'dynamic', 'elastic', 'dielectric'
-    drift_kinds: [kinematic, dynamic, elastic, dielectric]
-    # sizes of the change: each parameter of the group is scaled by 1 +- level, the sign drawn per parameter and unit
+    # drifts, one case per kind and level: parameter groups changed between calibration and use (kinematic, the parameters of l_DE(q) (3): a_j, b_j, v_j, w_j, b_top, l_cr,j; dynamic, those of (8)-(12) only: C_hj, eta_j, d_x, d_y, d_alpha; elastic: C_hj; dielectric: epsilon_r,j; levels: drift_levels), and warming: the DEAs warm up during each use run, moving epsilon_r,j and C_hj by the plant's temperature coefficients (levels: warming_rises); the unchanged case is always evaluated
+    # default: [kinematic, dynamic, elastic, dielectric, warming]; allowed: a list of strings, each one of 'kinematic', 'dynamic', 'elastic', 'dielectric', 'warming'
+    drift_kinds: [kinematic, dynamic, elastic, dielectric, warming]
+    # sizes of the parameter changes: each parameter of the group is scaled by 1 +- level, the sign drawn per parameter and unit
     # default: [0.05, 0.1]; allowed: numbers, each in [0, 0.5]
     drift_levels: [0.05, 0.1]
+    # warming cases: the temperature rise of the DEAs during a use run, Delta T (t) = rise (1 - e^{-t/tau}) from the calibration's temperature (the plant's temperature effect; the calibration run keeps the plant file's own) [K]
+    # default: [5.0, 10.0]; allowed: numbers, each in [0, 30]
+    warming_rises: [5.0, 10.0]
+    # warming cases: tau of the rise (short against a scenario, so that the rise happens within the run) [s]
+    # default: 5.0; allowed: [1, 100000]
+    warming_time_constant: 5.0
     # also write every simulated run as a bag into the unit's folder (about 6 MB each; the evaluation reads the simulation from memory either way); false: only the calibration run is a bag, deleted once calibrated
     # default: false; allowed: any bool
     keep_bags: false

@@ -12,11 +12,11 @@ from pathlib import Path
 import pytest
 
 from tplatform_study.runner import SINGLE_THREAD_ENV, run_study
-from tplatform_study.spec import (STUDY_PARAMS, StudyFileError, example_study_yaml, load_study,
-                                  study_from_values)
+from tplatform_study.spec import (STUDY_PARAMS, StudyFileError, case_name, drift_cases,
+                                  example_study_yaml, load_study, study_from_values)
 from tplatform_study.store import ResultStore, StoreError
-from tplatform_study.units import (DRIFT_GROUPS, draw_unit, drift_factors, read_plant_mapping,
-                                   scale_plant)
+from tplatform_study.units import (DRIFT_GROUPS, case_plant, draw_unit, drift_factors,
+                                   read_plant_mapping, scale_plant)
 from tplatform_testing import ROOT
 
 NOMINAL = read_plant_mapping((ROOT / 'config/platform/plant_default.yaml').read_text())
@@ -92,6 +92,49 @@ def test_a_drift_case_changes_its_group_by_exactly_the_level(kind):
     assert all(changed[k] == NOMINAL[k] for k in untouched)
     assert drift_factors(NOMINAL, study, 4, kind, 0.05, 1) == factors   # seeded
     assert drift_factors(NOMINAL, study, 4, 'none', 0.0, 0) == {}
+
+
+def test_a_warming_case_warms_the_use_run_by_its_rise_and_changes_no_parameter(tmp_path):
+    """A warming of 10 K with tau 2 s: the use run's epsilon_r and C follow the plant's
+    temperature coefficients along Delta T (t) = 10 K (1 - e^{-t/2 s}); nothing else moves."""
+    import math
+
+    import yaml
+
+    from tplatform_core.model import load_platform
+    from tplatform_core.model.platform_params import P_INDEX
+    from tplatform_hw_sim.effects import load_plant_effects
+    from tplatform_hw_sim.parameters import load_values
+    from tplatform_hw_sim.simulator import HardwareSimulator, blocks_for
+    study = STUDY_PARAMS.validate({'drift_kinds': ['dynamic', 'warming'],
+                                   'drift_levels': [0.05], 'warming_rises': [10.0],
+                                   'warming_time_constant': 2.0})
+    assert drift_cases(study) == [('none', 0.0), ('dynamic', 0.05), ('warming', 10.0)]
+    assert case_name('warming', 10.0) == 'warming_10K'
+    assert drift_factors(NOMINAL, study, 3, 'warming', 10.0, 2) == {}
+    plant = case_plant(NOMINAL, study, 'warming', 10.0, {})
+    assert {k: v for k, v in plant.items() if k != 'plant_effects'} == \
+        {k: v for k, v in NOMINAL.items() if k != 'plant_effects'}
+    assert case_plant(NOMINAL, study, 'none', 0.0, {}) == NOMINAL
+    path = tmp_path / 'warming.yaml'
+    path.write_text(yaml.safe_dump(plant))
+    effects = load_plant_effects(path)
+    nominal = load_plant_effects(ROOT / 'config/platform/plant_default.yaml')
+    assert (effects['temperature_rise'], effects['temperature_time_constant']) == (10.0, 2.0)
+    assert {k: v for k, v in effects.values.items() if not k.startswith('temperature_')} == \
+        {k: v for k, v in nominal.values.items() if not k.startswith('temperature_')}
+    values = load_values(None, {'seed': 7, 'scenario': 'steps', 'plant_file': str(path)})
+    sim = HardwareSimulator(values, load_platform(path), effects=effects)
+    for _ in range(blocks_for(3.0, values)):
+        sim.next_block()
+    t = sim._z[-1]
+    rise = 10.0 * (1.0 - math.exp(-t / 2.0))
+    assert 7.5 < rise < 8.0
+    eps = load_platform(path).to_array()[P_INDEX['epsilon_r_1']]
+    # the block kernel takes the drift at each block start: 1 ms of a 1.1 K/s rise behind
+    assert sim.p[P_INDEX['epsilon_r_1']] == pytest.approx(
+        eps * (1.0 + effects['permittivity_temperature_coefficient'] * rise), rel=1e-5)
+    assert sim.p[P_INDEX['epsilon_r_1']] != pytest.approx(eps, rel=1e-3)
 
 
 def test_an_output_folder_of_another_study_is_refused(tmp_path):

@@ -5,8 +5,9 @@
   percentile and largest alpha and q_x RMS error over units and scenarios, and the share of
   runs above :data:`BREAKDOWN_DEG` (where an estimator has broken down).
 * ``robustness.md``: the same as a table, and the sensitivity of each estimator to each
-  kind of change (the rise of the median alpha RMS per percent of change, fitted through
-  the unchanged case), which is the dynamic vs kinematic comparison of the paper's claim.
+  kind of change (the rise of the median alpha RMS per percent of change, per K of a
+  warming, fitted through the unchanged case), which is the dynamic vs kinematic comparison
+  of the paper's claim.
 * ``robustness_drift.png``: alpha RMS against the size of the change, one panel per kind.
 * ``robustness_units.png``: each unit's error in the unchanged case against the size of
   its manufacturing spread.
@@ -24,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from tplatform_study.spec import level_in_display_units, level_unit
 from tplatform_study.unit_run import ESTIMATORS
 
 #: An alpha RMS error [deg] above which a run counts as a breakdown of its estimator.
@@ -94,15 +96,16 @@ def summary_rows(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
 
 def sensitivities(rows: Sequence[dict[str, Any]], scenarios: str = 'undisturbed'
                   ) -> dict[tuple[str, str], float]:
-    """{(kind, estimator): rise of the median alpha RMS [deg] per percent of change}: the
-    least-squares slope through the unchanged case's median."""
+    """{(kind, estimator): rise of the median alpha RMS [deg] per percent of change (per K
+    of a warming)}: the least-squares slope through the unchanged case's median."""
     base = {r['estimator']: r['alpha_median_deg'] for r in rows
             if r['kind'] == 'none' and r['scenarios'] == scenarios}
     pts: dict[tuple[str, str], list[tuple[float, float]]] = defaultdict(list)
     for r in rows:
         if r['kind'] != 'none' and r['scenarios'] == scenarios and r['estimator'] in base:
             pts[(r['kind'], r['estimator'])].append(
-                (100.0 * r['level'], r['alpha_median_deg'] - base[r['estimator']]))
+                (level_in_display_units(r['kind'], r['level']),
+                 r['alpha_median_deg'] - base[r['estimator']]))
     out = {}
     for key, xy in pts.items():
         x = np.array([p[0] for p in xy])
@@ -164,7 +167,7 @@ def markdown(results: Sequence[dict[str, Any]], rows: Sequence[dict[str, Any]]) 
         kinds = sorted({k for k, _ in sens})
         lines += ['### Sensitivity (undisturbed scenarios)', '',
                   'Rise of the median alpha RMS error per percent of parameter change '
-                  '[deg/%]:', '',
+                  '[deg/%], per K of a warming [deg/K]:', '',
                   '| kind | ' + ' | '.join(ESTIMATORS) + ' |',
                   '|---|' + '---|' * len(ESTIMATORS)]
         for kind in kinds:
@@ -198,13 +201,14 @@ def write_figures(results: Sequence[dict[str, Any]], out: Path) -> list[Path]:
                     med.append(_stat(vals, 0.5))
                     lo.append(_stat(vals, 0.1))
                     hi.append(_stat(vals, 0.9))
-                x = 100.0 * np.asarray(levels)
+                x = np.array([level_in_display_units(kind, v) for v in levels])
                 ax.plot(x, med, 'o-', color=color, label=est)
                 ax.fill_between(x, np.minimum(lo, 1e3), np.minimum(hi, 1e3), color=color,
                                 alpha=0.2)
             ax.set_yscale('log')
             ax.set_title(kind)
-            ax.set_xlabel('parameter change [%]')
+            ax.set_xlabel('temperature rise in the run [K]' if level_unit(kind) == 'K'
+                          else 'parameter change [%]')
             ax.grid(True, which='both', alpha=0.3)
         axes[0][0].set_ylabel('alpha RMS [deg] (median, 10-90 %)')
         axes[0][0].legend(fontsize=8)

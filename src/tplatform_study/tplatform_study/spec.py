@@ -4,7 +4,7 @@ A study file is a ROS 2 parameter file with a ``/**/robustness`` section, like e
 parameter file of the project, so the same declaration (:data:`STUDY_PARAMS`: name, unit,
 default, range, meaning) checks it and writes the commented example
 ``config/study/robustness.yaml``. Relative spreads and drift levels are fractions
-(0.03 = 3 %).
+(0.03 = 3 %); a warming is its temperature rise [K].
 """
 from __future__ import annotations
 
@@ -19,8 +19,11 @@ from tplatform_core.paths import resolve_platform_file
 
 #: Scenarios a study can evaluate (the committed bags' scenarios but the calibration run).
 STUDY_SCENARIOS = ('modulated_sine', 'steps', 'stairs', 'manual_pushing')
-#: Groups of plant parameters changed between calibration and use (see :mod:`.units`).
-DRIFT_KINDS = ('kinematic', 'dynamic', 'elastic', 'dielectric')
+#: Kinds of drift (see :mod:`.units`): groups of plant parameters changed between
+#: calibration and use, and a warming of the DEAs during the use runs.
+DRIFT_KINDS = ('kinematic', 'dynamic', 'elastic', 'dielectric', 'warming')
+#: The drift kind whose levels are temperature rises [K] (``warming_rises``).
+WARMING = 'warming'
 CALIBRATION_MODES = ('per_unit', 'shared')
 
 STUDY_PARAMS = ParamTable('robustness', (
@@ -55,15 +58,23 @@ STUDY_PARAMS = ParamTable('robustness', (
               'case', item=str, choices=STUDY_SCENARIOS),
     ParamSpec('duration', 0.0, 's', 'simulated time of each evaluation scenario (0: one pass '
               'of the scenario)', low=0.0, high=3600.0),
-    ParamSpec('drift_kinds', DRIFT_KINDS, '-', 'parameter groups changed between calibration '
-              'and use, one case per kind and level (kinematic, the parameters of l_DE(q) (3): '
-              'a_j, b_j, v_j, w_j, b_top, l_cr,j; dynamic, those of (8)-(12) only: C_hj, eta_j, '
-              'd_x, d_y, d_alpha; elastic: C_hj; dielectric: epsilon_r,j); the unchanged case '
-              'is always evaluated', item=str,
+    ParamSpec('drift_kinds', DRIFT_KINDS, '-', 'drifts, one case per kind and level: parameter '
+              'groups changed between calibration and use (kinematic, the parameters of l_DE(q) '
+              '(3): a_j, b_j, v_j, w_j, b_top, l_cr,j; dynamic, those of (8)-(12) only: C_hj, '
+              'eta_j, d_x, d_y, d_alpha; elastic: C_hj; dielectric: epsilon_r,j; levels: '
+              'drift_levels), and warming: the DEAs warm up during each use run, moving '
+              'epsilon_r,j and C_hj by the plant\'s temperature coefficients (levels: '
+              'warming_rises); the unchanged case is always evaluated', item=str,
               choices=DRIFT_KINDS),
-    ParamSpec('drift_levels', (0.05, 0.1), '-', 'sizes of the change: each parameter of '
-              'the group is scaled by 1 +- level, the sign drawn per parameter and unit',
+    ParamSpec('drift_levels', (0.05, 0.1), '-', 'sizes of the parameter changes: each parameter '
+              'of the group is scaled by 1 +- level, the sign drawn per parameter and unit',
               low=0.0, high=0.5),
+    ParamSpec('warming_rises', (5.0, 10.0), 'K', 'warming cases: the temperature rise of the '
+              'DEAs during a use run, Delta T (t) = rise (1 - e^{-t/tau}) from the calibration\'s '
+              'temperature (the plant\'s temperature effect; the calibration run keeps the '
+              'plant file\'s own)', low=0.0, high=30.0),
+    ParamSpec('warming_time_constant', 5.0, 's', 'warming cases: tau of the rise (short against '
+              'a scenario, so that the rise happens within the run)', low=1.0, high=1.0e5),
     ParamSpec('keep_bags', False, '-', 'also write every simulated run as a bag into the unit\'s '
               'folder (about 6 MB each; the evaluation reads the simulation from memory either '
               'way); false: only the calibration run is a bag, deleted once calibrated'),
@@ -104,16 +115,30 @@ class StudySpec:
 
 
 def drift_cases(values: dict[str, Any]) -> list[tuple[str, float]]:
-    """(kind, level) of every drift case of a study, the unchanged case ('none', 0.0) first."""
+    """(kind, level) of every drift case of a study, the unchanged case ('none', 0.0) first;
+    a warming's level is its rise [K], the other kinds' a fraction."""
     out = [('none', 0.0)]
-    out += [(kind, float(level)) for kind in values['drift_kinds']
-            for level in values['drift_levels'] if level > 0.0]
+    for kind in values['drift_kinds']:
+        levels = values['warming_rises'] if kind == WARMING else values['drift_levels']
+        out += [(kind, float(level)) for level in levels if level > 0.0]
     return out
 
 
 def case_name(kind: str, level: float) -> str:
-    """Folder and table name of a drift case: 'none', 'dynamic_5%'."""
-    return 'none' if kind == 'none' else f'{kind}_{level * 100:g}%'
+    """Folder and table name of a drift case: 'none', 'dynamic_5%', 'warming_10K'."""
+    if kind == 'none':
+        return 'none'
+    return f'{kind}_{level:g}K' if kind == WARMING else f'{kind}_{level * 100:g}%'
+
+
+def level_in_display_units(kind: str, level: float) -> float:
+    """A case's level as its tables and figures give it: K for a warming, else percent."""
+    return level if kind == WARMING else 100.0 * level
+
+
+def level_unit(kind: str) -> str:
+    """Unit of :func:`level_in_display_units`."""
+    return 'K' if kind == WARMING else '%'
 
 
 def study_from_values(values: dict[str, Any], source: str = 'values') -> StudySpec:

@@ -25,7 +25,7 @@ from typing import Any
 import yaml
 
 from tplatform_study.spec import STUDY_SCENARIOS, case_name, drift_cases
-from tplatform_study.units import draw_unit, drift_factors, read_plant_mapping, scale_plant
+from tplatform_study.units import case_plant, draw_unit, drift_factors, read_plant_mapping
 
 #: Table I's filters, calibrated per unit.
 FILTERS = ('EKF3', 'EKF2')
@@ -176,18 +176,18 @@ def run_unit(task: UnitTask) -> dict[str, Any]:
         for number, (kind, level) in enumerate(drift_cases(study)):
             name = case_name(kind, level)
             factors = drift_factors(draw.plant, study, task.index, kind, level, number)
-            case_plant = _write_plant(folder / 'plants' / f'{name}.yaml',
-                                      scale_plant(draw.plant, factors),
+            plant_file = _write_plant(folder / 'plants' / f'{name}.yaml',
+                                      case_plant(draw.plant, study, kind, level, factors),
                                       f'unit {task.index}, drift case {name}')
             t0 = time.perf_counter()
             recs = []
             for s in scenarios:
                 seed = noise_seed(study, task.index, 1 + STUDY_SCENARIOS.index(s))
                 if study['keep_bags']:
-                    _simulate_bag(case_plant, s, seed, float(study['duration']),
+                    _simulate_bag(plant_file, s, seed, float(study['duration']),
                                   folder / 'bags' / name / s)
                 recs.append(simulate_recording(
-                    *_sim_values(case_plant, s, seed, float(study['duration'])), name=s))
+                    *_sim_values(plant_file, s, seed, float(study['duration'])), name=s))
             t1 = time.perf_counter()
             run = evaluate_recordings(recs, inputs, labels=labels, log=log)
             timing['simulate_s'] += t1 - t0

@@ -16,6 +16,12 @@ subsets, *elastic* (C_hj: softening, temperature), and *dielectric* (epsilon_r,j
 temperature; it moves the capacitance at a given length, so it acts on the sensing, through
 the length map (25), not on the mechanics).
 
+A *warming* case changes no parameter: the DEAs warm up during each use run by the case's
+rise (the plant's temperature effect, ``plant_effects`` of the plant file), so epsilon_r,j
+and C_hj drift within the run by the plant's temperature coefficients, as the paper's
+future-work temperature dependence would, where the calibration run stayed at the plant
+file's own (small) rise.
+
 Every draw comes from ``numpy.random.default_rng((seed, unit, stream))``: a unit's numbers
 do not depend on how many units a study has, in which order they run or on which worker.
 """
@@ -28,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from tplatform_core.params import load_yaml_text
+from tplatform_study.spec import WARMING
 
 #: Per-actuator keys of the plant file scaled by each spread setting.
 SPREAD_GROUPS: dict[str, tuple[str, ...]] = {
@@ -106,7 +113,7 @@ def drift_factors(plant: Mapping[str, Any], study: Mapping[str, Any], index: int
                   kind: str, level: float, case: int) -> dict[str, float]:
     """The factors ``1 +- level`` of drift case number ``case`` (kind, level) of unit
     ``index``; the signs are drawn from the unit's drift stream of that case."""
-    if kind == 'none' or level == 0.0:
+    if kind not in DRIFT_GROUPS or level == 0.0:    # the unchanged case, a warming
         return {}
     rng = _rng(study['seed'], index, _DRIFT_STREAM, case)
     factors = {}
@@ -115,6 +122,20 @@ def drift_factors(plant: Mapping[str, Any], study: Mapping[str, Any], index: int
             sign = 1.0 if rng.random() < 0.5 else -1.0
             factors[slot] = 1.0 + sign * float(level)
     return factors
+
+
+def case_plant(plant: Mapping[str, Any], study: Mapping[str, Any], kind: str, level: float,
+               factors: Mapping[str, float]) -> dict[str, Any]:
+    """The plant mapping of a drift case: ``plant`` scaled by ``factors``
+    (:func:`drift_factors`), and for a warming of ``level`` [K] its temperature effect set
+    to that rise with the study's time constant (the effect switched on)."""
+    out = scale_plant(plant, factors)
+    if kind == WARMING and level > 0.0:
+        effects = dict(out.get('plant_effects') or {})
+        effects.update(temperature_enabled=True, temperature_rise=float(level),
+                       temperature_time_constant=float(study['warming_time_constant']))
+        out['plant_effects'] = effects
+    return out
 
 
 def read_plant_mapping(text: str) -> dict[str, Any]:
