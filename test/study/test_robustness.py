@@ -135,6 +135,13 @@ def test_a_warming_case_warms_the_use_run_by_its_rise_and_changes_no_parameter(t
     assert sim.p[P_INDEX['epsilon_r_1']] == pytest.approx(
         eps * (1.0 + effects['permittivity_temperature_coefficient'] * rise), rel=1e-5)
     assert sim.p[P_INDEX['epsilon_r_1']] != pytest.approx(eps, rel=1e-3)
+    # on the ideal plant (no plant_effects section) the warming is its only effect
+    ideal = read_plant_mapping((ROOT / 'config/platform/plant_ideal.yaml').read_text())
+    assert 'plant_effects' not in ideal
+    path = tmp_path / 'ideal_warming.yaml'
+    path.write_text(yaml.safe_dump(case_plant(ideal, study, 'warming', 10.0, {})))
+    on = [k for k, v in load_plant_effects(path).values.items() if k.endswith('_enabled') and v]
+    assert on == ['temperature_enabled']
 
 
 def test_an_output_folder_of_another_study_is_refused(tmp_path):

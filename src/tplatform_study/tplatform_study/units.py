@@ -128,10 +128,15 @@ def case_plant(plant: Mapping[str, Any], study: Mapping[str, Any], kind: str, le
                factors: Mapping[str, float]) -> dict[str, Any]:
     """The plant mapping of a drift case: ``plant`` scaled by ``factors``
     (:func:`drift_factors`), and for a warming of ``level`` [K] its temperature effect set
-    to that rise with the study's time constant (the effect switched on)."""
+    to that rise with the study's time constant (the effect switched on; a plant without a
+    ``plant_effects`` section, the ideal one, keeps every other effect off)."""
     out = scale_plant(plant, factors)
     if kind == WARMING and level > 0.0:
-        effects = dict(out.get('plant_effects') or {})
+        section = out.get('plant_effects')
+        if section is None:
+            from tplatform_hw_sim.effects import PLANT_EFFECT_PARAMS  # noqa: PLC0415
+            section = {k: False for k in PLANT_EFFECT_PARAMS.defaults() if k.endswith('_enabled')}
+        effects = dict(section)
         effects.update(temperature_enabled=True, temperature_rise=float(level),
                        temperature_time_constant=float(study['warming_time_constant']))
         out['plant_effects'] = effects
