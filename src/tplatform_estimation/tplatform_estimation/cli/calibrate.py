@@ -26,7 +26,7 @@ Steps 5 and 6 tune by default Table I's EKF3 Rosenbrock and EKF2 RK4 at 1 kHz (w
 nodes run by default, evaluate and a robustness study use) and the 400 Hz tunings they
 start from. --standard-set: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz and
 EKF3 x rosenbrock at the same rates, so that Fig. 8 runs on calibrated noise everywhere
-(fig8 tunes a configuration the calibration lacks itself, and says so);
+(benchmark tunes a configuration the calibration lacks itself, and says so);
 --models/--integrators/--rates: a part of that set. Table I's noise is the same either way.
 Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
 length_map.yaml, platform_identified.yaml, noise_tuning.yaml, estimator_noise.yaml (read by
