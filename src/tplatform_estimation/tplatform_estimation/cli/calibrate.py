@@ -27,7 +27,8 @@ nodes run by default, evaluate and a robustness study use) and the 400 Hz tuning
 start from. --standard-set: EKF2 and EKF3 x fwe, rk4, rk45 x 400, 1000, 3200, 25600 Hz and
 EKF3 x rosenbrock at the same rates, so that Fig. 8 runs on calibrated noise everywhere
 (benchmark tunes a configuration the calibration lacks itself, and says so);
---models/--integrators/--rates: a part of that set. Table I's noise is the same either way.
+--models/--integrators/--rates: a part of that set. Either way Table I's configurations
+start their tuning from their own 400 Hz tunings.
 Outputs: step<k>_<name>.yaml (result, fit quality, date, bag name and SHA-256),
 length_map.yaml, platform_identified.yaml, noise_tuning.yaml, estimator_noise.yaml (read by
 pose_estimator and evaluate).
