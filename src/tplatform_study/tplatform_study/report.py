@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from tplatform_study.spec import level_in_display_units, level_unit
+from tplatform_study.spec import level_in_display_units, level_scale
 from tplatform_study.unit_run import ESTIMATORS
 
 #: An alpha RMS error [deg] above which a run counts as a breakdown of its estimator.
@@ -207,8 +207,7 @@ def write_figures(results: Sequence[dict[str, Any]], out: Path) -> list[Path]:
                                 alpha=0.2)
             ax.set_yscale('log')
             ax.set_title(kind)
-            ax.set_xlabel('temperature rise in the run [K]' if level_unit(kind) == 'K'
-                          else 'parameter change [%]')
+            ax.set_xlabel(level_scale(kind).axis_label)
             ax.grid(True, which='both', alpha=0.3)
         axes[0][0].set_ylabel('alpha RMS [deg] (median, 10-90 %)')
         axes[0][0].legend(fontsize=8)

@@ -24,6 +24,26 @@ STUDY_SCENARIOS = ('modulated_sine', 'steps', 'stairs', 'manual_pushing')
 DRIFT_KINDS = ('kinematic', 'dynamic', 'elastic', 'dielectric', 'warming')
 #: The drift kind whose levels are temperature rises [K] (``warming_rises``).
 WARMING = 'warming'
+
+
+@dataclass(frozen=True)
+class LevelScale:
+    """How a drift kind's levels are given: the study setting that lists them, and the unit,
+    factor and axis label of their display in tables and figures."""
+
+    setting: str
+    unit: str
+    display_factor: float
+    axis_label: str
+
+
+PARAMETER_CHANGE = LevelScale('drift_levels', '%', 100.0, 'parameter change [%]')
+#: Per drift kind, when not :data:`PARAMETER_CHANGE` (a fraction shown in percent).
+LEVEL_SCALES = {WARMING: LevelScale('warming_rises', 'K', 1.0, 'temperature rise in the run [K]')}
+
+
+def level_scale(kind: str) -> LevelScale:
+    return LEVEL_SCALES.get(kind, PARAMETER_CHANGE)
 CALIBRATION_MODES = ('per_unit', 'shared')
 
 STUDY_PARAMS = ParamTable('robustness', (
@@ -119,8 +139,8 @@ def drift_cases(values: dict[str, Any]) -> list[tuple[str, float]]:
     a warming's level is its rise [K], the other kinds' a fraction."""
     out = [('none', 0.0)]
     for kind in values['drift_kinds']:
-        levels = values['warming_rises'] if kind == WARMING else values['drift_levels']
-        out += [(kind, float(level)) for level in levels if level > 0.0]
+        out += [(kind, float(level)) for level in values[level_scale(kind).setting]
+                if level > 0.0]
     return out
 
 
@@ -128,17 +148,12 @@ def case_name(kind: str, level: float) -> str:
     """Folder and table name of a drift case: 'none', 'dynamic_5%', 'warming_10K'."""
     if kind == 'none':
         return 'none'
-    return f'{kind}_{level:g}K' if kind == WARMING else f'{kind}_{level * 100:g}%'
+    return f'{kind}_{level_in_display_units(kind, level):g}{level_scale(kind).unit}'
 
 
 def level_in_display_units(kind: str, level: float) -> float:
     """A case's level as its tables and figures give it: K for a warming, else percent."""
-    return level if kind == WARMING else 100.0 * level
-
-
-def level_unit(kind: str) -> str:
-    """Unit of :func:`level_in_display_units`."""
-    return 'K' if kind == WARMING else '%'
+    return level_scale(kind).display_factor * level
 
 
 def study_from_values(values: dict[str, Any], source: str = 'values') -> StudySpec:
