@@ -132,3 +132,52 @@ def test_async_callbacks_and_shutdown(rclpy_context):
         pass
     assert not ctx.ok() and time.monotonic() - start < DEADLINE
     node.destroy_node()
+
+
+def test_one_shot_timers_become_steady_deadlines_that_arming_does_not_reset(node, executor):
+    """The executor claims a node's OneShotTimers: arming sets a due time (the rcl timer,
+    whose reset would wake the wait at once, stays cancelled), the wait ends by the earliest
+    due time, and a deadline fires once, after the messages of its wake-up."""
+    from tplatform_core.ros.diagnostics import OneShotTimer
+
+    fired = []
+    timer = OneShotTimer(node, lambda: fired.append(executor.wakeups), 0.05)
+    executor.spin_once(timeout_sec=0.0)           # the plan is built: the timer claimed
+    assert timer.claimed and timer.due == float('inf')
+    for _ in range(5):                            # re-armed as every input message does
+        timer.arm(0.05)
+        assert timer._timer.is_canceled()         # noqa: SLF001 - no rcl reset, no wake-up
+        executor.spin_once(timeout_sec=0.0)
+    assert not fired
+    armed_at = time.monotonic()
+    timer.arm(0.05)
+    # one long wait: it ends at the due time, not at its own timeout
+    executor.spin_once(timeout_sec=DEADLINE)
+    spin_until(executor, lambda: fired)
+    assert time.monotonic() - armed_at >= 0.05
+    assert len(fired) == 1 and timer.due == float('inf') and timer.timeout == 0.05
+    for _ in range(3):
+        executor.spin_once(timeout_sec=0.0)
+    assert len(fired) == 1                        # disarmed until the next arm
+
+
+def test_under_use_sim_time_a_one_shot_timer_stays_an_rcl_timer(rclpy_context):
+    from rclpy.parameter import Parameter
+
+    from tplatform_core.ros.diagnostics import OneShotTimer
+    from tplatform_core.ros.executor import LeanExecutor
+
+    node = rclpy_context.create_node('lean_sim_time_test', parameter_overrides=[
+        Parameter('use_sim_time', Parameter.Type.BOOL, True)])
+    ex = LeanExecutor(waitable_poll_period=3600.0)
+    ex.add_node(node)
+    try:
+        timer = OneShotTimer(node, lambda: None, 0.05)
+        ex.spin_once(timeout_sec=0.0)
+        # its countdown must follow the ROS clock that /clock drives, not the steady clock
+        assert not timer.claimed
+        timer.arm(0.05)
+        assert not timer._timer.is_canceled()     # noqa: SLF001 - the rcl timer runs
+    finally:
+        ex.remove_node(node)
+        node.destroy_node()

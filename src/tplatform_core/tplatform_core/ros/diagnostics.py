@@ -394,32 +394,73 @@ class DiagnosticsReporter:
             self.publish(event=True)
 
 
+#: The attribute of a node that lists its OneShotTimers, for an executor that fires them
+#: itself (tplatform_core.ros.executor.LeanExecutor).
+STEADY_DEADLINES = '_steady_deadlines'
+
+
 class OneShotTimer:
     """A timer that fires once ``timeout`` [s] after it was last armed (re-armed by every
-    input message); firing disarms it until the next ``arm``."""
+    input message); firing disarms it until the next ``arm``.
+
+    It is an rcl timer on the node's clock, unless an executor that fires deadlines itself
+    :meth:`claim`\ s it: then arming is an assignment of ``due`` on the steady clock
+    (time.monotonic) and the executor bounds its wait by it. Resetting an rcl timer wakes
+    every wait set that holds it (rcl triggers the timer's guard condition), so an input that
+    re-arms the timer would cost a second wake-up per message.
+    """
 
     def __init__(self, node: Any, callback: Callable[[], None], timeout: float) -> None:
         self._node = node
         self._callback = callback
+        self._timeout = float(timeout)
         self._timer = node.create_timer(timeout, self._fire, autostart=False)
+        #: [s] on time.monotonic when claimed and armed, else inf
+        self.due = math.inf
+        self.claimed = False
+        node.__dict__.setdefault(STEADY_DEADLINES, []).append(self)
 
     @property
     def timeout(self) -> float:
         """The armed timeout [s]."""
-        return self._timer.timer_period_ns * 1e-9
+        return self._timeout if self.claimed else self._timer.timer_period_ns * 1e-9
+
+    def claim(self) -> bool:
+        """For an executor that fires :attr:`due` itself (it then calls :meth:`fire`): True,
+        and the rcl timer is cancelled for good, unless the node's clock is a ROS clock that
+        /clock drives (use_sim_time): the timer must then follow that clock, and stays."""
+        if getattr(self._node.get_clock(), 'ros_time_is_active', False):
+            return False
+        if not self.claimed:
+            self.claimed = True
+            self._timeout = self._timer.timer_period_ns * 1e-9
+            if not self._timer.is_canceled():          # armed: the countdown carries over
+                left = self._timer.time_until_next_call()
+                self.due = time.monotonic() + (left or 0) * 1e-9
+            self._timer.cancel()
+        return True
 
     def arm(self, timeout: float, tolerance: float = 0.0) -> None:
-        """Restart the countdown; the timer is rebuilt only if ``timeout`` [s] differs from
-        the current one by more than ``tolerance`` (relative), since a rebuild costs more
-        than a reset on the 1 kHz path."""
-        if abs(self._timer.timer_period_ns - timeout * 1e9) > max(tolerance * timeout * 1e9, 1.0):
+        """Restart the countdown of ``timeout`` [s]. As an rcl timer, it is rebuilt only if
+        ``timeout`` differs from the current one by more than ``tolerance`` (relative),
+        since a rebuild costs more than a reset on the 1 kHz path."""
+        if self.claimed:
+            self._timeout = float(timeout)
+            self.due = time.monotonic() + self._timeout
+        elif abs(self._timer.timer_period_ns - timeout * 1e9) > max(tolerance * timeout * 1e9, 1.0):
             self._node.destroy_timer(self._timer)
             self._timer = self._node.create_timer(timeout, self._fire)
         else:
             self._timer.reset()
 
     def cancel(self) -> None:
+        self.due = math.inf
         self._timer.cancel()
+
+    def fire(self) -> None:
+        """Disarm and run the callback (the claiming executor's call when ``due`` passed)."""
+        self.due = math.inf
+        self._callback()
 
     def _fire(self) -> None:
         self._timer.cancel()

@@ -15,6 +15,12 @@ machinery, unchanged. Waitables are not in the lean wait set (each costs a Pytho
 wake-up): they are polled every ``waitable_poll_period`` seconds, so a QoS-incompatibility
 event is reported at most that late.
 
+Steady deadlines: a node's :class:`~tplatform_core.ros.diagnostics.OneShotTimer`\ s (the
+staleness timeouts that every input message re-arms) are claimed by the executor, which
+bounds each wait by the earliest and fires those due after the wait's messages are handled.
+Re-arming one is then an assignment; re-arming an rcl timer would wake the wait at once, a
+second wake-up for every message.
+
 Single-threaded semantics are rclpy's: one callback at a time, in this thread.
 """
 from __future__ import annotations
@@ -27,6 +33,8 @@ from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.executors import (ExternalShutdownException, ShutdownException,
                              SingleThreadedExecutor, TimeoutException)
 from rclpy.subscription import Subscription
+
+from tplatform_core.ros.diagnostics import STEADY_DEADLINES
 
 #: Messages a ready subscription hands its callback per wake-up at most (20 ms of a 1 kHz
 #: stream): a node behind pays one wait per batch, and its timers still run between batches.
@@ -67,6 +75,9 @@ class _Plan:
         # direct dispatch: handle pointer -> entity
         self.subscriptions = {s.handle.pointer: s for s in subs if _is_plain(s.callback)}
         self.timers = {t.handle.pointer: t for t in timers if _is_plain(t.callback)}
+        # steady deadlines of the nodes (OneShotTimer.claim: not under use_sim_time)
+        self.deadlines = [d for node in nodes for d in node.__dict__.get(STEADY_DEADLINES, ())
+                          if d.claim()]
         # anything else ready means rclpy's machinery has work
         self.standard_subscriptions = {s.handle.pointer for s in subs} - set(self.subscriptions)
         self.node_guards = {g.handle.pointer: g for g in guards}
@@ -103,7 +114,8 @@ class LeanExecutor(SingleThreadedExecutor):
         for node in nodes:
             out.append(id(node))
             for group in (node._subscriptions, node._timers, node._services,   # noqa: SLF001
-                          node._clients, node._guards):                       # noqa: SLF001
+                          node._clients, node._guards,                        # noqa: SLF001
+                          node.__dict__.get(STEADY_DEADLINES, ())):
                 out.append(len(group))
                 out.extend(map(id, group))
         return tuple(out)
@@ -152,6 +164,9 @@ class LeanExecutor(SingleThreadedExecutor):
         wait_s = self._next_poll - now
         if timeout_sec is not None and 0.0 <= timeout_sec < wait_s:
             wait_s = timeout_sec
+        for deadline in plan.deadlines:
+            if deadline.due - now < wait_s:
+                wait_s = deadline.due - now
         ws = plan.wait_set
         ws.clear_entities()
         for add, handle in plan.fill:
@@ -184,6 +199,12 @@ class LeanExecutor(SingleThreadedExecutor):
                 standard = True
         if standard or ws.get_ready_entities('service') or ws.get_ready_entities('client'):
             self._standard_dispatch()
+        if plan.deadlines:
+            # after the messages of this wake-up: one that came in time has re-armed its own
+            now = time.monotonic()
+            for deadline in plan.deadlines:
+                if deadline.due <= now:
+                    deadline.fire()
 
     def _pending_tasks(self) -> bool:
         """True when a task is still to run; drops the finished ones (rclpy's generator
