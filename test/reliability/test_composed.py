@@ -1,6 +1,6 @@
 """self_sensing: the RLS and the EKF composed in one process, as the launch file starts them
-with composed:=true. An outside listener that knows only standard messages receives the pose
-and both nodes' diagnostics; each node took its own parameters (the EKF's model, the RLS's
+with composed:=true. An outside listener receives the pose, the actuator states (which the
+EKF takes in process) and both nodes' diagnostics; each node took its own parameters (the EKF's model, the RLS's
 default forgetting factor); SIGINT stops the process cleanly; a bad parameter of either node
 stops it with the key named."""
 from __future__ import annotations
@@ -24,7 +24,7 @@ def test_composed_estimators_publish_report_and_stop_cleanly(rclpy_context, tmp_
 
     launch = load_launch(find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE,
                          {'scenario': 'steps', 'composed': 'true', 'model': 'EKF3'})
-    monitor = Monitor('composed_listener', topics=('pose', 'diagnostics'))
+    monitor = Monitor('composed_listener', topics=('actuator', 'pose', 'diagnostics'))
     runs = [start(action, tmp_path) for action in launch.nodes]
     composed = next(r for r in runs if r.action.executable == 'self_sensing')
     try:
@@ -32,7 +32,7 @@ def test_composed_estimators_publish_report_and_stop_cleanly(rclpy_context, tmp_
             dead = [r.node for r in runs if r.proc.poll() is not None]
             assert not dead, f'died: {dead}: ' + ' | '.join(_log(r)[-2000:] for r in runs)
             snap = monitor.snapshot()
-            return (len(snap.pose) >= 100
+            return (len(snap.pose) >= 100 and len(snap.actuator) >= 100
                     and statuses(snap.diagnostics, 'capacitance_estimator: input')
                     and statuses(snap.diagnostics, 'pose_estimator: filter'))
         assert monitor.wait_for(up, START_DEADLINE), 'no poses and reports: ' + _log(composed)[-3000:]
@@ -40,6 +40,8 @@ def test_composed_estimators_publish_report_and_stop_cleanly(rclpy_context, tmp_
         # each node read its own section and its own -p NODE:KEY arguments
         assert 'estimating [q; q_dot] with EKF3, rosenbrock' in text, text[-3000:]
         assert 'lambda = 0.92' in text, text[-3000:]
+        # the EKF takes the RLS's states in process; they still reach DDS (this listener)
+        assert 'input /tplatform/actuator_state (in process)' in text, text[-3000:]
         snap = monitor.snapshot()
         stamps = [p[1] for p in snap.pose]
         assert stamps == sorted(stamps) and len(set(stamps)) == len(stamps)

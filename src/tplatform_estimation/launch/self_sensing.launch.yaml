@@ -26,7 +26,8 @@ launch:
     default: "false"
     description: >-
       true: capacitance_estimator and pose_estimator run in one process (self_sensing, one
-      executor: less CPU); false: each in its own process (a node can be restarted alone)
+      executor, the actuator states handed over in process: less CPU); false: each in its own
+      process (a node can be restarted alone)
 - arg:
     name: record
     default: "false"

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import sys
 import time
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -59,6 +60,7 @@ from tplatform_estimation.rls import (CAPACITANCE_ESTIMATOR_PARAMS, BlockResult,
                                       LengthMap, LengthMapError)
 from tplatform_estimation.rls.parameters import NODE_NAME
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.intra_process import IntraProcess
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NodeDiagnostics, NumericsTimer,
                                             OneShotTimer, PeriodSummary, StaleWatch, key_values)
 from tplatform_core.ros.node_time import NodeTime
@@ -101,7 +103,9 @@ def resolve_length_map_path(value: str) -> tuple[Path | None, str]:
 class CapacitanceEstimatorNode(Node):
     """Thin adapter: ElectricalSamples -> CapacitanceEstimator.process_block -> ActuatorState."""
 
-    def __init__(self) -> None:
+    def __init__(self, intra_process: IntraProcess | None = None) -> None:
+        """``intra_process``: the bus of a process that composes this node with the
+        pose_estimator (self_sensing): the states also go to it in process."""
         super().__init__(NODE_NAME)
         self._params = DeclaredParameters(self, CAPACITANCE_ESTIMATOR_PARAMS, self._on_change)
         # Cross-parameter checks (Nyquist, ordered ranges, bounds): refuse a bad start ...
@@ -116,9 +120,12 @@ class CapacitanceEstimatorNode(Node):
 
         # QoS overridable by parameters (qos_overrides.<resolved name>.publisher.*) so that a
         # bag replay can run lossless into a reliable pose_estimator subscription
-        self._pub = self.create_publisher(
+        create_publisher = (self.create_publisher if intra_process is None else
+                            partial(intra_process.create_publisher, self))
+        self._pub = create_publisher(
             ActuatorState, topics.ACTUATOR_STATE, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
+        self._local_out = None if intra_process is None else self._pub
         # raw: the block is read from its CDR bytes into the buffers below (tplatform_core.cdr),
         # and the state is published from a template's bytes; no message objects per block
         self._sub = self.create_subscription(
@@ -206,7 +213,13 @@ class CapacitanceEstimatorNode(Node):
         self._diagnostics.report_if_due()
 
     def _on_samples(self, data: bytes) -> None:
-        """One ElectricalSamples block, as its serialized (CDR) bytes."""
+        """One ElectricalSamples block, as its serialized (CDR) bytes; then the state goes
+        to the in-process subscriptions (composed), once this node's work is counted."""
+        self._handle_block(data)
+        if self._local_out is not None:
+            self._local_out.deliver()
+
+    def _handle_block(self, data: bytes) -> None:
         t0 = time.perf_counter()
         diag = self._diagnostics.state
         try:

@@ -83,6 +83,7 @@ from tplatform_estimation.ekf.estimator import Estimate, EstimatorStatus, PoseEs
 from tplatform_estimation.nodes.frame_outputs import FrameOutputs
 from tplatform_core.params import ParameterError, Value
 from tplatform_core.ros.cli import run_node
+from tplatform_core.ros.intra_process import IntraProcess, LocalSubscription
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, InputPeriod, NumericsTimer,
                                             NodeDiagnostics, OneShotTimer, PeriodSummary,
                                             StaleWatch, key_values)
@@ -123,7 +124,10 @@ STATUS_COUNTERS = {
 class PoseEstimatorNode(Node):
     """Thin adapter: ActuatorState -> PoseEstimator.step -> PlatformState, pose, twist."""
 
-    def __init__(self) -> None:
+    def __init__(self, intra_process: IntraProcess | None = None) -> None:
+        """``intra_process``: the bus of a process that composes this node with the
+        capacitance_estimator (self_sensing): the actuator states come from it in process,
+        not from DDS."""
         super().__init__(NODE_NAME)
         self._params = DeclaredParameters(self, POSE_ESTIMATOR_PARAMS, self._on_change)
         self.add_on_set_parameters_callback(self._check_together)
@@ -159,11 +163,18 @@ class PoseEstimatorNode(Node):
         # QoS overridable by parameters (qos_overrides.<resolved name>.subscription.*, e.g.
         # qos_overrides./tplatform/actuator_state.subscription.reliability in the root
         # namespace) so that a bag replay can run lossless (reliable, deep queue)
-        # raw: read from its CDR bytes (tplatform_core.cdr), no message object per input
-        self._sub = self.create_subscription(
-            ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state,
-            QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
-            qos_overriding_options=QoSOverridingOptions.with_default_policies(), raw=True)
+        # raw: read from its CDR bytes (tplatform_core.cdr), no message object per input;
+        # composed with the RLS, its states are handed over in process (same bytes)
+        qos = QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT)
+        overrides = QoSOverridingOptions.with_default_policies()
+        if intra_process is None:
+            self._sub = self.create_subscription(
+                ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state, qos,
+                qos_overriding_options=overrides, raw=True)
+        else:
+            self._sub = intra_process.create_subscription(
+                self, ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state, qos,
+                qos_overriding_options=overrides)
         self._input_topic = self._sub.topic_name     # resolved: for the log and /diagnostics
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
@@ -185,7 +196,9 @@ class PoseEstimatorNode(Node):
         self._fast_stale_timer = OneShotTimer(self, self._on_fast_stale,
                                               STALE_INPUT_PERIODS * self._input_period.period)
         self.get_logger().info(f'estimating [q; q_dot] with {self._resolved.describe()}; '
-                               f'input {self._input_topic}')
+                               f'input {self._input_topic}'
+                               + (' (in process)' if isinstance(self._sub, LocalSubscription)
+                                  else ''))
         self._log_warnings(self._resolved)
 
     # ---------------------------------------------------------------------- set-up
