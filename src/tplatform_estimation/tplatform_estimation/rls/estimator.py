@@ -415,7 +415,7 @@ class CapacitanceEstimator:
                     self._fstate, self._ring_dv2, self._ring_di2, self._ring_v, self._istate,
                     self._counts, self._out, tc, tr, tv, self._map_coeffs)
         invalid = self._counts[:, K.CT_INVALID]
-        if invalid.any():
+        if invalid[0] or invalid[1]:
             faults |= _F.INVALID_SAMPLE
             messages.append(f'non-finite or absurd samples skipped: actuator 1: {invalid[0]}, '
                             f'actuator 2: {invalid[1]}; sample pair restarted after each')
@@ -510,12 +510,15 @@ class CapacitanceEstimator:
 
     def _result(self, accepted: bool, faults: InputFault, messages: list[str],
                 lost: int) -> BlockResult:
-        out = self._out
+        # one copy of the output rows (transposed: each quantity's two actuators contiguous);
+        # the result's arrays are rows of it, so no later block changes them
+        out = self._out.T.copy()
         if accepted:
-            status = (_STATUS[int(out[0, K.OUT_STATUS])], _STATUS[int(out[1, K.OUT_STATUS])])
-            valid = out[:, K.OUT_VALID] > 0.5
-            updates = self._counts[:, K.CT_UPDATES].copy()
-            invalid = self._counts[:, K.CT_INVALID].copy()
+            status = (_STATUS[int(out[K.OUT_STATUS, 0])], _STATUS[int(out[K.OUT_STATUS, 1])])
+            valid = out[K.OUT_VALID] > 0.5
+            counts = self._counts.T.copy()
+            updates = counts[K.CT_UPDATES]
+            invalid = counts[K.CT_INVALID]
         else:
             status = (ChannelStatus.NO_DATA, ChannelStatus.NO_DATA)
             valid = np.zeros(2, dtype=np.bool_)
@@ -525,12 +528,12 @@ class CapacitanceEstimator:
             accepted=accepted,
             last_sequence=self._sequence.last_sequence,
             stamp_ns=self._sequence.last_out_stamp_ns,
-            capacitance=out[:, K.OUT_C].copy(),
-            resistance=out[:, K.OUT_R].copy(),
-            length=out[:, K.OUT_LENGTH].copy(),
-            drive_voltage=out[:, K.OUT_DRIVE].copy(),
-            excitation_amplitude=out[:, K.OUT_EXC_V].copy(),
-            excitation_current=out[:, K.OUT_EXC_I].copy(),
+            capacitance=out[K.OUT_C],
+            resistance=out[K.OUT_R],
+            length=out[K.OUT_LENGTH],
+            drive_voltage=out[K.OUT_DRIVE],
+            excitation_amplitude=out[K.OUT_EXC_V],
+            excitation_current=out[K.OUT_EXC_I],
             valid=valid,
             faults=faults,
             channel_status=status,
@@ -538,5 +541,5 @@ class CapacitanceEstimator:
             updates=updates,
             invalid_samples=invalid,
             lost_samples=lost,
-            covariance_max_eig=out[:, K.OUT_P_MAX_EIG].copy(),
+            covariance_max_eig=out[K.OUT_P_MAX_EIG],
         )
