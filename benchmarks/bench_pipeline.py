@@ -2,9 +2,9 @@
 """Cost and latency of the live pipeline as users start it: the launch file's processes.
 
 Starts the nodes of the installed self_sensing.launch.yaml (amplifier_sim,
-capacitance_estimator, pose_estimator and, unless --no-record, the recorder) as separate
-processes, exactly as ``./tplatform demo`` and ``ros2 launch`` do (with --composed the RLS
-and the EKF in one process, the launch file's composed:=true), plus an outside listener
+capacitance_estimator and pose_estimator, by default composed in one process, and, unless
+--no-record, the recorder), exactly as ``./tplatform demo`` and ``ros2 launch`` do
+(--separate: the RLS and the EKF in processes of their own, composed:=false), plus an outside listener
 (benchmarks/pipeline_probe.py) that knows only standard messages. After a warm-up it
 measures for --duration seconds and prints, from one run:
 
@@ -24,7 +24,7 @@ three nodes <= 0.6 core, recorder <= 0.2 core, latency p50 <= 1.5 ms and p99 <= 
 Examples:
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 600
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 60 --no-record --model EKF3
-    ./tplatform exec python benchmarks/bench_pipeline.py --duration 120 --no-record --composed
+    ./tplatform exec python benchmarks/bench_pipeline.py --duration 120 --no-record --separate
     ./tplatform exec python benchmarks/bench_pipeline.py --duration 60 --record-reliability best_effort
 """
 from __future__ import annotations
@@ -44,6 +44,7 @@ from pipeline_probe import NS, STAMP
 from tplatform_core import topics
 from tplatform_estimation.cli.demo import LAUNCH_FILE, node_environment, start, stop
 from tplatform_estimation.launch_yaml import LaunchError, find_package_share, load_launch
+from tplatform_estimation.nodes import held_nodes
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / 'tools'))   # the live-run harness: its bag figures
@@ -51,8 +52,6 @@ NODES = ('amplifier_sim', 'capacitance_estimator', 'pose_estimator')
 NODE_STATUS = {'amplifier_sim': 'amplifier_sim: driver',
                'capacitance_estimator': 'capacitance_estimator: input /tplatform/electrical',
                'pose_estimator': 'pose_estimator: filter'}
-#: The nodes of a process that composes several (the launch file's composed:=true).
-PROCESS_NODES = {'self_sensing': ('capacitance_estimator', 'pose_estimator')}
 #: The EKF's 1 kHz outputs, counted in the bag by their stamps.
 EKF_OUTPUTS = (topics.STATE_TOPIC, topics.POSE_TOPIC, topics.TWIST_TOPIC)
 GOAL_NODES_CORES = 0.6
@@ -116,8 +115,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--no-record', action='store_true', help='leave the recorder out')
     ap.add_argument('--record-reliability', choices=('publishers', 'best_effort'),
                     help="the recorder's reliability (default: the launch file's)")
-    ap.add_argument('--composed', action='store_true',
-                    help='the RLS and the EKF in one process (launch argument composed:=true)')
+    layout = ap.add_mutually_exclusive_group()
+    layout.add_argument('--composed', dest='composed', action='store_const', const='true',
+                        help='the RLS and the EKF in one process (launch argument '
+                             'composed:=true, the default of the launch file)')
+    layout.add_argument('--separate', dest='composed', action='store_const', const='false',
+                        help='the RLS and the EKF each in its own process (composed:=false)')
     ap.add_argument('--keep', type=Path, help='folder for logs, probe data and bag (default: temporary)')
     args = ap.parse_args(argv)
 
@@ -126,8 +129,8 @@ def main(argv: list[str] | None = None) -> int:
     bag = work / 'bag'
     path = find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE
     values = {'scenario': args.scenario, 'model': args.model, 'bag': str(bag)}
-    if args.composed:
-        values['composed'] = 'true'
+    if args.composed is not None:
+        values['composed'] = args.composed
     try:        # a launch file with a record argument: say it; one without always records
         record = {'record': 'false' if args.no_record else 'true'}
         if args.record_reliability:
@@ -177,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     three = 0.0
     for r in runs:
         share = (cpu1[r.node] - cpu0[r.node]) / wall
-        held = PROCESS_NODES.get(r.node, (r.node,))
+        held = held_nodes(r.action.executable, r.action.name)
         held_status = [NODE_STATUS[n] for n in held if n in NODE_STATUS]
         numerics = float('nan')
         if held_status:

@@ -60,6 +60,7 @@ from tplatform_hw_sim.parameters import load_values
 from tplatform_estimation.launch_yaml import find_package_share
 from tplatform_estimation.cli.demo import executable_path
 from tplatform_estimation.launch_yaml import load_launch
+from tplatform_estimation.nodes import held_nodes
 
 PROBE = Path(__file__).resolve().parent / 'live_accuracy_probe.py'
 LAUNCH_FILE = 'self_sensing.launch.yaml'
@@ -273,7 +274,14 @@ def launch_nodes(case: Case, workdir: Path, env: dict[str, str]) -> list[NodeRun
     runs = []
     for action in desc.nodes:
         name = action.name or action.executable
-        argv = [str(executable_path(action)), *action.ros_arguments(), *stream_args(case, name)]
+        extra: list[str] = []
+        held = held_nodes(action.executable, action.name)
+        for node in held:
+            args = stream_args(case, node)
+            if len(held) > 1:          # a composed process: -p NODE:KEY:=VALUE for each node
+                args = [a if a == '-p' else f'{node}:{a}' for a in args]
+            extra += args
+        argv = [str(executable_path(action)), *action.ros_arguments(), *extra]
         runs.append(NodeRun(name, argv, workdir / 'logs' / f'{name}.log', env))
     return runs
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import subprocess
 import time
+from pathlib import Path
 
 import psutil
 import pytest
@@ -39,6 +40,11 @@ def test_demo_node_environment(monkeypatch, given, expected):
     assert demo.node_environment()['ROS_AUTOMATIC_DISCOVERY_RANGE'] == expected
 
 
+#: The demo's processes: the simulator, the RLS and the EKF composed (the launch file's
+#: default), the recorder.
+PROCESSES = ('amplifier_sim', 'self_sensing', 'recorder')
+
+
 def test_every_process_of_the_demo_runs_localhost_only(tmp_path, spare_domain_id):
     """The real demo, started without the variable: every node process it starts (from the
     installed launch file) has ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST in its environment."""
@@ -50,13 +56,14 @@ def test_every_process_of_the_demo_runs_localhost_only(tmp_path, spare_domain_id
     seen: dict[str, str] = {}
     try:
         deadline = time.monotonic() + 300.0
-        while time.monotonic() < deadline and demo.poll() is None and len(seen) < 4:
+        while time.monotonic() < deadline and demo.poll() is None and len(seen) < len(PROCESSES):
             try:
                 for child in psutil.Process(demo.pid).children(recursive=True):
                     try:
-                        cmd = ' '.join(child.cmdline())
-                        name = next((n for n in ('amplifier_sim', 'capacitance_estimator',
-                                                 'pose_estimator', 'recorder') if f'/{n} ' in cmd + ' '), None)
+                        # the executable (a python script: its interpreter first), not an
+                        # argument (the recorder's output_prefix is bags/self_sensing)
+                        exe = {Path(a).name for a in child.cmdline()[:2]}
+                        name = next((n for n in PROCESSES if n in exe), None)
                         if name and name not in seen:
                             seen[name] = child.environ().get('ROS_AUTOMATIC_DISCOVERY_RANGE', '<unset>')
                     except (psutil.NoSuchProcess, psutil.AccessDenied):
@@ -70,6 +77,5 @@ def test_every_process_of_the_demo_runs_localhost_only(tmp_path, spare_domain_id
         except subprocess.TimeoutExpired:
             demo.kill()
             out, _ = demo.communicate()
-    assert set(seen) == {'amplifier_sim', 'capacitance_estimator', 'pose_estimator', 'recorder'}, \
-        (seen, out[-3000:])
+    assert set(seen) == set(PROCESSES), (seen, out[-3000:])
     assert set(seen.values()) == {'LOCALHOST'}, seen

@@ -2,10 +2,11 @@
 while the 1 kHz streams run (so some processes are inside a callback, a take or a publish).
 Every node must exit with code 0 and print no traceback, every time.
 
-The processes are the installed launch file's (simulator, RLS, EKF and, with record:=true, the
-recorder), started as ``./tplatform demo`` starts them. Each round waits until the EKF has
-published a valid estimate (its own log says so), then signals all of them at a moment drawn
-at random within the next 0.2 s."""
+The processes are the installed launch file's (simulator, the RLS and the EKF, composed in one
+process by default, and, with record:=true, the recorder), started as ``./tplatform demo``
+starts them; SIGTERM also with the RLS and the EKF in processes of their own (composed:=false).
+Each round waits until the EKF has published a valid estimate (its own log says so), then
+signals all of them at a moment drawn at random within the next 0.2 s."""
 from __future__ import annotations
 
 import random
@@ -22,7 +23,10 @@ EXIT_DEADLINE = 30.0        # [s] for every process to exit after the signal
 
 
 def _wait_valid(runs, deadline: float) -> None:
-    ekf = next(r for r in runs if r.action.executable == 'pose_estimator')
+    from tplatform_estimation.nodes import held_nodes
+
+    ekf = next(r for r in runs
+               if 'pose_estimator' in held_nodes(r.action.executable, r.action.name))
     end = time.monotonic() + deadline
     while time.monotonic() < end:
         dead = [r.node for r in runs if r.proc.poll() is not None]
@@ -74,12 +78,14 @@ def test_every_node_exits_cleanly_on_a_signal_to_all_at_once(sig, tmp_path):
 
     rng = random.Random(sig)
     rounds = ROUNDS if sig == signal.SIGINT else 3
+    composed = 'true' if sig == signal.SIGINT else 'false'     # the default, and apart
     failures = []
     for k in range(rounds):
         work = tmp_path / f'round_{k}'
         work.mkdir()
         launch = load_launch(find_package_share('tplatform_estimation') / 'launch' / LAUNCH_FILE,
-                             {'scenario': 'steps', 'record': 'true', 'bag': str(work / 'bag')})
+                             {'scenario': 'steps', 'record': 'true', 'bag': str(work / 'bag'),
+                              'composed': composed})
         runs = [start(action, work) for action in launch.nodes]
         try:
             _wait_valid(runs, START_DEADLINE)
@@ -96,4 +102,4 @@ def test_every_node_exits_cleanly_on_a_signal_to_all_at_once(sig, tmp_path):
                              {r.node: r.log.read_text(errors='replace')[-12000:] for r in runs
                               if codes[r.node] != 0 or r.node in tracebacks}))
     assert not failures, f'{len(failures)} of {rounds} rounds not clean: {failures}'
-    assert len(launch.nodes) == 4                 # the recorder was among them
+    assert [n.executable for n in launch.nodes][-1] == 'recorder'    # it was among them

@@ -27,10 +27,16 @@ def _file(tmp_path, text: str, name: str = 'x.launch.yaml'):
 # --------------------------------------------------------------------------- the installed file
 
 def test_launch_file_is_installed_and_starts_the_whole_system():
+    from tplatform_estimation.nodes import held_nodes
+    from tplatform_estimation.nodes.pose_estimator import NODE_NAME as POSE_NODE
+    from tplatform_estimation.rls.parameters import NODE_NAME as RLS_NODE
+
     desc = load_launch(installed_launch())
+    # record is off by default; the RLS and the EKF in one process (composed:=true)
     assert [(n.package, n.executable) for n in desc.nodes] == [
-        ('tplatform_hw_sim', 'amplifier_sim'), ('tplatform_estimation', 'capacitance_estimator'),
-        ('tplatform_estimation', 'pose_estimator')]          # record is off by default
+        ('tplatform_hw_sim', 'amplifier_sim'), ('tplatform_estimation', 'self_sensing')]
+    assert held_nodes('self_sensing') == (RLS_NODE, POSE_NODE)   # the order it builds them
+    assert held_nodes('amplifier_sim') == ('amplifier_sim',)
     for node in desc.nodes:          # each node's parameter file from its own package's share
         assert node.namespace is None
         for path in node.params_files:
@@ -39,7 +45,7 @@ def test_launch_file_is_installed_and_starts_the_whole_system():
 
 def test_arguments_and_substitutions_resolve():
     desc = load_launch(installed_launch(), {'scenario': 'steps', 'bag': '/tmp/x', 'model': 'EKF3',
-                                            'record': 'true', 'seed': '4'})
+                                            'record': 'true', 'seed': '4', 'composed': 'false'})
     sim = desc.node('amplifier_sim')
     args = sim.ros_arguments()
     assert args[:3] == ['--ros-args', '-r', '__node:=amplifier_sim']
@@ -54,7 +60,8 @@ def test_arguments_and_substitutions_resolve():
     ['true', 'false'], ['true', 'false'], ['', 'robot_a', '/robot_b/'])))
 def test_every_argument_combination_gives_its_node_set(sim, record, namespace):
     desc = load_launch(installed_launch(), {'sim': sim, 'record': record, 'namespace': namespace,
-                                            'use_sim_time': 'true', 'integrator': 'rk45'})
+                                            'use_sim_time': 'true', 'integrator': 'rk45',
+                                            'composed': 'false'})
     want = [n for n in SYSTEM if (n != 'amplifier_sim' or sim == 'true')
             and (n != 'recorder' or record == 'true')]
     assert [n.executable for n in desc.nodes] == want
@@ -71,7 +78,8 @@ def test_every_argument_combination_gives_its_node_set(sim, record, namespace):
 @pytest.mark.parametrize('namespace', ['', 'robot_a'])
 def test_control_starts_the_controller_and_the_driver_follows_it(namespace):
     desc = load_launch(installed_launch(), {'control': 'true', 'scenario': 'steps',
-                                            'profile': 'sine', 'namespace': namespace})
+                                            'profile': 'sine', 'namespace': namespace,
+                                            'composed': 'false'})
     assert [n.executable for n in desc.nodes] == [
         'amplifier_sim', 'capacitance_estimator', 'pose_estimator', 'pose_controller',
         'reference_publisher']
@@ -84,7 +92,7 @@ def test_control_starts_the_controller_and_the_driver_follows_it(namespace):
         assert node.namespace == ({'': None}.get(namespace, f'/{namespace}'))
     desc = load_launch(installed_launch(), {'control': 'true', 'sim': 'false'})
     assert [n.executable for n in desc.nodes] == [
-        'capacitance_estimator', 'pose_estimator', 'pose_controller', 'reference_publisher']
+        'self_sensing', 'pose_controller', 'reference_publisher']
 
 
 @pytest.mark.parametrize('namespace', ['', 'robot_a'])
@@ -110,7 +118,7 @@ def test_defaults_users_expect():
     desc = load_launch(installed_launch(), {'record': 'true'})
     assert desc.values['sim'] == 'true' and desc.values['namespace'] == ''
     assert desc.values['use_sim_time'] == 'false' and desc.values['integrator'] == 'auto'
-    assert desc.values['composed'] == 'false'
+    assert desc.values['composed'] == 'true'
     recorder = desc.node('recorder')
     # no bag given: the recorder names a new one itself; '' reaches rcl as a YAML empty string
     assert recorder.param('output') == '' and "output:=''" in recorder.ros_arguments()

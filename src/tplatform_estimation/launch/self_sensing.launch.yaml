@@ -23,7 +23,7 @@ launch:
       namespace of every node (robot_a or /robot_a); empty: the root namespace, topics /tplatform/...
 - arg:
     name: composed
-    default: "false"
+    default: "true"
     description: >-
       true: capacitance_estimator and pose_estimator run in one process (self_sensing, one
       executor, the actuator states handed over in process: less CPU); false: each in its own

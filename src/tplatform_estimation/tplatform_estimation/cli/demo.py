@@ -32,6 +32,7 @@ from tplatform_core import bagio, topics
 from tplatform_core.ros.diagnostics import qualified_node_name, status_name
 from tplatform_core.topics import DIAGNOSTICS_TOPIC
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
+from tplatform_estimation.nodes import held_nodes
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
 LAUNCH_FILE = 'self_sensing.launch.yaml'
@@ -463,9 +464,11 @@ def summarise(bag: Path, out: Path, runs: Sequence[Running], namespace: str = '/
     simulator (``sim`` false) a run without camera frames is not a failure: the driver has
     no camera, so there is nothing to compare with."""
     content = read_bag(bag, namespace)
+    # a composed process stands for each of its nodes: its exit and its log are theirs
+    held = [(r, name) for r in runs for name in held_nodes(r.action.executable, r.action.name)]
     rec = RunRecord(content.counts, content.valid_states, content.statuses,
-                    [NodeExit(r.node, r.proc.poll(), r.died) for r in runs],
-                    {r.node: read_log(r.log) for r in runs}, content.problems, namespace)
+                    [NodeExit(name, r.proc.poll(), r.died) for r, name in held],
+                    {name: read_log(r.log) for r, name in held}, content.problems, namespace)
     print('\n=== T-Platform self-sensing demo ===')
     for line in ran_lines(rec) + [counts_line(rec)] + stop_notes(rec):
         print(line)
@@ -555,7 +558,7 @@ def main(argv: list[str] | None = None) -> int:
     except LaunchError as exc:
         print(f'demo: {exc}', file=sys.stderr)
         return 2
-    pose = desc.node(POSE_NODE)
+    pose = next((n for n in desc.nodes if POSE_NODE in held_nodes(n.executable, n.name)), None)
     namespace = topics.normalise_namespace(pose.namespace if pose is not None else None)
     sim = desc.node('amplifier_sim') is not None
     print(f'demo: {launch_file} -> {", ".join(n.executable for n in desc.nodes)}; '

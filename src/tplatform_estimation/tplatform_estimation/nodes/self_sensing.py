@@ -24,7 +24,7 @@ Examples (this machine; ``ros2 run`` on a robot PC):
     ./tplatform run tplatform_estimation self_sensing
     ./tplatform run tplatform_estimation self_sensing --ros-args -p pose_estimator:model:=EKF3 \
         -p capacitance_estimator:forgetting_factor:=0.95
-The launch file starts it by default (composed:=true).
+The launch file starts it by default (composed:=true; composed:=false: two processes).
 """
 from __future__ import annotations
 
@@ -37,6 +37,7 @@ from tplatform_core.ros.intra_process import IntraProcess
 from tplatform_estimation.nodes.capacitance_estimator import CapacitanceEstimatorNode
 from tplatform_estimation.nodes.pose_estimator import PoseEstimatorNode
 
+#: its nodes, in the order built: tplatform_estimation.nodes.COMPOSED_NODES[EXECUTABLE]
 EXECUTABLE = 'self_sensing'
 
 
