@@ -48,7 +48,7 @@ def test_local_subscription_gets_the_published_bytes_and_dds_still_carries_them(
             assert time.monotonic() < end, f'DDS delivered {remote}'
             ex.spin_once(timeout_sec=0.05)
         assert remote == [0, 1, 2]
-        assert bus.local_topics() == {'/intra/numbers': 1}
+        assert pub.subscriptions == [sub]
     finally:
         for node in (source, sink, outside):
             ex.remove_node(node)

@@ -23,10 +23,10 @@ EXIT_DEADLINE = 30.0        # [s] for every process to exit after the signal
 
 
 def _wait_valid(runs, deadline: float) -> None:
-    from tplatform_estimation.nodes import held_nodes
+    from tplatform_estimation.nodes import holding
 
-    ekf = next(r for r in runs
-               if 'pose_estimator' in held_nodes(r.action.executable, r.action.name))
+    ekf_action = holding([r.action for r in runs], 'pose_estimator')
+    ekf = next(r for r in runs if r.action is ekf_action)
     end = time.monotonic() + deadline
     while time.monotonic() < end:
         dead = [r.node for r in runs if r.proc.poll() is not None]

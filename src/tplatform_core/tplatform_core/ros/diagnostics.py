@@ -413,8 +413,8 @@ class OneShotTimer:
     def __init__(self, node: Any, callback: Callable[[], None], timeout: float) -> None:
         self._node = node
         self._callback = callback
-        self._timeout = float(timeout)
         self._timer = node.create_timer(timeout, self._fire, autostart=False)
+        self._timeout = math.nan            # [s], kept here once claimed
         #: [s] on time.monotonic when claimed and armed, else inf
         self.due = math.inf
         self.claimed = False

@@ -90,7 +90,3 @@ class IntraProcess:
         sub = LocalSubscription(name, callback)
         pub.subscriptions.append(sub)
         return sub
-
-    def local_topics(self) -> dict[str, int]:
-        """Resolved topic -> number of in-process subscriptions (for logs and tests)."""
-        return {name: len(p.subscriptions) for name, p in self._publishers.items()}

@@ -32,7 +32,7 @@ from tplatform_core import bagio, topics
 from tplatform_core.ros.diagnostics import qualified_node_name, status_name
 from tplatform_core.topics import DIAGNOSTICS_TOPIC
 from tplatform_estimation.launch_yaml import LaunchError, NodeAction, find_package_share, load_launch
-from tplatform_estimation.nodes import held_nodes
+from tplatform_estimation.nodes import held_nodes, holding
 from tplatform_estimation.evaluation.metrics import pose_rms_errors
 
 LAUNCH_FILE = 'self_sensing.launch.yaml'
@@ -558,7 +558,7 @@ def main(argv: list[str] | None = None) -> int:
     except LaunchError as exc:
         print(f'demo: {exc}', file=sys.stderr)
         return 2
-    pose = next((n for n in desc.nodes if POSE_NODE in held_nodes(n.executable, n.name)), None)
+    pose = holding(desc.nodes, POSE_NODE)
     namespace = topics.normalise_namespace(pose.namespace if pose is not None else None)
     sim = desc.node('amplifier_sim') is not None
     print(f'demo: {launch_file} -> {", ".join(n.executable for n in desc.nodes)}; '

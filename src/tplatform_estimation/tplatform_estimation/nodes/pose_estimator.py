@@ -58,6 +58,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+from functools import partial
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -165,16 +166,12 @@ class PoseEstimatorNode(Node):
         # namespace) so that a bag replay can run lossless (reliable, deep queue)
         # raw: read from its CDR bytes (tplatform_core.cdr), no message object per input;
         # composed with the RLS, its states are handed over in process (same bytes)
-        qos = QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT)
-        overrides = QoSOverridingOptions.with_default_policies()
-        if intra_process is None:
-            self._sub = self.create_subscription(
-                ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state, qos,
-                qos_overriding_options=overrides, raw=True)
-        else:
-            self._sub = intra_process.create_subscription(
-                self, ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state, qos,
-                qos_overriding_options=overrides)
+        subscribe = (partial(self.create_subscription, raw=True) if intra_process is None
+                     else partial(intra_process.create_subscription, self))
+        self._sub = subscribe(
+            ActuatorState, topics.ACTUATOR_STATE, self._on_actuator_state,
+            QoSProfile(depth=INPUT_QUEUE_DEPTH, reliability=ReliabilityPolicy.BEST_EFFORT),
+            qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._input_topic = self._sub.topic_name     # resolved: for the log and /diagnostics
         self._reset_srv = self.create_service(Trigger, '~/reset', self._on_reset)
         self._set_srv = self.create_service(SetState, '~/set_state', self._on_set_state)
