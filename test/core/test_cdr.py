@@ -149,3 +149,29 @@ def test_template_views_are_aligned_writable_and_shared():
         assert view.flags.aligned and view.flags.writeable and view.ctypes.data % 8 == 0
     tpl['q'][:] = [1.0, 2.0, 3.0]
     assert deserialize_message(tpl.tobytes(), PlatformState).q.tolist() == [1.0, 2.0, 3.0]
+
+
+def test_read_aligned_copies_into_aligned_views_reused_per_shape():
+    reader = MessageReader(ElectricalSamples)
+    first, second = electrical(10, 'f'), electrical(10, 'f')
+    got = reader.read_aligned(serialize_message(first))
+    for name in ('voltage_1', 'current_1', 'voltage_2', 'current_2'):
+        view = got[name]
+        assert view.flags.aligned and view.ctypes.data % 8 == 0
+        np.testing.assert_array_equal(view, np.asarray(getattr(first, name)))
+    kept = got['voltage_1'].copy()
+    again = reader.read_aligned(serialize_message(second))
+    # the same buffer and views for the same shape: the next message overwrites them
+    assert again is got
+    np.testing.assert_array_equal(got['voltage_1'], np.asarray(second.voltage_1))
+    assert not np.array_equal(kept, got['voltage_1'])
+    assert int(got['first_sequence'][0]) == 2**64 - 1
+    assert got['header.frame_id'].tobytes() == b'f'
+    # same size, another shape: its own layout, checked by the length fields
+    odd = electrical(10, 'f')
+    odd.voltage_1 = [0.0] * 11
+    odd.current_1 = [0.0] * 9
+    other = reader.read_aligned(serialize_message(odd))
+    assert other['voltage_1'].size == 11 and other['current_1'].size == 9
+    with pytest.raises(CdrError, match='truncated|beyond'):
+        reader.read_aligned(serialize_message(first)[:-9])

@@ -103,7 +103,11 @@ def test_of_a_node_follows_a_change_of_use_sim_time(rclpy_context):
     node = rclpy_context.create_node('node_time_probe')
     try:
         t = NodeTime.of(node)
-        assert not t.sim and t.latency(node.get_clock().now().nanoseconds) is not None
+        # without /clock the latency is on the node's ROS clock, which is the system clock
+        before = node.get_clock().now().nanoseconds
+        latency = t.latency(before)
+        after = node.get_clock().now().nanoseconds
+        assert not t.sim and latency is not None and 0.0 <= latency <= (after - before) * 1e-9
         assert node.set_parameters([Parameter('use_sim_time', value=True)])[0].successful
         assert t.sim and math.isnan(t.now()) and t.latency(BAG_T0_NS) is None   # no /clock
         assert node.set_parameters([Parameter('use_sim_time', value=False)])[0].successful

@@ -9,8 +9,8 @@ strings and sequence lengths are known (a frame id, a model name, the block leng
   field; a publisher writes values into the views and publishes ``template.tobytes()``
   (rclpy's raw publish: the bytes go to DDS as they are);
 * :class:`MessageReader` reads received bytes (a raw subscription) into views without
-  building the message; the layout of a shape seen before is reused, after checking its
-  length fields.
+  building the message (into the bytes, or into an aligned buffer of its own); the layout of
+  a shape seen before is reused, after checking its length fields.
 
 The wire format is the one rclpy and every ROS 2 node use (little-endian XCDR1 as Fast DDS
 writes it: 4-byte encapsulation header, every primitive aligned to its size counted from
@@ -151,11 +151,7 @@ class MessageTemplate:
 
         layout = _Layout(msg_type, length)
         self.msg_type = msg_type
-        # placed so that the payload (after the 4-byte header) starts 8-aligned in memory:
-        # every field view is then aligned, as compiled kernels and numpy's fast paths want
-        store = np.zeros(layout.size + 8, np.uint8)
-        shift = (HEADER_SIZE - store.ctypes.data) % 8
-        self.buffer = store[shift:shift + layout.size]
+        self.buffer = _aligned_bytes(layout.size)
         self.buffer[:HEADER_SIZE] = np.frombuffer(ENCAPSULATION, np.uint8)
         for offset, value in layout.length_fields:
             self.buffer[offset:offset + 4] = np.frombuffer(_U32.pack(value), np.uint8)
@@ -201,6 +197,8 @@ class MessageReader:
     def __init__(self, msg_type: Any) -> None:
         self.msg_type = msg_type
         self._by_size: dict[int, _Layout] = {}
+        # read_aligned: size -> (layout, memory of the buffer, views)
+        self._aligned: dict[int, tuple[_Layout, memoryview, dict[str, np.ndarray]]] = {}
         self._paths = _paths(msg_type)
 
     def layout(self, data: bytes) -> _Layout:
@@ -236,6 +234,22 @@ class MessageReader:
         layout = self.layout(data)
         return {f.path: np.frombuffer(data, f.dtype, f.count, f.offset) for f in layout.fields}
 
+    def read_aligned(self, data: bytes) -> dict[str, np.ndarray]:
+        """``data`` copied into this reader's buffer of its shape, whose views are aligned
+        (compiled kernels take them without a copy): path -> view, as :meth:`read`. The
+        dict and its arrays are the same at every call for that shape, overwritten by the
+        next: a caller that keeps values copies them."""
+        layout = self.layout(data)
+        entry = self._aligned.get(len(data))
+        if entry is None or entry[0] is not layout:
+            buffer = _aligned_bytes(len(data))
+            entry = self._aligned[len(data)] = (
+                layout, memoryview(buffer),
+                {f.path: buffer[f.offset:f.offset + f.count * f.dtype.itemsize].view(f.dtype)
+                 for f in layout.fields})
+        entry[1][:] = data
+        return entry[2]
+
     def read_many(self, datas: Sequence[bytes]) -> dict[str, np.ndarray] | None:
         """Messages of one shape at once (a recorded stream): path -> (len(datas), n) array,
         copied out of the bytes; None when they differ in size or in a length field, or
@@ -252,6 +266,15 @@ class MessageReader:
                 return None
         return {f.path: np.ascontiguousarray(rows[:, f.offset:f.offset + f.count * f.dtype.itemsize])
                 .view(f.dtype) for f in layout.fields}
+
+
+def _aligned_bytes(size: int) -> np.ndarray:
+    """``size`` zero bytes placed so that the payload (after the 4-byte encapsulation
+    header) starts 8-aligned in memory: every field view is then aligned, as compiled kernels
+    and numpy's fast paths want."""
+    store = np.zeros(size + 8, np.uint8)
+    shift = (HEADER_SIZE - store.ctypes.data) % 8
+    return store[shift:shift + size]
 
 
 def _get(msg: Any, path: str) -> Any:

@@ -5,8 +5,9 @@ node for each message, then takes one message and runs its callback as a Task: a
 300 us a wake-up on this machine, against a few tens of microseconds for a wait and a take.
 At the 1 kHz of the sample streams that overhead is most of a node's CPU.
 
-:class:`LeanExecutor` keeps one ``rcl`` wait set, rebuilt only when a node's entities change,
-and refills it for each wait (``rcl_wait`` clears what was not ready). Subscriptions and
+:class:`LeanExecutor` keeps one ``rcl`` wait set, rebuilt only when a node's entities change
+(rclpy wakes the executor, :meth:`~LeanExecutor.wake`, at every creation and destruction of
+one, and at add_node and remove_node), and refills it for each wait (``rcl_wait`` clears what was not ready). Subscriptions and
 timers with plain (non-async) callbacks are dispatched directly: a ready subscription is
 drained, its queued messages handled oldest first, up to ``batch_limit`` per wake-up so that
 timers and services still run. Everything else (services, clients, guard conditions of the
@@ -53,6 +54,7 @@ class _Plan:
     """The lean wait set for one set of node entities, and what each ready entity runs."""
 
     def __init__(self, executor: 'LeanExecutor', nodes: list[Any]) -> None:
+        self.nodes = nodes
         subs, timers, services, clients, guards = [], [], [], [], []
         for node in nodes:
             subs += node._subscriptions          # noqa: SLF001 - the lists rclpy's executor reads
@@ -60,7 +62,6 @@ class _Plan:
             services += node._services           # noqa: SLF001
             clients += node._clients             # noqa: SLF001
             guards += node._guards               # noqa: SLF001
-        self.signature = executor._signature(nodes)   # noqa: SLF001
         own_guards = [executor._guard, executor._sigint_gc]   # noqa: SLF001
         self.wait_set = _rclpy.WaitSet(len(subs), len(guards) + len(own_guards), len(timers),
                                        len(clients), len(services), 0,
@@ -102,23 +103,26 @@ class LeanExecutor(SingleThreadedExecutor):
         self.min_wake_interval = float(min_wake_interval)
         self._last_wake = -float('inf')
         self._plan: _Plan | None = None
+        #: set by every entity change (rclpy calls wake, add_node, remove_node): the plan is
+        #: rebuilt before the next wait, which then holds no destroyed handle
+        self._entities_changed = True
         self._next_poll = 0.0
         #: wake-ups and messages dispatched directly, for tests and benchmarks
         self.wakeups = 0
         self.messages = 0
 
-    @staticmethod
-    def _signature(nodes: list[Any]) -> tuple[int, ...]:
-        """Identity of every entity of ``nodes`` (a created or destroyed entity changes it)."""
-        out: list[int] = []
-        for node in nodes:
-            out.append(id(node))
-            for group in (node._subscriptions, node._timers, node._services,   # noqa: SLF001
-                          node._clients, node._guards,                        # noqa: SLF001
-                          node.__dict__.get(STEADY_DEADLINES, ())):
-                out.append(len(group))
-                out.extend(map(id, group))
-        return tuple(out)
+    def wake(self) -> None:
+        """rclpy's wake (a node created or destroyed an entity): also rebuild the wait set."""
+        self._entities_changed = True
+        super().wake()
+
+    def add_node(self, node: Any) -> bool:
+        self._entities_changed = True
+        return super().add_node(node)
+
+    def remove_node(self, node: Any) -> None:
+        self._entities_changed = True
+        super().remove_node(node)
 
     def shutdown(self, timeout_sec: float | None = None) -> bool:
         """rclpy's shutdown, after the lean wait set is destroyed: it refers to the executor's
@@ -140,10 +144,11 @@ class LeanExecutor(SingleThreadedExecutor):
         if self._tasks and self._pending_tasks():   # async callbacks, create_task
             self._standard_dispatch()
             return
-        nodes = self.get_nodes()
         plan = self._plan
-        if plan is None or plan.signature != self._signature(nodes):
-            plan = self._plan = _Plan(self, nodes)
+        if plan is None or self._entities_changed:
+            # cleared first: a change while the plan is built makes the next wait rebuild it
+            self._entities_changed = False
+            plan = self._plan = _Plan(self, self.get_nodes())
         now = time.monotonic()
         if self.min_wake_interval > 0.0:
             pause = self._last_wake + self.min_wake_interval - now
@@ -152,9 +157,9 @@ class LeanExecutor(SingleThreadedExecutor):
                 now = time.monotonic()
         if now >= self._next_poll:
             self._next_poll = now + self.waitable_poll_period
-            # waitables are not in the signature (a publisher made later adds its QoS event
-            # handlers without changing it): looked for at each poll
-            if plan.standard_subscriptions or any(True for n in nodes for _ in n.waitables):
+            # waitables are not in the plan (a publisher made later adds its QoS event
+            # handlers): looked for at each poll
+            if plan.standard_subscriptions or any(True for n in plan.nodes for _ in n.waitables):
                 self._standard_dispatch()
         if self._is_shutdown:
             raise ShutdownException()

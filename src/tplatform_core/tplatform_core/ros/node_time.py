@@ -91,8 +91,12 @@ class NodeTime:
             if any(p.name == 'use_sim_time' for p in params):
                 sim[0] = clock.ros_time_is_active
         node.add_post_set_parameters_callback(refresh)
-        return cls(lambda: clock.now().nanoseconds, lambda: sim[0],
-                   warn=lambda text: logger.warning(text))
+
+        def ros_ns() -> int:
+            # without /clock the ROS clock is the system clock (rcutils reads CLOCK_REALTIME),
+            # as time.time_ns is, which costs no rclpy Time object on the 1 kHz path
+            return clock.now().nanoseconds if sim[0] else time.time_ns()
+        return cls(ros_ns, lambda: sim[0], warn=lambda text: logger.warning(text))
 
     @property
     def sim(self) -> bool:

@@ -126,7 +126,7 @@ class CapacitanceEstimatorNode(Node):
             ActuatorState, topics.ACTUATOR_STATE, qos_profile_sensor_data,
             qos_overriding_options=QoSOverridingOptions.with_default_policies())
         self._local_out = None if intra_process is None else self._pub
-        # raw: the block is read from its CDR bytes into the buffers below (tplatform_core.cdr),
+        # raw: the block is read from its CDR bytes (tplatform_core.cdr),
         # and the state is published from a template's bytes; no message objects per block
         self._sub = self.create_subscription(
             ElectricalSamples, topics.ELECTRICAL, self._on_samples,
@@ -134,7 +134,6 @@ class CapacitanceEstimatorNode(Node):
             qos_overriding_options=QoSOverridingOptions.with_default_policies(), raw=True)
         self._input_topic = self._sub.topic_name     # resolved: for the log and /diagnostics
         self._reader = MessageReader(ElectricalSamples)
-        self._samples = np.zeros((4, 0))          # v1, i1, v2, i2 of the block [V, A]
         self._last: BlockResult | None = None
         self._state_out = MessageTemplate(ActuatorState)
         self._numerics = NumericsTimer()
@@ -223,7 +222,8 @@ class CapacitanceEstimatorNode(Node):
         t0 = time.perf_counter()
         diag = self._diagnostics.state
         try:
-            block = self._reader.read(data)
+            # aligned views into the reader's buffer: the kernel reads them without a copy
+            block = self._reader.read_aligned(data)
         except CdrError as exc:
             diag.count('undecodable_blocks')
             diag.tick('faulty_blocks')
@@ -237,7 +237,7 @@ class CapacitanceEstimatorNode(Node):
                 # a short silence right after a long one must not hide the long one
                 self._resume_silence = silence
                 self._resume_note = f'input resumed after {silence * 1e3:.1f} ms of silence'
-        samples = self._block_samples(block)
+        samples = [block[name] for name in SAMPLE_FIELDS]   # unequal lengths: rejected
         self._stale_timer.arm(self._stale_timeout(samples[0].shape[0]))
         stamp_ns = int(block['header.stamp.sec'][0]) * NS + int(block['header.stamp.nanosec'][0])
         self._numerics.start()
@@ -259,20 +259,6 @@ class CapacitanceEstimatorNode(Node):
                 diag.event(text)
         if res.messages or silence is not None:       # a fault, or the end of a silence
             self._diagnostics.report_if_due()
-
-    def _block_samples(self, block: dict[str, np.ndarray]) -> tuple[np.ndarray, ...]:
-        """v1, i1, v2, i2 of a read block in aligned buffers, reused while the block length
-        stays (the views into the received bytes are unaligned); arrays of unequal length are
-        passed as copies, for the estimator to reject the block."""
-        views = [block[name] for name in SAMPLE_FIELDS]
-        n = views[0].shape[0]
-        if any(v.shape[0] != n for v in views):
-            return tuple(np.array(v, dtype=np.float64) for v in views)
-        if self._samples.shape[1] != n:
-            self._samples = np.zeros((4, n))
-        for row, view in zip(self._samples, views):
-            row[:] = view
-        return tuple(self._samples)
 
     def _to_bytes(self, res: BlockResult) -> bytes:
         """The ActuatorState of ``res`` as CDR bytes, from the reused template."""

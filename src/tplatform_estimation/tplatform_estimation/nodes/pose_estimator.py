@@ -261,7 +261,7 @@ class PoseEstimatorNode(Node):
         t_cb = time.perf_counter()
         diag = self._diagnostics.state
         try:
-            msg = self._reader.read(data)
+            msg = self._reader.read_aligned(data)
         except CdrError as exc:
             diag.count('undecodable_inputs')
             self._diagnostics.event(f'actuator_state not decodable, dropped: {exc}')
