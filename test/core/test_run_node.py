@@ -131,3 +131,41 @@ def test_ctrl_c_during_the_start_up_stops_the_nodes_built_and_exits_cleanly():
     assert proc.returncode == 0, proc.stderr
     assert 'Traceback' not in proc.stderr and 'Exception ignored' not in proc.stderr, proc.stderr
     assert proc.stdout.split() == ['stopped', 'run_node_built', 'stopped', 'run_node_interrupted']
+
+
+FROZEN = '''
+import gc
+import sys
+import rclpy
+from rclpy.node import Node
+from tplatform_core.ros.cli import run_node
+
+
+def factory():
+    node = Node('run_node_frozen')
+
+    def tick():
+        # the start-up's objects (the node among them) are out of the collector's reach ...
+        frozen = gc.get_freeze_count()
+        tracked = any(o is node for o in gc.get_objects())
+        # ... and garbage made while spinning is still collected
+        cycle = []
+        cycle.append(cycle)
+        del cycle
+        print(frozen, tracked, gc.collect(), flush=True)
+        rclpy.shutdown()
+
+    node.create_timer(0.01, tick)
+    return node
+
+
+sys.exit(run_node(factory, 'doc', [], name='run_node_frozen'))
+'''
+
+
+def test_the_start_up_objects_are_frozen_out_of_the_garbage_collector():
+    proc = subprocess.run([sys.executable, '-c', FROZEN], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    frozen, tracked, collected = proc.stdout.split()[:3]
+    assert int(frozen) > 10_000 and tracked == 'False' and int(collected) >= 1

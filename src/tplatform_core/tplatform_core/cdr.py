@@ -196,16 +196,17 @@ class MessageReader:
 
     def __init__(self, msg_type: Any) -> None:
         self.msg_type = msg_type
-        self._by_size: dict[int, _Layout] = {}
+        # size -> (layout, the struct of its length fields, their values)
+        self._by_size: dict[int, tuple[_Layout, struct.Struct, tuple[int, ...]]] = {}
         # read_aligned: size -> (layout, memory of the buffer, views)
         self._aligned: dict[int, tuple[_Layout, memoryview, dict[str, np.ndarray]]] = {}
         self._paths = _paths(msg_type)
 
     def layout(self, data: bytes) -> _Layout:
         """The layout of ``data`` (cached by size, checked by its length fields)."""
-        layout = self._by_size.get(len(data))
-        if layout is not None and all(_u32(data, off) == n for off, n in layout.length_fields):
-            return layout
+        known = self._by_size.get(len(data))
+        if known is not None and known[1].unpack_from(data) == known[2]:
+            return known[0]
         name = self.msg_type.__name__
         if data[:2] != ENCAPSULATION[:2]:
             raise CdrError(f'{name}: not little-endian CDR (encapsulation {bytes(data[:4]).hex()})')
@@ -227,7 +228,7 @@ class MessageReader:
         # serialize_message sizes its buffer by an estimate that can exceed the content
         if layout.size > len(data):
             raise CdrError(f'{name}: truncated: {len(data)} bytes, its fields need {layout.size}')
-        self._by_size[len(data)] = layout
+        self._by_size[len(data)] = (layout, *_length_check(layout))
         return layout
 
     def read(self, data: bytes) -> dict[str, np.ndarray]:
@@ -266,6 +267,15 @@ class MessageReader:
                 return None
         return {f.path: np.ascontiguousarray(rows[:, f.offset:f.offset + f.count * f.dtype.itemsize])
                 .view(f.dtype) for f in layout.fields}
+
+
+def _length_check(layout: _Layout) -> tuple[struct.Struct, tuple[int, ...]]:
+    """A struct that reads every uint32 length field of ``layout`` at once, and their values."""
+    fmt, pos = '<', 0
+    for offset, _ in sorted(layout.length_fields):
+        fmt += f'{offset - pos}xI'
+        pos = offset + 4
+    return struct.Struct(fmt), tuple(n for _, n in sorted(layout.length_fields))
 
 
 def _aligned_bytes(size: int) -> np.ndarray:

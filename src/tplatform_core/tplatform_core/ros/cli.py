@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import faulthandler
+import gc
 import signal
 import sys
 
@@ -85,6 +86,7 @@ def run_nodes(factories, doc: str, argv: list[str] | None = None, *, name: str,
         return 0
     for node in nodes:
         executor.add_node(node)
+    _freeze_startup_objects()
     try:
         # rclpy.spin's loop, for every node
         while executor.context.ok():
@@ -106,6 +108,17 @@ def run_nodes(factories, doc: str, argv: list[str] | None = None, *, name: str,
         faulthandler.cancel_dump_traceback_later()
         _stop(rclpy, nodes, stops)
     return 0
+
+
+def _freeze_startup_objects() -> None:
+    """Move every object made so far (modules, compiled kernels, the nodes: 160 000 in the
+    composed estimators, alive as long as the process) out of the cyclic garbage collector's
+    reach (gc.freeze). Its collections of the older generations would otherwise traverse them
+    again and again as the messages' short-lived objects add up: measured with perf, a sixth
+    of the composed estimators' CPU, and a full collection of them takes 0.1 s here, a pause
+    of the 1 kHz path. Objects made later are collected as usual."""
+    gc.collect()
+    gc.freeze()
 
 
 def _arm_teardown_watchdog() -> None:

@@ -98,6 +98,10 @@ class NodeTime:
             return clock.now().nanoseconds if sim[0] else time.time_ns()
         return cls(ros_ns, lambda: sim[0], warn=lambda text: logger.warning(text))
 
+    def ros_ns(self) -> int:
+        """The node's ROS clock now [ns] (the system clock while /clock does not drive it)."""
+        return self._ros_ns()
+
     @property
     def sim(self) -> bool:
         """True while the ROS clock follows /clock (use_sim_time)."""

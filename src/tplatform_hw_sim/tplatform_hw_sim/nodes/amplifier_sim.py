@@ -58,6 +58,7 @@ from tplatform_core.params import ParameterError
 from tplatform_core.ros.cli import run_node
 from tplatform_core.ros.diagnostics import (DiagnosticsReporter, NumericsTimer, PeriodSummary,
                                             key_values)
+from tplatform_core.ros.node_time import NodeTime
 from tplatform_core.ros.parameters import DeclaredParameters, plain_value
 from tplatform_hw_sim.camera import CameraFrame
 from tplatform_hw_sim.messages import BASE_FRAME
@@ -127,6 +128,9 @@ class AmplifierSim(LifecycleNode):
                                                 float(values['diagnostics_period']))
         self._running = False
         self._thread: threading.Thread | None = None
+        # the pacing reads the node clock three times a block: a plain system-clock read
+        # unless /clock drives it (use_sim_time)
+        self._time = NodeTime.of(self)
         if values['autostart']:
             # a start-up that cannot come up is a configuration error: the reason (plant
             # file, value) ends the process, as a node without a lifecycle would
@@ -318,12 +322,12 @@ class AmplifierSim(LifecycleNode):
 
     # -- pacing ----------------------------------------------------------------------------------
     def _pace(self) -> None:
-        clock = self.get_clock()
+        now_ns = self._time.ros_ns
         while self._running and rclpy.ok():
             with self._lock:
                 assert self.sim is not None       # released only after this thread stopped
                 ready = self.sim.time_ns + self.sim.n * self.sim.ts_ns
-            wait = (ready - clock.now().nanoseconds) / NS
+            wait = (ready - now_ns()) / NS
             if wait > 0.0:
                 time.sleep(wait)
                 continue
@@ -347,8 +351,7 @@ class AmplifierSim(LifecycleNode):
                 if not rclpy.ok():       # shutting down: the context went away under us
                     break
                 raise
-            now = clock.now().nanoseconds
-            lag = (now - out.electrical.ready_ns) / NS
+            lag = (now_ns() - out.electrical.ready_ns) / NS
             self._diagnostics.state.sample('lag', lag)
             self._max_lag = max(self._max_lag, lag)
             if timed_out != self._was_timed_out:
@@ -379,7 +382,7 @@ class AmplifierSim(LifecycleNode):
         self.pub_applied.publish(applied.tobytes())
         self._blocks += 1
         self._pending.extend(out.frames)
-        now = self.get_clock().now().nanoseconds
+        now = self._time.ros_ns()
         cam = self._out_camera
         while self._pending and self._pending[0].publish_ns <= now:
             frame = self._pending.popleft()
