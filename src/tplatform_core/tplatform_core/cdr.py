@@ -271,11 +271,12 @@ class MessageReader:
 
 def _length_check(layout: _Layout) -> tuple[struct.Struct, tuple[int, ...]]:
     """A struct that reads every uint32 length field of ``layout`` at once, and their values."""
+    fields = sorted(layout.length_fields)
     fmt, pos = '<', 0
-    for offset, _ in sorted(layout.length_fields):
+    for offset, _ in fields:
         fmt += f'{offset - pos}xI'
         pos = offset + 4
-    return struct.Struct(fmt), tuple(n for _, n in sorted(layout.length_fields))
+    return struct.Struct(fmt), tuple(n for _, n in fields)
 
 
 def _aligned_bytes(size: int) -> np.ndarray:

@@ -7,10 +7,10 @@ At the 1 kHz of the sample streams that overhead is most of a node's CPU.
 
 :class:`LeanExecutor` keeps one ``rcl`` wait set, rebuilt only when a node's entities change
 (rclpy wakes the executor, :meth:`~LeanExecutor.wake`, at every creation and destruction of
-one, and at add_node and remove_node), and refills it for each wait (``rcl_wait`` clears what was not ready). Subscriptions and
-timers with plain (non-async) callbacks are dispatched directly: a ready subscription is
-drained, its queued messages handled oldest first, up to ``batch_limit`` per wake-up so that
-timers and services still run. Everything else (services, clients, guard conditions of the
+one, and at add_node and remove_node), and refills it for each wait (``rcl_wait`` clears
+what was not ready). Subscriptions and timers with plain (non-async) callbacks are
+dispatched directly: a ready subscription is drained, its queued messages handled oldest
+first, up to ``batch_limit`` per wake-up so that timers and services still run. Everything else (services, clients, guard conditions of the
 nodes, waitables such as QoS event handlers, async callbacks, tasks) goes through rclpy's own
 machinery, unchanged. Waitables are not in the lean wait set (each costs a Python call per
 wake-up): they are polled every ``waitable_poll_period`` seconds, so a QoS-incompatibility

@@ -343,68 +343,50 @@ class PoseEstimatorNode(Node):
             self._diagnostics.event(f'estimate invalid ({status}: {cause})')
 
     def _templates(self, frame: str, model: str) -> None:
-        """The output templates for this frame id and model name (their only strings), and
-        the views the 1 kHz path writes: each field group looked up once, not per estimate."""
+        """The output templates for this frame id and model name (their only strings)."""
         if self._out_key == (frame, model):
             return
         self._out_key = (frame, model)
-        st = self._out_state = MessageTemplate(PlatformState, {'header.frame_id': frame,
-                                                               'model': model})
-        pose = self._out_pose = MessageTemplate(PoseWithCovarianceStamped,
-                                                {'header.frame_id': frame})
-        twist = self._out_twist = MessageTemplate(TwistWithCovarianceStamped,
-                                                  {'header.frame_id': frame})
-        self._stamp_views = [(t['header.stamp.sec'], t['header.stamp.nanosec'])
-                             for t in (st, pose, twist)]
-        self._state_views = (st['q'], st['q_dot'], st['covariance'], st['innovation'],
-                             st['nis'], st['valid'])
-        self._pose_views = tuple(pose[f'pose.pose.{name}'] for name in
-                                 ('position.x', 'position.y', 'orientation.z', 'orientation.w'))
-        self._twist_views = tuple(twist[f'twist.twist.{name}'] for name in
-                                  ('linear.x', 'linear.y', 'angular.z'))
+        self._out_state = MessageTemplate(PlatformState, {'header.frame_id': frame, 'model': model})
+        self._out_pose = MessageTemplate(PoseWithCovarianceStamped, {'header.frame_id': frame})
+        self._out_twist = MessageTemplate(TwistWithCovarianceStamped, {'header.frame_id': frame})
         # the ROS covariances are written straight into the messages (no copy)
-        self._cov_pose = pose['pose.covariance']
-        self._cov_twist = twist['twist.covariance']
+        self._cov_pose = self._out_pose['pose.covariance']
+        self._cov_twist = self._out_twist['twist.covariance']
 
     def _publish_estimate(self, est: Estimate, cause: str = '') -> None:
         # the three messages are CDR templates filled in place (1 kHz path: building and
         # converting message objects costs more than the filter step)
         self._templates(self._estimator.config.frame_id, est.model)
-        sec, nanosec = divmod(self._stamp_ns(est.t), NS)
-        state_stamp, pose_stamp, twist_stamp = self._stamp_views
-        state_stamp[0][0] = sec
-        state_stamp[1][0] = nanosec
-        q, q_dot, covariance, innovation, nis, valid = self._state_views
-        q[:] = est.q
-        q_dot[:] = est.q_dot
-        covariance[:] = est.covariance.ravel()
-        innovation[:] = est.innovation
-        nis[0] = est.nis
-        valid[0] = est.valid
-        self._state_pub.publish(self._out_state.tobytes())
+        st, pose, twist = self._out_state, self._out_pose, self._out_twist
+        stamp_ns = self._stamp_ns(est.t)
+        st.set_stamp(stamp_ns)
+        st['q'][:] = est.q
+        st['q_dot'][:] = est.q_dot
+        st['covariance'][:] = est.covariance.ravel()
+        st['innovation'][:] = est.innovation
+        st.set('nis', est.nis)
+        st.set('valid', bool(est.valid))
+        self._state_pub.publish(st.tobytes())
         self._diagnostics.state.count('estimates_published')
         self._track_validity(bool(est.valid), cause or self._estimator.status_text)
         if not est.valid:
             return
-        pose_stamp[0][0] = sec
-        pose_stamp[1][0] = nanosec
-        x, y, rz, rw = self._pose_views
-        x[0] = est.q[0]
-        y[0] = est.q[1]
-        half = 0.5 * float(est.q[2])
-        rz[0] = math.sin(half)
-        rw[0] = math.cos(half)
+        pose.set_stamp(stamp_ns)
+        pose.set('pose.pose.position.x', est.q[0])
+        pose.set('pose.pose.position.y', est.q[1])
+        pose.set('pose.pose.orientation.z', math.sin(0.5 * est.q[2]))
+        pose.set('pose.pose.orientation.w', math.cos(0.5 * est.q[2]))
         ros_pose_covariance(est.covariance, self._cov_pose)
-        self._pose_pub.publish(self._out_pose.tobytes())
-        twist_stamp[0][0] = sec
-        twist_stamp[1][0] = nanosec
-        vx, vy, wz = self._twist_views
-        vx[0] = est.q_dot[0]
-        vy[0] = est.q_dot[1]
-        wz[0] = est.q_dot[2]
+        self._pose_pub.publish(pose.tobytes())
+        twist.set_stamp(stamp_ns)
+        twist.set('twist.twist.linear.x', est.q_dot[0])
+        twist.set('twist.twist.linear.y', est.q_dot[1])
+        twist.set('twist.twist.angular.z', est.q_dot[2])
         ros_twist_covariance(est.covariance, self._cov_twist)
-        self._twist_pub.publish(self._out_twist.tobytes())
+        self._twist_pub.publish(twist.tobytes())
         if self._frames.active:
+            sec, nanosec = divmod(stamp_ns, NS)
             self._frames.publish(sec, nanosec, est.q, est.q_dot, est.covariance, self._cov_pose)
         self._diagnostics.state.count('poses_published')
 
