@@ -51,6 +51,14 @@ def _condensed(q, p, n, z=None):
     return v, g, k, z
 
 
+def test_generated_module_carries_the_stamp_of_the_current_derivation():
+    from tplatform_core.model.codegen import stamp_problem
+    assert stamp_problem(beam_codegen.GENERATED.read_text(), *beam_codegen.derivation()) is None, (
+        '_beam_generated.py is stale or edited; run `python -m tplatform_hw_sim.beam_codegen` '
+        'and commit the result')
+
+
+@pytest.mark.long
 def test_generated_module_is_up_to_date():
     assert beam_codegen.generate() == beam_codegen.GENERATED.read_text(), (
         '_beam_generated.py differs from beam_codegen.py; run '

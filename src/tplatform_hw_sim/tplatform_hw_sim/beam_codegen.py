@@ -26,6 +26,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from tplatform_core.model import codegen
 from tplatform_core.model.codegen import (BCM_G, BCM_P, BCM_Q, COMBINED_NJIT, Input, Kernel,
                                           generated_text, generator_main)
 
@@ -84,7 +85,13 @@ from numba import njit
 
 def generate() -> str:
     """The full text of ``_beam_generated.py``."""
-    return generated_text(HEADER, build_kernels())
+    return generated_text(HEADER, build_kernels(), *derivation())
+
+
+def derivation() -> tuple[list[Path], list[str]]:
+    """What ``_beam_generated.py`` is a function of: this module and the model's printer and BCM
+    constants (``codegen.py``)."""
+    return [Path(__file__), Path(codegen.__file__)], []
 
 
 def main(argv: list[str] | None = None) -> int:

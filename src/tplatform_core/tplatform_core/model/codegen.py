@@ -4,8 +4,11 @@ This module is the single implementation of eqs. (1)-(17). Each equation is one
 function below, written with sympy; derivatives (J, the gradient and Hessian of
 V, the state Jacobians A and C) are taken symbolically from them, never by hand.
 :func:`generate` turns the expressions into common-subexpression-eliminated
-scalar code and writes the numba kernels of ``_generated.py`` (committed; a test
-checks that regenerating gives the same text). Regenerate after editing::
+scalar code and writes the numba kernels of ``_generated.py`` (committed). The file ends
+with a stamp: a digest of the derivation (this module's source, the parameter order, the
+sympy version) and of the generated text. The default tests check the stamp (no stale file,
+no hand edits) in milliseconds; the long tests regenerate and compare. Regenerate after
+editing::
 
     python -m tplatform_core.model.codegen            # writes model/_generated.py
     python -m tplatform_core.model.codegen --check    # exit 1 if the file is stale
@@ -16,8 +19,10 @@ from the flat p-vector by the indices of ``platform_params.P_INDEX``.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import sys
 from dataclasses import dataclass
+from collections.abc import Sequence
 from pathlib import Path
 
 import sympy as sp
@@ -617,20 +622,62 @@ from numba import njit
 '''
 
 
+def derivation() -> tuple[list[Path], list[str]]:
+    """What ``_generated.py`` is a function of: this module's source and the parameter order."""
+    return [Path(__file__)], [' '.join(P_NAMES)]
+
+
 def generate() -> str:
     """The full text of ``_generated.py``."""
-    return generated_text(HEADER, build_kernels())
+    return generated_text(HEADER, build_kernels(), *derivation())
 
 
-def generated_text(header: str, kernels: list[Kernel]) -> str:
-    """A generated kernel module: ``header`` (with ``{sympy}``) and the kernels' source."""
+STAMP_PREFIX = '# derivation digest '
+
+
+def derivation_digest(sources: Sequence[Path], facts: Sequence[str] = ()) -> str:
+    """sha256 (16 hex digits) of the derivation's source files, other ``facts`` it depends on
+    and the sympy version: a generated text is a function of these alone."""
+    digest = hashlib.sha256(sp.__version__.encode())
+    for path in sources:
+        digest.update(Path(path).read_bytes())
+    for fact in facts:
+        digest.update(fact.encode())
+    return digest.hexdigest()[:16]
+
+
+def text_digest(text: str) -> str:
+    """sha256 (16 hex digits) of a generated text without its stamp."""
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def generated_text(header: str, kernels: list[Kernel], sources: Sequence[Path],
+                   facts: Sequence[str] = ()) -> str:
+    """A generated kernel module: ``header`` (with ``{sympy}``), the kernels' source and the
+    stamp of :func:`derivation_digest` of ``sources`` and ``facts`` and of the text."""
     printer = KernelPrinter({'fully_qualified_modules': True, 'standard': 'python3'})
     # The sympy version is part of the text: another version may order the common
     # subexpressions differently, and the up-to-date test then says so.
     parts = [header.format(sympy=sp.__version__)]
     for kernel in kernels:
         parts.append('\n' + emit_kernel(kernel, printer))
-    return ''.join(parts)
+    text = ''.join(parts)
+    return (f'{text}\n{STAMP_PREFIX}{derivation_digest(sources, facts)}, '
+            f'text {text_digest(text)}\n')
+
+
+def stamp_problem(committed: str, sources: Sequence[Path], facts: Sequence[str] = ()) -> str | None:
+    """Why ``committed`` is not what the derivation in ``sources``/``facts`` generates, judged by
+    its stamp (None if it is): stale (the derivation or sympy changed since) or edited by hand."""
+    text, sep, stamp = committed.rstrip('\n').rpartition('\n' + STAMP_PREFIX)
+    if not sep:
+        return 'it has no derivation stamp'
+    derivation_part, _, text_part = stamp.partition(', text ')
+    if text_part != text_digest(text):
+        return 'it was edited by hand after generation'
+    if derivation_part != derivation_digest(sources, facts):
+        return 'the derivation (or sympy) changed after it was generated'
+    return None
 
 
 def generator_main(argv: list[str] | None, *, generate_text, default_out: Path, module: str,
