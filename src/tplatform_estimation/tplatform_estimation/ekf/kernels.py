@@ -33,6 +33,7 @@ allocates per step. Units are those of the model (SI); time in seconds.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib
 import sys
@@ -177,8 +178,15 @@ def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
 
     ``second_order``: the state is [q; q_dot] with f = [q_dot; ...], so the upper
     half of A is [0 I] and (21b) is evaluated with half the products. Requires
-    m <= n. Compiled at first call in each process (not cached).
+    m <= n. Compiled at first call in each process (not cached on disk); the same
+    arguments in one process give the same kernels, compiled once.
     """
+    return _build_filter_kernels(f, A, h, C, int(n), int(m), bool(second_order))
+
+
+@functools.cache
+def _build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
+                          n: int, m: int, second_order: bool) -> FilterKernels:
     if not (1 <= int(m) <= int(n)):
         raise ValueError(f'need 1 <= m <= n (got n={n}, m={m})')
     if second_order and int(n) % 2:
