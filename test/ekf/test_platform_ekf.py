@@ -99,19 +99,17 @@ def test_filterpy_twin_agrees_step_by_step(run, models, model, rate, steps, pred
     U = np.stack([np.interp(grid, run.t, run.u[:, r]) for r in range(2)], 1)
     twin = FilterpyTwin(est.model, est.Sf, est.Sh, est.x0, est.P0, integrator='rk4',
                         prediction=prediction)
-    x, P = est.x0.copy(), est.P0.copy()
-    ws = kn.FilterWorkspace.allocate(est.model.n, 2, 10)
-    ones, w = np.ones(2), np.zeros(3)
+    # the estimator's own online path (the live node's), one update-grid step per measurement
+    assert est.step(float(grid[0]), Z[0], U[0]).status is EstimatorStatus.INITIALISED
     X = np.empty((steps, est.model.n))
     D = np.empty((steps, est.model.n))
     for k in range(1, steps + 1):
-        flags = est.model.kernels.step(x, P, h, U[k - 1], U[k], w, Z[k], ones, est.Sf, est.Sh,
-                                       est.model.p, est.kernel_cfg, *ws.arrays())
-        assert flags == 0
+        rep = est.step(float(grid[k]), Z[k], U[k])
+        assert rep.status is EstimatorStatus.OK and rep.steps == 1 and rep.flags == 0, rep
         twin.step(h, U[k - 1], U[k], Z[k])
-        X[k - 1] = x
-        D[k - 1] = x - twin.x
-        np.testing.assert_allclose(P, twin.P, rtol=1e-7, atol=1e-9 * np.abs(P).max())
+        X[k - 1] = est.x
+        D[k - 1] = est.x - twin.x
+        np.testing.assert_allclose(est.P, twin.P, rtol=1e-7, atol=1e-9 * np.abs(est.P).max())
     scale = np.abs(X).max(axis=0)
     assert np.all(np.abs(D) <= 1e-9 * scale), np.abs(D).max(axis=0) / scale
 
