@@ -17,7 +17,8 @@ import time
 
 import pytest
 
-ROUNDS = 20
+ROUNDS = {'SIGINT': 10, 'SIGTERM': 3}      # the default run; the long run: LONG_ROUNDS
+LONG_ROUNDS = {'SIGINT': 50, 'SIGTERM': 10}
 START_DEADLINE = 120.0      # [s] all four up and the estimate valid (loaded machine, cold start)
 EXIT_DEADLINE = 30.0        # [s] for every process to exit after the signal
 
@@ -71,13 +72,25 @@ def _dump_stacks(run) -> None:
         pass
 
 
-@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+SIGNALS = pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+
+
+@SIGNALS
 def test_every_node_exits_cleanly_on_a_signal_to_all_at_once(sig, tmp_path):
+    _rounds_exit_cleanly(sig, ROUNDS[sig.name], tmp_path)
+
+
+@pytest.mark.long
+@SIGNALS
+def test_every_node_exits_cleanly_on_a_signal_to_all_at_once_many_times(sig, tmp_path):
+    _rounds_exit_cleanly(sig, LONG_ROUNDS[sig.name], tmp_path)
+
+
+def _rounds_exit_cleanly(sig: signal.Signals, rounds: int, tmp_path) -> None:
     from tplatform_estimation.cli.demo import LAUNCH_FILE, start
     from tplatform_estimation.launch_yaml import find_package_share, load_launch
 
     rng = random.Random(sig)
-    rounds = ROUNDS if sig == signal.SIGINT else 3
     composed = 'true' if sig == signal.SIGINT else 'false'     # the default, and apart
     failures = []
     for k in range(rounds):
