@@ -41,14 +41,26 @@ def _wait_valid(runs, deadline: float) -> None:
 
 
 def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
+    from tplatform_core.ros.cli import TEARDOWN_TIMEOUT
+
     for run in runs:                      # at once: no waiting between the processes
         run.proc.send_signal(sig)
-    codes = {}
-    end = time.monotonic() + EXIT_DEADLINE
+    start = time.monotonic()
+    # a node blocked in its native teardown is ended by its own watchdog after
+    # TEARDOWN_TIMEOUT (exit 1, Python stacks only): take its native stacks before that
+    native_at = start + 0.6 * TEARDOWN_TIMEOUT
+    codes: dict[str, int] = {}
+    sampled: set[str] = set()
+    while len(codes) < len(runs) and time.monotonic() < start + EXIT_DEADLINE:
+        for run in runs:
+            if run.node not in codes and run.proc.poll() is not None:
+                codes[run.node] = run.proc.returncode
+            elif run.node not in codes and run.node not in sampled and time.monotonic() > native_at:
+                sampled.add(run.node)
+                _native_stacks(run, f'still running {time.monotonic() - start:.1f} s after the signal')
+        time.sleep(0.05)
     for run in runs:
-        try:
-            codes[run.node] = run.proc.wait(max(0.1, end - time.monotonic()))
-        except subprocess.TimeoutExpired:
+        if run.node not in codes:
             _dump_stacks(run)
             run.proc.kill()
             run.proc.wait()
@@ -56,15 +68,20 @@ def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
     return codes
 
 
-def _dump_stacks(run) -> None:
-    """Where a hung node is: its native stacks (gdb, when installed) and its Python stacks
-    (SIGABRT: the nodes' faulthandler prints every thread's), appended to its log."""
+def _native_stacks(run, why: str) -> None:
+    """Every thread's native stack (gdb, when installed), appended to the node's log."""
     gdb = shutil.which('gdb')
     if gdb is not None:
         out = subprocess.run([gdb, '-p', str(run.proc.pid), '-batch', '-ex', 'thread apply all bt'],
                              capture_output=True, text=True, timeout=60)
         with run.log.open('a') as log:
-            log.write('\n--- gdb: thread apply all bt ---\n' + out.stdout[-20000:])
+            log.write(f'\n--- gdb ({why}): thread apply all bt ---\n' + out.stdout[-20000:])
+
+
+def _dump_stacks(run) -> None:
+    """Where a hung node is: its native stacks and its Python stacks (SIGABRT: the nodes'
+    faulthandler prints every thread's), appended to its log."""
+    _native_stacks(run, f'not exited within {EXIT_DEADLINE:g} s')
     run.proc.send_signal(signal.SIGABRT)
     try:
         run.proc.wait(10.0)
@@ -112,7 +129,7 @@ def _rounds_exit_cleanly(sig: signal.Signals, rounds: int, tmp_path) -> None:
         tracebacks = [r.node for r in runs if 'Traceback' in r.log.read_text(errors='replace')]
         if any(c != 0 for c in codes.values()) or tracebacks:
             failures.append((k, codes, tracebacks,
-                             {r.node: r.log.read_text(errors='replace')[-12000:] for r in runs
+                             {r.node: r.log.read_text(errors='replace')[-40000:] for r in runs
                               if codes[r.node] != 0 or r.node in tracebacks}))
     assert not failures, f'{len(failures)} of {rounds} rounds not clean: {failures}'
     assert [n.executable for n in launch.nodes][-1] == 'recorder'    # it was among them
