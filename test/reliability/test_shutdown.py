@@ -40,7 +40,7 @@ def _wait_valid(runs, deadline: float) -> None:
                          + ekf.log.read_text(errors='replace')[-2000:])
 
 
-def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
+def _signal_all_and_wait(runs, sig: int) -> dict[str, int | str]:
     from tplatform_core.ros.cli import TEARDOWN_TIMEOUT
 
     for run in runs:                      # at once: no waiting between the processes
@@ -49,13 +49,13 @@ def _signal_all_and_wait(runs, sig: int) -> dict[str, int]:
     # a node blocked in its native teardown is ended by its own watchdog after
     # TEARDOWN_TIMEOUT (exit 1, Python stacks only): take its native stacks before that
     native_at = start + 0.6 * TEARDOWN_TIMEOUT
-    codes: dict[str, int] = {}
+    codes: dict[str, int | str] = {}
     sampled: set[str] = set()
     while len(codes) < len(runs) and time.monotonic() < start + EXIT_DEADLINE:
-        for run in runs:
-            if run.node not in codes and run.proc.poll() is not None:
+        for run in (r for r in runs if r.node not in codes):
+            if run.proc.poll() is not None:
                 codes[run.node] = run.proc.returncode
-            elif run.node not in codes and run.node not in sampled and time.monotonic() > native_at:
+            elif run.node not in sampled and time.monotonic() > native_at:
                 sampled.add(run.node)
                 _native_stacks(run, f'still running {time.monotonic() - start:.1f} s after the signal')
         time.sleep(0.05)

@@ -278,4 +278,4 @@ def element_vgh(a, b, k, v_out, g_out, H_out):
     H_out[5, 4] = t188
     H_out[5, 5] = -t34*(14.0*t111*(t22*t22) + t168*(t27*t27) + 28.0*t172*t27 + 28.0*t88 + 77.0*t91 - 4.0)
 
-# derivation digest 87fd97024961ab11, text 17de9fa4f4389c8e
+# derivation digest 45ad7205c572a368, text 17de9fa4f4389c8e

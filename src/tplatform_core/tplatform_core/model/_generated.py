@@ -4168,4 +4168,4 @@ def reduced_energy(xi, p):
     t25 = qy_a*qy_x
     return (0.5)*alphad*(alphad*(p_J_H + p_m_H*(qy_a*qy_a)) + t25*t26) + (0.125)*p_E*p_I*t16*(12.0*t30*t31 + t7*(t29 + t7) + 7.0*((alpha*(8.0*alpha + t29) - 60.0*p_b_top*t1*t16 + 120.0*qy*t16 + 3.0*t31*(alpha + 12.0*t27 + 6.0*t28))*(alpha*(8.0*alpha + t29) - 60.0*p_b_top*t1*t16 + 120.0*qy*t16 + 3.0*t31*(alpha + 12.0*t27 + 6.0*t28)))/(alpha*(44.0*alpha + 18.0*t27 + 9.0*t28) + 25200.0*p_I*t2/t4 + t24*t30)) - p_L_1_1*t36*t37*((p_R_i_1*p_R_i_1) - (p_R_o_1*p_R_o_1))*(-16.0*p_C_11 + 4.0*p_C_21*t36 - p_C_31*(t36*t36)) - p_L_1_2*t37*t40*((p_R_i_2*p_R_i_2) - (p_R_o_2*p_R_o_2))*(-16.0*p_C_12 + 4.0*p_C_22*t40 - p_C_32*(t40*t40)) + p_g*p_m_H*qy + (0.5)*t26*(alphad*t25 + qd_x*((qy_x*qy_x) + 1.0))
 
-# derivation digest 130ba1f4e9c1a6d9, text f25af9908f7fd826
+# derivation digest 2bdb6022aa976a9d, text f25af9908f7fd826

@@ -10,9 +10,9 @@ At the 1 kHz of the sample streams that overhead is most of a node's CPU.
 one, and at add_node and remove_node), and refills it for each wait (``rcl_wait`` clears
 what was not ready). Subscriptions and timers with plain (non-async) callbacks are
 dispatched directly: a ready subscription is drained, its queued messages handled oldest
-first, up to ``batch_limit`` per wake-up so that timers and services still run. Everything else (services, clients, guard conditions of the
-nodes, waitables such as QoS event handlers, async callbacks, tasks) goes through rclpy's own
-machinery, unchanged. Waitables are not in the lean wait set (each costs a Python call per
+first, up to ``batch_limit`` per wake-up so that timers and services still run. Everything
+else (services, clients, guard conditions of the nodes, waitables such as QoS event
+handlers, async callbacks, tasks) goes through rclpy's own machinery, unchanged. Waitables are not in the lean wait set (each costs a Python call per
 wake-up): they are polled every ``waitable_poll_period`` seconds, so a QoS-incompatibility
 event is reported at most that late.
 

@@ -187,18 +187,18 @@ def build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
 @functools.cache
 def _build_filter_kernels(f: Callable, A: Callable, h: Callable, C: Callable,
                           n: int, m: int, second_order: bool) -> FilterKernels:
-    if not (1 <= int(m) <= int(n)):
+    if not 1 <= m <= n:
         raise ValueError(f'need 1 <= m <= n (got n={n}, m={m})')
-    if second_order and int(n) % 2:
+    if second_order and n % 2:
         raise ValueError(f'second_order needs an even number of states (got n={n})')
     namespace = {'__name__': f'tplatform_estimation.ekf._dynamic_{id(f):x}',
-                 'CACHE': False, 'n': int(n), 'm': int(m), 'SECOND_ORDER': bool(second_order),
+                 'CACHE': False, 'n': n, 'm': m, 'SECOND_ORDER': second_order,
                  'model_f': f, 'model_A': A, 'model_h': h, 'model_C': C}
     binding = '# model bound at run time by build_filter_kernels\n' + _PAIRED_BINDING
     code = compile(body_source(binding), f'<ekf kernels for {getattr(f, "__name__", f)}>',
                    'exec')
     exec(code, namespace)  # noqa: S102 - our own file, the model functions injected
-    return _collect(namespace, int(n), int(m))
+    return _collect(namespace, n, m)
 
 
 #: Generated, numba-cached kernel modules of the platform models.
